@@ -1,0 +1,53 @@
+# Settings shared by every package of the workspace; each package includes this file with
+#   include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
+# It works the same under catkin_make and colcon, which both build from this source tree.
+
+if(NOT CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Project code must build without warnings; ROS and Eigen are system headers, so they are
+# not subject to -Werror.
+add_compile_options(-Wall -Wextra -Werror)
+
+# scripts/test.sh --sanitize sets this; it builds everything with ASan and UBSan in a
+# separate build space (build_sanitize/).
+option(FUSION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FUSION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# fusion_add_pytest(<test file or directory>)
+# Runs pytest with the system interpreter (the one that has the ROS Python modules) and
+# writes a JUnit file that catkin_test_results counts like any gtest or rostest result.
+function(fusion_add_pytest path)
+  if(NOT CATKIN_ENABLE_TESTING)
+    return()
+  endif()
+  get_filename_component(_abs "${path}" ABSOLUTE)
+  get_filename_component(_name "${path}" NAME_WE)
+  set(_xml "pytest-${_name}.xml")
+  catkin_run_tests_target("pytest" ${_name} ${_xml}
+    COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${_abs} --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/${_xml}"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+# fusion_add_gtest(<target> <sources>...)
+# catkin_add_gtest plus gtest's main(), so test files contain only tests.
+function(fusion_add_gtest target)
+  catkin_add_gtest(${target} ${ARGN})
+  if(TARGET ${target})
+    if(TARGET GTest::gtest_main)
+      target_link_libraries(${target} GTest::gtest_main)
+    else()
+      target_link_libraries(${target} gtest_main)
+    endif()
+  endif()
+endfunction()

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the workspace, installing what it needs first.
+#   scripts/build.sh              catkin_make into build/ and devel/ (the default)
+#   scripts/build.sh --sanitize   ASan + UBSan build into build_sanitize/ and devel_sanitize/
+#   scripts/build.sh --colcon     colcon build into build_colcon/, install_colcon/, log_colcon/
+#   scripts/build.sh --tests      also build the test executables
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$ROOT/scripts/common.sh"
+
+tool=catkin
+sanitize=OFF
+with_tests=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=ON ;;
+    --colcon) tool=colcon ;;
+    --tests) with_tests=1 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "build.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+"$ROOT/scripts/setup.sh"
+cd "$ROOT"
+
+if [ "$tool" = colcon ]; then
+  # colcon builds every package in isolation; src/CMakeLists.txt (catkin_make's top level)
+  # is not a package, so the package folders are passed explicitly.
+  colcon --log-base log_colcon build --build-base build_colcon --install-base install_colcon \
+    --paths src/*/ --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUSION_SANITIZE=$sanitize
+  exit 0
+fi
+
+if [ "$sanitize" = ON ]; then
+  build=build_sanitize; devel=devel_sanitize; type=Debug
+else
+  build=build; devel=devel; type=RelWithDebInfo
+fi
+catkin_make -C "$ROOT" --use-ninja --build "$build" \
+  -DCATKIN_DEVEL_PREFIX="$ROOT/$devel" -DCMAKE_BUILD_TYPE=$type -DFUSION_SANITIZE=$sanitize \
+  -j"$FUSION_JOBS"
+if [ "$with_tests" = 1 ]; then
+  catkin_make -C "$ROOT" --use-ninja --build "$build" -DCATKIN_DEVEL_PREFIX="$ROOT/$devel" \
+    tests -j"$FUSION_JOBS"
+fi

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Runs every test of the workspace and prints one summary; exits non-zero if anything failed.
+# Installs the dependencies and builds first, as needed.
+#   scripts/test.sh              gtest, pytest, rostest and the clang-format check
+#   scripts/test.sh --sanitize   the same on an ASan + UBSan build (build_sanitize/)
+#   scripts/test.sh --no-build   run the tests of the existing build
+#   scripts/test.sh --no-colcon  skip the check that colcon also builds the workspace
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$ROOT/scripts/common.sh"
+
+sanitize=0
+build_first=1
+colcon_check=1
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    --no-build) build_first=0 ;;
+    --no-colcon) colcon_check=0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "test.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+if [ "$sanitize" = 1 ]; then
+  build=build_sanitize; devel=devel_sanitize; build_flags=(--sanitize)
+  # The nodelet manager and Python are not instrumented: launch files preload the sanitizer
+  # runtime into the manager (launch/include/nodelet_manager.launch).
+  export FUSION_SANITIZER_PRELOAD="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  export LSAN_OPTIONS="suppressions=$ROOT/scripts/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+else
+  build=build; devel=devel; build_flags=()
+fi
+
+start=$(date +%s)
+if [ "$build_first" = 1 ]; then
+  "$ROOT/scripts/build.sh" "${build_flags[@]}" --tests
+fi
+
+results="$ROOT/$build/test_results"
+rm -rf "$results/build" "$results/format"
+mkdir -p "$results"
+cd "$ROOT"
+
+format_status=0
+python3 "$ROOT/scripts/check_format.py" "$results/format/format-clang-format.xml" "$ROOT" \
+  || format_status=$?
+
+# The README builds with catkin_make; colcon must build the same sources too.
+if [ "$colcon_check" = 1 ] && [ "$sanitize" = 0 ]; then
+  python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" colcon_build \
+    -- "$ROOT/scripts/build.sh" --colcon || true
+fi
+
+# Tests run one at a time (-j1): every rostest starts its own ROS master.
+catkin_make -C "$ROOT" --use-ninja --build "$build" -DCATKIN_DEVEL_PREFIX="$ROOT/$devel" \
+  run_tests -j1
+
+echo
+verdict=0
+catkin_test_results "$results" || verdict=$?
+python3 "$ROOT/scripts/test_summary.py" "$results" || verdict=1
+[ "$format_status" = 0 ] || verdict=1
+echo "tests took $(( $(date +%s) - start )) s"
+exit "$verdict"

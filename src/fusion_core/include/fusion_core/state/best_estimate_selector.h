@@ -1,0 +1,54 @@
+#pragma once
+// Best-estimate selection (thesis 3.5.3): the "distri" actor does no fusion; it keeps the
+// latest estimate of every state-fusion node and forwards the most precise one.
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fusion_core {
+namespace state {
+
+// A node's estimate of the common state (x, y, yaw).
+struct PlanarEstimate {
+  std::string node;
+  double stamp = 0.0;  // s
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+};
+
+// True when mean and covariance are finite and the covariance is symmetric positive definite.
+bool isUsable(const PlanarEstimate& estimate);
+
+// Index of the usable estimate with the smallest covariance determinant (the volume of its
+// error ellipsoid), or nothing if none is usable. Ties go to the earlier index.
+std::optional<std::size_t> selectMinDeterminant(const std::vector<PlanarEstimate>& estimates);
+
+class BestEstimateSelector {
+ public:
+  // max_age: an estimate older than the newest one held by more than this is not a candidate,
+  // so a node that stopped sending cannot stay selected.
+  explicit BestEstimateSelector(double max_age);
+
+  // Keeps the estimate as its node's latest. Rejects (and counts) estimates that are not
+  // usable or are older than the one already held for that node.
+  bool offer(const PlanarEstimate& estimate);
+
+  // The selected estimate among the fresh ones.
+  std::optional<PlanarEstimate> best() const;
+
+  std::size_t rejected() const { return rejected_; }
+  std::size_t nodes() const { return latest_.size(); }
+
+ private:
+  double max_age_;
+  std::map<std::string, PlanarEstimate> latest_;
+  std::size_t rejected_ = 0;
+};
+
+}  // namespace state
+}  // namespace fusion_core

@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.10)
+project(fusion_nodes)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
+
+set(FUSION_NODES_CATKIN_COMPONENTS
+  fusion_core fusion_msgs roscpp nodelet pluginlib geometry_msgs diagnostic_updater tf2)
+find_package(catkin REQUIRED COMPONENTS ${FUSION_NODES_CATKIN_COMPONENTS})
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES fusion_nodes_conversions
+  CATKIN_DEPENDS ${FUSION_NODES_CATKIN_COMPONENTS})
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# Message <-> fusion_core conversions, shared by the nodelets and tested on their own.
+file(GLOB FUSION_NODES_CONVERSIONS CONFIGURE_DEPENDS src/conversions/*.cpp)
+list(FILTER FUSION_NODES_CONVERSIONS EXCLUDE REGEX "_test\\.cpp$")
+add_library(fusion_nodes_conversions ${FUSION_NODES_CONVERSIONS})
+target_link_libraries(fusion_nodes_conversions ${catkin_LIBRARIES} Eigen3::Eigen)
+add_dependencies(fusion_nodes_conversions ${catkin_EXPORTED_TARGETS})
+
+# Every src/nodelets/*.cpp is one nodelet; all of them live in one plugin library.
+file(GLOB FUSION_NODES_NODELETS CONFIGURE_DEPENDS src/nodelets/*.cpp)
+list(FILTER FUSION_NODES_NODELETS EXCLUDE REGEX "_test\\.cpp$")
+add_library(fusion_nodes_nodelets ${FUSION_NODES_NODELETS})
+target_link_libraries(fusion_nodes_nodelets fusion_nodes_conversions ${catkin_LIBRARIES})
+add_dependencies(fusion_nodes_nodelets ${catkin_EXPORTED_TARGETS})
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB FUSION_NODES_TESTS CONFIGURE_DEPENDS src/*/*_test.cpp)
+  fusion_add_gtest(fusion_nodes_test ${FUSION_NODES_TESTS})
+  target_link_libraries(fusion_nodes_test fusion_nodes_conversions ${catkin_LIBRARIES})
+endif()
+
+install(TARGETS fusion_nodes_conversions fusion_nodes_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/fusion_nodes DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>fusion_nodes</name>
+  <version>0.1.0</version>
+  <description>
+    ROS adapters of fusion_core: nodelets that run the distributed Kalman nodes, the
+    best-estimate selector and the Bayesian occupancy map in one process with shared memory.
+  </description>
+  <maintainer email="maintainers@multisensor-fusion.org">Multisensor Fusion Maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>fusion_core</depend>
+  <depend>fusion_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>tf2</depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.10)
+project(planner_quadtree)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES planner_quadtree_core
+  DEPENDS EIGEN3)
+
+# The planning core (quadtree, roadmap, graph search) is plain C++17 with no ROS includes.
+file(GLOB_RECURSE PLANNER_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+list(FILTER PLANNER_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(planner_quadtree_core ${PLANNER_CORE_SOURCES})
+target_include_directories(planner_quadtree_core PUBLIC include)
+target_link_libraries(planner_quadtree_core PUBLIC Eigen3::Eigen)
+set_target_properties(planner_quadtree_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB_RECURSE PLANNER_CORE_TESTS CONFIGURE_DEPENDS src/core/*_test.cpp)
+  fusion_add_gtest(planner_quadtree_core_test ${PLANNER_CORE_TESTS})
+  target_link_libraries(planner_quadtree_core_test planner_quadtree_core)
+endif()
+
+install(TARGETS planner_quadtree_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/planner_quadtree DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>robot_driver</name>
+  <version>0.1.0</version>
+  <description>
+    Driver of the thesis robot's boards: HCTL-2020 wheel-encoder counters and dynamos, the
+    Azimuth 314AC NMEA 0183 compass, the 12-sonar belt and the two triaural turrets, and the
+    ultrasonic beacons; with a byte-exact emulator of every board for tests and simulation.
+  </description>
+  <maintainer email="maintainers@multisensor-fusion.org">Multisensor Fusion Maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <test_depend>gtest</test_depend>
+</package>
