@@ -5,9 +5,17 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
 add_message_files(FILES
+  BeaconRange.msg
+  CompassHeading.msg
   InformationContribution.msg
   NodeEstimate.msg
+  OdometryIncrement.msg
   SensorStatus.msg
+  WheelTicks.msg
+)
+add_service_files(FILES
+  SetSonarMode.srv
+  TurretCommand.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

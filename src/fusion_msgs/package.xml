@@ -3,9 +3,10 @@
   <name>fusion_msgs</name>
   <version>0.1.0</version>
   <description>
-    Messages of the multisensor fusion stack: the information contributions exchanged by the
-    distributed Kalman nodes, the node estimates read by the best-estimate selector, and the
-    status of logical sensors.
+    Messages and services of the multisensor fusion stack: the information contributions
+    exchanged by the distributed Kalman nodes, the node estimates read by the best-estimate
+    selector, the status of logical sensors, and the robot driver's measurements and
+    board commands.
   </description>
   <maintainer email="maintainers@multisensor-fusion.org">Multisensor Fusion Maintainers</maintainer>
   <license>BSD-3-Clause</license>
