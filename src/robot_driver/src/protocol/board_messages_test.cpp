@@ -1,0 +1,124 @@
+#include "robot_driver/protocol/board_messages.h"
+
+#include <gtest/gtest.h>
+
+namespace robot_driver {
+namespace protocol {
+namespace {
+
+TEST(BoardMessages, WheelSampleIsLittleEndianAndRoundTrips) {
+  WheelSample m;
+  m.time_us = 0x01020304;
+  m.left_count = 0xFFFE;
+  m.right_count = 0x0102;
+  m.left_speed_mm_s = -1000;
+  m.right_speed_mm_s = 1000;
+  const auto bytes = encode(m);
+  EXPECT_EQ(bytes, (std::vector<uint8_t>{0x04, 0x03, 0x02, 0x01, 0xFE, 0xFF, 0x02, 0x01, 0x18, 0xFC,
+                                         0xE8, 0x03}));
+  const auto d = decodeWheelSample(bytes);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.value->time_us, m.time_us);
+  EXPECT_EQ(d.value->left_count, m.left_count);
+  EXPECT_EQ(d.value->right_count, m.right_count);
+  EXPECT_EQ(d.value->left_speed_mm_s, -1000);
+  EXPECT_EQ(d.value->right_speed_mm_s, 1000);
+}
+
+TEST(BoardMessages, EveryDecoderRejectsWrongLengths) {
+  const std::vector<uint8_t> one = {0};
+  const std::vector<uint8_t> many(20, 0);
+  for (const auto& p : {one, many}) {
+    EXPECT_FALSE(decodeIdent(p).ok());
+    EXPECT_FALSE(decodeAck(p).ok());
+    EXPECT_FALSE(decodeWheelSample(p).ok());
+    EXPECT_FALSE(decodeWheelSpeeds(p).ok());
+    EXPECT_FALSE(decodeBeltEcho(p).ok());
+    EXPECT_FALSE(decodeTurretEcho(p).ok());
+    EXPECT_FALSE(decodeTurretPosition(p).ok());
+    EXPECT_FALSE(decodeSonarMode(p).ok());
+    EXPECT_FALSE(decodeTurretPoint(p).ok());
+    EXPECT_FALSE(decodeBeaconRange(p).ok());
+    EXPECT_EQ(decodeBeaconRange(p).error, PayloadError::kBadLength);
+  }
+  EXPECT_FALSE(decodeTurretReset(many).ok());
+}
+
+TEST(BoardMessages, SonarMessagesRoundTrip) {
+  TurretEcho t;
+  t.time_us = 123456;
+  t.turret = 1;
+  t.step = 119;
+  t.echo = {true, false, true};
+  t.range_mm = {1200, 0, 4999};
+  const auto dt = decodeTurretEcho(encode(t));
+  ASSERT_TRUE(dt.ok());
+  EXPECT_EQ(dt.value->step, 119);
+  EXPECT_EQ(dt.value->echo, t.echo);
+  EXPECT_EQ(dt.value->range_mm, t.range_mm);
+
+  BeltEcho b;
+  b.transducer = 11;
+  b.echo = true;
+  b.range_mm = 300;
+  const auto db = decodeBeltEcho(encode(b));
+  ASSERT_TRUE(db.ok());
+  EXPECT_EQ(db.value->transducer, 11);
+  EXPECT_TRUE(db.value->echo);
+
+  SonarMode mode;
+  mode.pattern = BeltPattern::kAlternating;
+  mode.max_range_mm = 2500;
+  const auto dm = decodeSonarMode(encode(mode));
+  ASSERT_TRUE(dm.ok());
+  EXPECT_EQ(dm.value->pattern, BeltPattern::kAlternating);
+  EXPECT_EQ(dm.value->max_range_mm, 2500);
+}
+
+TEST(BoardMessages, OutOfRangeFieldsAreRejected) {
+  BeltEcho b;
+  b.transducer = 12;
+  EXPECT_EQ(decodeBeltEcho(encode(b)).error, PayloadError::kBadValue);
+  auto flags = encode(BeltEcho{});
+  flags[5] = 2;  // reserved flag bit
+  EXPECT_EQ(decodeBeltEcho(flags).error, PayloadError::kBadValue);
+  TurretEcho t;
+  t.turret = 2;
+  EXPECT_FALSE(decodeTurretEcho(encode(t)).ok());
+  auto mode = encode(SonarMode{});
+  mode[0] = 3;
+  EXPECT_EQ(decodeSonarMode(mode).error, PayloadError::kBadValue);
+  BeaconRange r;
+  r.receiver = 2;
+  EXPECT_EQ(decodeBeaconRange(encode(r)).error, PayloadError::kBadValue);
+  auto ack = encode(Ack{});
+  ack[2] = 9;
+  EXPECT_EQ(decodeAck(ack).error, PayloadError::kBadValue);
+}
+
+TEST(BoardMessages, BeaconAndCommandsRoundTrip) {
+  BeaconRange r;
+  r.time_us = 0xFFFFFFFF;
+  r.receiver = 1;
+  r.emitter = 1;
+  r.valid = true;
+  r.range_mm = 9876;
+  const auto d = decodeBeaconRange(encode(r));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.value->time_us, 0xFFFFFFFFu);
+  EXPECT_EQ(d.value->range_mm, 9876);
+  EXPECT_TRUE(d.value->valid);
+
+  const auto p = decodeTurretPoint(encode(TurretPoint{1, 60}));
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.value->turret, 1);
+  EXPECT_EQ(p.value->step, 60);
+  const auto s = decodeWheelSpeeds(encode(WheelSpeeds{-250, 32767}));
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s.value->left_mm_s, -250);
+  EXPECT_EQ(s.value->right_mm_s, 32767);
+}
+
+}  // namespace
+}  // namespace protocol
+}  // namespace robot_driver
