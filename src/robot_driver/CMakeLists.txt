@@ -3,28 +3,51 @@ project(robot_driver)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 find_package(catkin REQUIRED COMPONENTS roscpp)
+find_package(Boost REQUIRED COMPONENTS system)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES robot_driver_core
-  CATKIN_DEPENDS roscpp)
+  LIBRARIES robot_driver_core robot_driver_emulation
+  CATKIN_DEPENDS roscpp
+  DEPENDS Boost)
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
-# The board-level code (parsers, protocol, counters) has no ROS dependency.
-file(GLOB_RECURSE ROBOT_DRIVER_CORE_SOURCES CONFIGURE_DEPENDS src/encoders/*.cpp)
-list(FILTER ROBOT_DRIVER_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+# Board-level code (protocol, NMEA, counters, odometry, timing, transports): no ROS.
+set(ROBOT_DRIVER_CORE_AREAS protocol nmea encoders sonar timing)
+set(ROBOT_DRIVER_CORE_SOURCES)
+set(ROBOT_DRIVER_CORE_TESTS)
+foreach(_area ${ROBOT_DRIVER_CORE_AREAS})
+  file(GLOB _sources CONFIGURE_DEPENDS src/${_area}/*.cpp)
+  set(_tests ${_sources})
+  list(FILTER _sources EXCLUDE REGEX "_test\\.cpp$")
+  list(FILTER _tests INCLUDE REGEX "_test\\.cpp$")
+  list(APPEND ROBOT_DRIVER_CORE_SOURCES ${_sources})
+  list(APPEND ROBOT_DRIVER_CORE_TESTS ${_tests})
+endforeach()
 add_library(robot_driver_core ${ROBOT_DRIVER_CORE_SOURCES})
 set_target_properties(robot_driver_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(robot_driver_core ${Boost_LIBRARIES} Threads::Threads)
+
+# The board emulators (ptys speaking the boards' bytes), for the simulator and the tests.
+file(GLOB ROBOT_DRIVER_EMULATION_SOURCES CONFIGURE_DEPENDS src/emulation/*.cpp)
+set(ROBOT_DRIVER_EMULATION_TESTS ${ROBOT_DRIVER_EMULATION_SOURCES})
+list(FILTER ROBOT_DRIVER_EMULATION_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+list(FILTER ROBOT_DRIVER_EMULATION_TESTS INCLUDE REGEX "_test\\.cpp$")
+add_library(robot_driver_emulation ${ROBOT_DRIVER_EMULATION_SOURCES})
+set_target_properties(robot_driver_emulation PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(robot_driver_emulation robot_driver_core util)
 
 if(CATKIN_ENABLE_TESTING)
-  file(GLOB_RECURSE ROBOT_DRIVER_CORE_TESTS CONFIGURE_DEPENDS src/encoders/*_test.cpp)
   fusion_add_gtest(robot_driver_core_test ${ROBOT_DRIVER_CORE_TESTS})
   target_link_libraries(robot_driver_core_test robot_driver_core)
+  fusion_add_gtest(robot_driver_emulation_test ${ROBOT_DRIVER_EMULATION_TESTS})
+  target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
 endif()
 
-install(TARGETS robot_driver_core
+install(TARGETS robot_driver_core robot_driver_emulation
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/robot_driver DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

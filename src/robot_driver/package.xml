@@ -12,5 +12,6 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>boost</depend>
   <test_depend>gtest</test_depend>
 </package>

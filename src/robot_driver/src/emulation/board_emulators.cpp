@@ -1,0 +1,266 @@
+#include "robot_driver/emulation/board_emulators.h"
+
+#include <functional>
+#include <mutex>
+
+#include "robot_driver/emulation/pseudo_terminal.h"
+#include "robot_driver/emulation/reading_encoding.h"
+#include "robot_driver/protocol/board_messages.h"
+#include "robot_driver/protocol/frame.h"
+#include "robot_driver/timing/board_clock.h"
+
+namespace robot_driver {
+namespace emulation {
+
+namespace p = protocol;
+
+const char* boardName(Board board) {
+  switch (board) {
+    case Board::kEncoders:
+      return "encoders";
+    case Board::kCompass:
+      return "compass";
+    case Board::kSonar:
+      return "sonar";
+    case Board::kBeacons:
+      return "beacons";
+  }
+  return "?";
+}
+
+namespace {
+
+p::BoardId frameBoardId(Board board) {
+  switch (board) {
+    case Board::kSonar:
+      return p::BoardId::kSonar;
+    case Board::kBeacons:
+      return p::BoardId::kBeacon;
+    default:
+      return p::BoardId::kMotor;
+  }
+}
+
+}  // namespace
+
+using Command = std::function<void(BoardCommandListener&)>;
+
+// One emulated device: its pty, the decoder of what the driver sends, its counters.
+struct Channel {
+  Board board;
+  std::unique_ptr<PseudoTerminal> pty;
+  std::unique_ptr<p::FrameDecoder> decoder;  // null for the compass (NMEA, nothing to decode)
+  uint8_t sequence = 0;
+  BoardStats stats;
+};
+
+struct BoardEmulators::Impl {
+  EmulatorOptions options;
+  sonar::TurretSteps steps;
+  mutable std::mutex mutex;
+  BoardCommandListener* listener = nullptr;
+  std::array<Channel, 4> channels;
+  std::vector<Command> commands;  // decoded during poll(), dispatched after the lock is released
+  double latest_stamp = 0.0;      // board time of answers that carry one
+
+  explicit Impl(EmulatorOptions o) : options(std::move(o)), steps(options.turret_step_deg) {}
+
+  Channel& channel(Board b) { return channels[static_cast<std::size_t>(b)]; }
+
+  void send(Channel& c, uint8_t type, std::vector<uint8_t> payload) {
+    p::Frame f;
+    f.board = static_cast<uint8_t>(frameBoardId(c.board));
+    f.type = type;
+    f.sequence = c.sequence++;
+    f.payload = std::move(payload);
+    c.pty->queue(p::encodeFrame(f));
+    ++c.stats.messages_sent;
+  }
+
+  void ack(Channel& c, const p::Frame& command, p::AckStatus status) {
+    if (status == p::AckStatus::kOk) {
+      ++c.stats.commands;
+    } else {
+      ++c.stats.rejected_commands;
+    }
+    send(c, p::msg::kAck, p::encode(p::Ack{command.type, command.sequence, status}));
+  }
+
+  void turretPosition(Channel& c, uint8_t turret, uint16_t step) {
+    p::TurretPosition m;
+    m.time_us = timing::toBoardMicros(latest_stamp + options.board_clock_offset);
+    m.turret = turret;
+    m.state = p::TurretState::kIdle;
+    m.step = step;
+    send(c, p::msg::kTurretPosition, p::encode(m));
+  }
+
+  void onFrame(Channel& c, const p::Frame& f) {
+    if (f.board != static_cast<uint8_t>(frameBoardId(c.board)) || !p::isHostToBoard(f.type)) {
+      ++c.stats.rejected_commands;
+      return;
+    }
+    if (f.type == p::msg::kRequestIdent) {
+      ++c.stats.commands;
+      send(c, p::msg::kIdent, p::encode(p::Ident{options.firmware_major, options.firmware_minor}));
+      return;
+    }
+    if (c.board == Board::kEncoders && f.type == p::msg::kSetWheelSpeeds) {
+      const auto d = p::decodeWheelSpeeds(f.payload);
+      if (!d.ok()) {
+        ++c.stats.rejected_commands;  // streamed setpoints are not acknowledged
+        return;
+      }
+      ++c.stats.commands;
+      const double left = d.value->left_mm_s * 1e-3, right = d.value->right_mm_s * 1e-3;
+      commands.push_back([left, right](BoardCommandListener& l) { l.onWheelSpeeds(left, right); });
+      return;
+    }
+    if (c.board == Board::kSonar) {
+      onSonarCommand(c, f);
+      return;
+    }
+    ack(c, f, p::AckStatus::kUnknownCommand);
+  }
+
+  void onSonarCommand(Channel& c, const p::Frame& f) {
+    switch (f.type) {
+      case p::msg::kSetSonarMode: {
+        const auto d = p::decodeSonarMode(f.payload);
+        if (!d.ok() || d.value->max_range_mm == 0) return ack(c, f, p::AckStatus::kBadParameter);
+        const auto pattern = static_cast<SonarPattern>(d.value->pattern);
+        const double range = d.value->max_range_mm * 1e-3;
+        commands.push_back(
+            [pattern, range](BoardCommandListener& l) { l.onSonarMode(pattern, range); });
+        return ack(c, f, p::AckStatus::kOk);
+      }
+      case p::msg::kTurretReset: {
+        const auto d = p::decodeTurretReset(f.payload);
+        if (!d.ok()) return ack(c, f, p::AckStatus::kBadParameter);
+        const uint8_t turret = d.value->turret;
+        commands.push_back([turret](BoardCommandListener& l) { l.onTurretReset(turret); });
+        ack(c, f, p::AckStatus::kOk);
+        return turretPosition(c, turret, 0);
+      }
+      case p::msg::kTurretPoint: {
+        const auto d = p::decodeTurretPoint(f.payload);
+        if (!d.ok() || d.value->step >= steps.stepsPerRevolution()) {
+          return ack(c, f, p::AckStatus::kBadParameter);
+        }
+        const uint8_t turret = d.value->turret;
+        const double angle = steps.angleOf(d.value->step);
+        commands.push_back(
+            [turret, angle](BoardCommandListener& l) { l.onTurretPointTo(turret, angle); });
+        ack(c, f, p::AckStatus::kOk);
+        return turretPosition(c, turret, d.value->step);
+      }
+      default:
+        return ack(c, f, p::AckStatus::kUnknownCommand);
+    }
+  }
+};
+
+BoardEmulators::BoardEmulators(BoardCommandListener* listener, EmulatorOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {
+  impl_->listener = listener;
+  for (Board b : kAllBoards) {
+    Channel& c = impl_->channel(b);
+    c.board = b;
+    c.pty = std::make_unique<PseudoTerminal>(impl_->options.max_pending_bytes);
+    const auto link = impl_->options.links.find(b);
+    if (link != impl_->options.links.end() && !link->second.empty()) c.pty->link(link->second);
+    if (b != Board::kCompass) {
+      Impl* impl = impl_.get();
+      c.decoder =
+          std::make_unique<p::FrameDecoder>([impl, &c](const p::Frame& f) { impl->onFrame(c, f); },
+                                            [&c](p::FrameError) { ++c.stats.rejected_commands; });
+    }
+  }
+}
+
+BoardEmulators::~BoardEmulators() = default;
+
+std::string BoardEmulators::devicePath(Board board) const {
+  return impl_->channels[static_cast<std::size_t>(board)].pty->slavePath();
+}
+
+void BoardEmulators::setListener(BoardCommandListener* listener) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->listener = listener;
+}
+
+void BoardEmulators::onWheels(const WheelReading& reading) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->latest_stamp = std::max(impl_->latest_stamp, reading.stamp);
+  impl_->send(impl_->channel(Board::kEncoders), p::msg::kWheelSample,
+              p::encode(toWheelSample(reading, impl_->options.board_clock_offset)));
+}
+
+void BoardEmulators::onCompass(const CompassReading& reading) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->latest_stamp = std::max(impl_->latest_stamp, reading.stamp);
+  Channel& c = impl_->channel(Board::kCompass);
+  const std::string sentence = compassSentence(reading, impl_->options);
+  c.pty->queue(std::vector<uint8_t>(sentence.begin(), sentence.end()));
+  ++c.stats.messages_sent;
+}
+
+void BoardEmulators::onSonar(const SonarReading& reading) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->latest_stamp = std::max(impl_->latest_stamp, reading.stamp);
+  impl_->send(impl_->channel(Board::kSonar), p::msg::kBeltEcho,
+              p::encode(toBeltEcho(reading, impl_->options.board_clock_offset)));
+}
+
+void BoardEmulators::onTurret(const TurretReading& reading) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->latest_stamp = std::max(impl_->latest_stamp, reading.stamp);
+  impl_->send(impl_->channel(Board::kSonar), p::msg::kTurretEcho,
+              p::encode(toTurretEcho(reading, impl_->steps, impl_->options.board_clock_offset)));
+}
+
+void BoardEmulators::onBeacon(const BeaconReading& reading) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->latest_stamp = std::max(impl_->latest_stamp, reading.stamp);
+  impl_->send(impl_->channel(Board::kBeacons), p::msg::kBeaconRange,
+              p::encode(toBeaconRange(reading, impl_->options.board_clock_offset)));
+}
+
+void BoardEmulators::poll() {
+  std::vector<Command> commands;
+  BoardCommandListener* listener = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    for (Channel& c : impl_->channels) {
+      const std::vector<uint8_t> in = c.pty->readAvailable();
+      c.stats.bytes_received += in.size();
+      if (c.decoder) c.decoder->feed(in);
+      c.pty->flush();
+    }
+    commands.swap(impl_->commands);
+    listener = impl_->listener;
+  }
+  if (listener == nullptr) return;
+  for (const Command& command : commands) command(*listener);
+}
+
+void BoardEmulators::injectBytes(Board board, const std::vector<uint8_t>& bytes) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->channel(board).pty->queue(bytes);
+}
+
+void BoardEmulators::injectBytes(Board board, const std::string& text) {
+  injectBytes(board, std::vector<uint8_t>(text.begin(), text.end()));
+}
+
+BoardStats BoardEmulators::stats(Board board) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const Channel& c = impl_->channels[static_cast<std::size_t>(board)];
+  BoardStats s = c.stats;
+  s.bytes_written = c.pty->bytesWritten();
+  s.bytes_dropped = c.pty->bytesDropped();
+  return s;
+}
+
+}  // namespace emulation
+}  // namespace robot_driver
