@@ -8,6 +8,13 @@ namespace robot_driver {
 namespace nmea {
 namespace {
 
+// Some compasses pad empty fields with spaces ("$HCHDG,338.9, , ,0.7,W*3D").
+std::string_view trimSpaces(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
 HeadingResult fail(HeadingError error) {
   HeadingResult r;
   r.error = error;
@@ -17,9 +24,11 @@ HeadingResult fail(HeadingError error) {
 // Parses an optional magnitude + E/W pair into a signed value (east positive). Both empty:
 // unknown. A value without a direction is ambiguous and rejected; a lone direction letter
 // (some devices always print it) is treated as unknown.
-std::optional<HeadingError> parseSigned(const std::string& value, const std::string& direction,
+std::optional<HeadingError> parseSigned(std::string_view value, std::string_view direction,
                                         std::optional<double>* out) {
   out->reset();
+  value = trimSpaces(value);
+  direction = trimSpaces(direction);
   if (value.empty()) {
     if (direction.empty() || direction == "E" || direction == "W") return std::nullopt;
     return HeadingError::kBadDirection;
@@ -113,8 +122,9 @@ HeadingResult parseHeading(const Sentence& sentence) {
 
   HeadingSentence h;
   h.kind = *kind;
-  if (f[0].empty()) return fail(HeadingError::kEmptyHeading);
-  const std::optional<double> heading = parseDecimal(f[0]);
+  const std::string_view heading_field = trimSpaces(f[0]);
+  if (heading_field.empty()) return fail(HeadingError::kEmptyHeading);
+  const std::optional<double> heading = parseDecimal(heading_field);
   if (!heading) return fail(HeadingError::kBadNumber);
   if (*heading < 0.0 || *heading > 360.0) return fail(HeadingError::kOutOfRange);
   h.heading_deg = *heading >= 360.0 ? 0.0 : *heading + 0.0;  // + 0.0 turns -0 into 0
@@ -124,7 +134,8 @@ HeadingResult parseHeading(const Sentence& sentence) {
     if (auto e = parseSigned(f[3], f[4], &h.variation_deg)) return fail(*e);
   } else {
     const char* reference = *kind == HeadingKind::kHdm ? "M" : "T";
-    if (!f[1].empty() && f[1] != reference) return fail(HeadingError::kBadReference);
+    const std::string_view marker = trimSpaces(f[1]);
+    if (!marker.empty() && marker != reference) return fail(HeadingError::kBadReference);
   }
   HeadingResult r;
   r.heading = h;
