@@ -1,0 +1,91 @@
+#pragma once
+// Follows both wheels' HCTL-2020 counters from sample to sample: unwraps the 16-bit values,
+// converts them to forward-positive counts, and rejects impossible jumps (glitches).
+//
+// A sample is a glitch when either wheel moved more than the robot can (max speed times a
+// margin, over the time since the last accepted sample), or, with dynamo checking on, when
+// the counts imply a mean speed outside the two dynamo readings that bound the interval, by
+// more than the tolerance: both sensors sit on
+// the same shaft, so a wrong byte read from the counter (the classic +-256 jump of an 8-bit
+// bus read during a carry) shows up as a disagreement even when it stays below the speed
+// limit. A glitch leaves the reference sample unchanged, so the next good sample carries
+// the whole motion; after `resync_after` glitches in a row the tracker re-anchors on the
+// current counters (the board was reset, or the counters were cleared).
+//
+// Wrap-around: between two samples the counter is ambiguous modulo 2^16. When the robot
+// cannot move half the counter range (32768 counts) in the elapsed time, the shortest
+// signed difference is the motion; otherwise (lost samples at high speed) the dynamo speed
+// picks the candidate nearest to the motion it predicts.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace robot_driver {
+namespace encoders {
+
+struct CounterLimits {
+  double counts_per_metre = 0.0;  // counts_per_revolution * gear_ratio / (2 pi radius)
+  double max_speed = 1.0;         // m/s, fastest the wheels can turn
+  double speed_margin = 1.5;      // factor on max_speed before a jump counts as a glitch
+  double slack_counts = 4.0;      // counts always allowed (quantisation, latch jitter)
+  bool dynamo_check = true;
+  double dynamo_tolerance = 0.3;  // m/s allowed outside the dynamo readings' span
+  int resync_after = 3;           // consecutive glitches that re-anchor the counters
+  int left_direction = 1;         // +1 if the count grows when the wheel drives forward
+  int right_direction = 1;
+};
+
+// Empty if `read_rate` (Hz) lets the counters follow the robot at every reachable speed;
+// else why not (the motion per reading at max speed times the margin must stay below
+// half the counter range).
+std::optional<std::string> checkReadRate(const CounterLimits& limits, double read_rate);
+
+class WheelCounterTracker {
+ public:
+  enum class Status : uint8_t {
+    kFirst,     // first sample: reference only
+    kOk,        // accepted
+    kGlitch,    // rejected; the reference is kept
+    kResynced,  // re-anchored after repeated glitches; no motion reported
+    kBadStamp,  // stamp not after the last accepted one; rejected
+  };
+  struct Update {
+    Status status = Status::kFirst;
+    int64_t left_delta = 0;  // forward-positive counts since the last accepted sample
+    int64_t right_delta = 0;
+    double dt = 0.0;  // s since the last accepted sample
+    bool left_glitch = false;
+    bool right_glitch = false;
+  };
+
+  explicit WheelCounterTracker(const CounterLimits& limits);
+
+  // speeds: dynamo rim speeds, m/s, forward positive.
+  Update update(uint16_t left_raw, uint16_t right_raw, double stamp, double left_speed,
+                double right_speed);
+
+  int64_t left() const { return left_; }  // forward-positive cumulative counts
+  int64_t right() const { return right_; }
+  uint64_t glitches() const { return glitches_; }
+  uint64_t resyncs() const { return resyncs_; }
+  const CounterLimits& limits() const { return limits_; }
+
+ private:
+  // Motion of one wheel in counter units; nullopt if impossible.
+  std::optional<int64_t> wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
+                                    double previous_speed, int direction) const;
+
+  CounterLimits limits_;
+  bool initialised_ = false;
+  uint16_t left_raw_ = 0, right_raw_ = 0;
+  double stamp_ = 0.0;
+  double left_speed_ = 0.0, right_speed_ = 0.0;
+  int64_t left_ = 0, right_ = 0;
+  int consecutive_glitches_ = 0;
+  uint64_t glitches_ = 0;
+  uint64_t resyncs_ = 0;
+};
+
+}  // namespace encoders
+}  // namespace robot_driver

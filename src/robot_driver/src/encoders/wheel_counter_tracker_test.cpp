@@ -1,0 +1,193 @@
+#include "robot_driver/encoders/wheel_counter_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace robot_driver {
+namespace encoders {
+namespace {
+
+using Status = WheelCounterTracker::Status;
+
+// The thesis robot (config/robot.yaml): 2000 counts/rev, 0.10 m wheels, 1 m/s, 20 Hz.
+CounterLimits thesisRobot() {
+  CounterLimits l;
+  l.counts_per_metre = 2000.0 / (2.0 * M_PI * 0.10);
+  l.max_speed = 1.0;
+  return l;
+}
+
+// An encoder on the motor shaft behind a 100:1 gearbox: 100x the counts per metre.
+CounterLimits motorShaftEncoder() {
+  CounterLimits l = thesisRobot();
+  l.counts_per_metre *= 100.0;
+  return l;
+}
+
+uint16_t rawOf(double counts, int direction = 1) {
+  const int64_t c = std::llround(counts) * direction;
+  return static_cast<uint16_t>(static_cast<uint64_t>(c));
+}
+
+// True wheel counts of a drive; the tracker reports them relative to the first sample.
+struct Drive {
+  double t = 0.0, left = 0.0, right = 0.0;
+  double left0 = 0.0, right0 = 0.0;
+};
+
+// Drives both wheels at constant speeds for `seconds`, sampling at `rate`, and checks the
+// unwrapped counts against the truth at every sample.
+void driveAndCheck(WheelCounterTracker& tracker, Drive& d, double v_left, double v_right,
+                   double rate, double seconds) {
+  const CounterLimits& l = tracker.limits();
+  const int samples = static_cast<int>(seconds * rate);
+  for (int i = 0; i < samples; ++i) {
+    d.t += 1.0 / rate;
+    d.left += v_left * l.counts_per_metre / rate;
+    d.right += v_right * l.counts_per_metre / rate;
+    const auto u = tracker.update(rawOf(d.left, l.left_direction),
+                                  rawOf(d.right, l.right_direction), d.t, v_left, v_right);
+    ASSERT_EQ(u.status, Status::kOk) << "sample " << i;
+    ASSERT_EQ(tracker.left(), std::llround(d.left) - std::llround(d.left0)) << "sample " << i;
+    ASSERT_EQ(tracker.right(), std::llround(d.right) - std::llround(d.right0)) << "sample " << i;
+  }
+}
+
+Drive start(WheelCounterTracker& tracker, double left, double right) {
+  Drive d;
+  d.left = d.left0 = left;
+  d.right = d.right0 = right;
+  const CounterLimits& l = tracker.limits();
+  EXPECT_EQ(
+      tracker.update(rawOf(left, l.left_direction), rawOf(right, l.right_direction), 0.0, 0, 0)
+          .status,
+      Status::kFirst);
+  return d;
+}
+
+TEST(CheckReadRate, ThesisRobotIsFarFromTheLimit) {
+  EXPECT_FALSE(checkReadRate(thesisRobot(), 20.0));
+  EXPECT_FALSE(checkReadRate(thesisRobot(), 0.2));  // 23900 counts per reading: still fine
+  EXPECT_TRUE(checkReadRate(thesisRobot(), 0.1));
+  EXPECT_TRUE(checkReadRate(thesisRobot(), 0.0));
+}
+
+TEST(CheckReadRate, MotorShaftEncoderNeedsAFastReadRate) {
+  EXPECT_FALSE(checkReadRate(motorShaftEncoder(), 16.0));
+  const auto error = checkReadRate(motorShaftEncoder(), 10.0);
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("half the 16-bit"), std::string::npos);
+}
+
+TEST(WheelCounterTracker, WrapsAtMaximumSpeedForwardThenBackward) {
+  const CounterLimits l = thesisRobot();
+  WheelCounterTracker tracker(l);
+  Drive d = start(tracker, 65000.0, 100.0);  // raw counters close to a wrap
+  // 150 s at 1 m/s: 477000 counts, more than 7 wraps each way.
+  driveAndCheck(tracker, d, l.max_speed, l.max_speed, 20.0, 150.0);
+  EXPECT_GT(tracker.left(), 7 * 65536);
+  driveAndCheck(tracker, d, -l.max_speed, -l.max_speed, 20.0, 300.0);
+  EXPECT_LT(tracker.left(), -7 * 65536);
+  // Spinning in place at full speed: the wheels wrap in opposite directions.
+  driveAndCheck(tracker, d, -l.max_speed, l.max_speed, 20.0, 150.0);
+  EXPECT_EQ(tracker.glitches(), 0u);
+}
+
+TEST(WheelCounterTracker, WrapsAtMaximumSpeedWithReversedCounters) {
+  CounterLimits l = thesisRobot();
+  l.left_direction = -1;  // the left encoder counts down when driving forward
+  WheelCounterTracker tracker(l);
+  Drive d = start(tracker, 10.0, 65530.0);
+  driveAndCheck(tracker, d, l.max_speed, l.max_speed, 20.0, 100.0);
+  driveAndCheck(tracker, d, -l.max_speed, -l.max_speed, 20.0, 100.0);
+  EXPECT_EQ(tracker.glitches(), 0u);
+}
+
+TEST(WheelCounterTracker, MotorShaftEncoderWrapsEveryFewReadingsAtMaximumSpeed) {
+  // 19900 counts per reading at 16 Hz: a wrap every 3.3 readings, in both directions.
+  const CounterLimits l = motorShaftEncoder();
+  WheelCounterTracker tracker(l);
+  Drive d = start(tracker, 0.0, 0.0);
+  driveAndCheck(tracker, d, l.max_speed, l.max_speed, 16.0, 20.0);
+  driveAndCheck(tracker, d, -l.max_speed, -l.max_speed, 16.0, 40.0);
+  driveAndCheck(tracker, d, l.max_speed, -l.max_speed, 16.0, 20.0);
+  EXPECT_EQ(tracker.glitches(), 0u);
+}
+
+TEST(WheelCounterTracker, LostSamplesAtMaximumSpeedAreBridgedByTheDynamo) {
+  // Five readings lost: 99500 counts of motion, more than a full counter revolution.
+  const CounterLimits l = motorShaftEncoder();
+  for (double v : {l.max_speed, -l.max_speed}) {
+    WheelCounterTracker tracker(l);
+    tracker.update(0, 0, 0.0, v, v);
+    const double dt = 6.0 / 16.0;
+    const double motion = v * l.counts_per_metre * dt;
+    const auto u = tracker.update(rawOf(motion), rawOf(motion), dt, v, v);
+    ASSERT_EQ(u.status, Status::kOk) << v;
+    EXPECT_EQ(tracker.left(), std::llround(motion)) << v;
+    EXPECT_GT(std::llabs(tracker.left()), 65536);
+  }
+}
+
+TEST(WheelCounterTracker, ByteReadGlitchIsRejectedAndTheMotionKept) {
+  const CounterLimits l = thesisRobot();
+  WheelCounterTracker tracker(l);
+  const double v = 1.0, per = v * l.counts_per_metre / 20.0;
+  double counts = 1000.0;
+  tracker.update(rawOf(counts), rawOf(counts), 0.0, v, v);
+  counts += per;
+  ASSERT_EQ(tracker.update(rawOf(counts), rawOf(counts), 0.05, v, v).status, Status::kOk);
+  // The high byte read before a carry: -256 counts, within the speed limit (159 - 256 = -97
+  // counts in 50 ms) but far from what the dynamo says.
+  counts += per;
+  const auto glitch =
+      tracker.update(static_cast<uint16_t>(rawOf(counts) - 256), rawOf(counts), 0.10, v, v);
+  EXPECT_EQ(glitch.status, Status::kGlitch);
+  EXPECT_TRUE(glitch.left_glitch);
+  EXPECT_FALSE(glitch.right_glitch);
+  EXPECT_EQ(glitch.left_delta, 0);
+  counts += per;
+  const auto next = tracker.update(rawOf(counts), rawOf(counts), 0.15, v, v);
+  ASSERT_EQ(next.status, Status::kOk);
+  EXPECT_NEAR(next.dt, 0.10, 1e-12);  // carries both intervals
+  EXPECT_EQ(tracker.left(), std::llround(counts) - 1000);
+  EXPECT_EQ(tracker.glitches(), 1u);
+}
+
+TEST(WheelCounterTracker, JumpBeyondMaximumSpeedIsAGlitchEvenWithoutDynamo) {
+  CounterLimits l = thesisRobot();
+  l.dynamo_check = false;
+  WheelCounterTracker tracker(l);
+  tracker.update(0, 0, 0.0, 0, 0);
+  EXPECT_EQ(tracker.update(5000, 0, 0.05, 0, 0).status, Status::kGlitch);
+  EXPECT_EQ(tracker.update(200, 200, 0.10, 0, 0).status, Status::kOk);  // 200 < 1.5 x 318
+  EXPECT_EQ(tracker.left(), 200);
+}
+
+TEST(WheelCounterTracker, ResynchronisesAfterRepeatedGlitches) {
+  const CounterLimits l = thesisRobot();
+  WheelCounterTracker tracker(l);
+  tracker.update(30000, 30000, 0.0, 0, 0);
+  tracker.update(30010, 30010, 0.05, 0.2, 0.2);
+  // The board resets its counters to 0.
+  EXPECT_EQ(tracker.update(0, 0, 0.10, 0, 0).status, Status::kGlitch);
+  EXPECT_EQ(tracker.update(0, 0, 0.15, 0, 0).status, Status::kGlitch);
+  EXPECT_EQ(tracker.update(0, 0, 0.20, 0, 0).status, Status::kResynced);
+  EXPECT_EQ(tracker.update(5, 5, 0.25, 0.2, 0.2).status, Status::kOk);
+  EXPECT_EQ(tracker.left(), 15);
+  EXPECT_EQ(tracker.glitches(), 3u);
+  EXPECT_EQ(tracker.resyncs(), 1u);
+}
+
+TEST(WheelCounterTracker, StampsMustAdvance) {
+  WheelCounterTracker tracker(thesisRobot());
+  tracker.update(0, 0, 1.0, 0, 0);
+  EXPECT_EQ(tracker.update(1, 1, 1.0, 0, 0).status, Status::kBadStamp);
+  EXPECT_EQ(tracker.update(1, 1, 0.5, 0, 0).status, Status::kBadStamp);
+  EXPECT_EQ(tracker.update(1, 1, 1.05, 0.0, 0.0).status, Status::kOk);
+}
+
+}  // namespace
+}  // namespace encoders
+}  // namespace robot_driver
