@@ -5,6 +5,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 find_package(catkin REQUIRED COMPONENTS roscpp)
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -16,7 +17,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
 # Board-level code (protocol, NMEA, counters, odometry, timing, transports): no ROS.
-set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing)
+set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing config)
 set(ROBOT_DRIVER_CORE_SOURCES)
 set(ROBOT_DRIVER_CORE_TESTS)
 foreach(_area ${ROBOT_DRIVER_CORE_AREAS})
@@ -29,7 +30,7 @@ foreach(_area ${ROBOT_DRIVER_CORE_AREAS})
 endforeach()
 add_library(robot_driver_core ${ROBOT_DRIVER_CORE_SOURCES})
 set_target_properties(robot_driver_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(robot_driver_core ${Boost_LIBRARIES} Threads::Threads)
+target_link_libraries(robot_driver_core ${Boost_LIBRARIES} yaml-cpp Threads::Threads)
 
 # The board emulators (ptys speaking the boards' bytes), for the simulator and the tests.
 file(GLOB ROBOT_DRIVER_EMULATION_SOURCES CONFIGURE_DEPENDS src/emulation/*.cpp)
@@ -43,6 +44,8 @@ target_link_libraries(robot_driver_emulation robot_driver_core util)
 if(CATKIN_ENABLE_TESTING)
   fusion_add_gtest(robot_driver_core_test ${ROBOT_DRIVER_CORE_TESTS})
   target_link_libraries(robot_driver_core_test robot_driver_core)
+  target_compile_definitions(robot_driver_core_test PRIVATE
+    ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   fusion_add_gtest(robot_driver_emulation_test ${ROBOT_DRIVER_EMULATION_TESTS})
   target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
 endif()

@@ -13,5 +13,6 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>boost</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>

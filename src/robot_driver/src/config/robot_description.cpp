@@ -1,0 +1,134 @@
+#include "robot_driver/config/robot_description.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "yaml_reader.h"
+
+namespace robot_driver {
+namespace config {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+YamlReader sequence(const YamlReader& parent, const std::string& key, std::size_t expected) {
+  const YamlReader s = parent.child(key);
+  if (!s.isSequence() || s.size() != expected) {
+    parent.fail(key, "must list exactly " + std::to_string(expected) + " entries");
+  }
+  return s;
+}
+
+void checkRange(const YamlReader& r, double min_range, double max_range) {
+  if (!(min_range < max_range)) r.fail("min_range", "must be below max_range");
+}
+
+}  // namespace
+
+double RobotDescription::countsPerMetre() const {
+  return encoders.counts_per_revolution * encoders.gear_ratio / (2.0 * M_PI * wheels.radius);
+}
+
+RobotDescription parseRobotDescription(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("robot description is not valid YAML: ") + e.what());
+  }
+  const YamlReader r(root, "");
+  RobotDescription d;
+  d.base_frame = r.get<std::string>("base_frame");
+
+  const YamlReader w = r.child("wheels");
+  d.wheels.radius = w.positive("radius");
+  d.wheels.track = w.positive("track");
+  d.wheels.max_speed = w.positive("max_speed");
+  d.wheels.left_joint = w.get<std::string>("left_joint");
+  d.wheels.right_joint = w.get<std::string>("right_joint");
+
+  const YamlReader e = r.child("encoders");
+  d.encoders.counts_per_revolution = e.get<int>("counts_per_revolution");
+  if (d.encoders.counts_per_revolution <= 0) e.fail("counts_per_revolution", "must be positive");
+  d.encoders.gear_ratio = e.positive("gear_ratio");
+  d.encoders.counter_bits = e.get<int>("counter_bits");
+  if (d.encoders.counter_bits != 16) e.fail("counter_bits", "must be 16 (HCTL-2020)");
+  d.encoders.read_rate = e.positive("read_rate");
+  d.encoders.left_direction = e.get<int>("left_direction");
+  d.encoders.right_direction = e.get<int>("right_direction");
+  for (const char* key : {"left_direction", "right_direction"}) {
+    const int v = e.get<int>(key);
+    if (v != 1 && v != -1) e.fail(key, "must be 1 or -1");
+  }
+
+  const YamlReader c = r.child("compass");
+  d.compass.frame = c.get<std::string>("frame");
+  d.compass.x = c.finite("x");
+  d.compass.y = c.finite("y");
+  d.compass.z = c.finite("z");
+  d.compass.rate = c.positive("rate");
+  d.compass.time_constant = c.get<double>("time_constant", 0.0);
+
+  const YamlReader b = r.child("sonar_belt");
+  d.sonar_belt.min_range = b.positive("min_range");
+  d.sonar_belt.max_range = b.positive("max_range");
+  checkRange(b, d.sonar_belt.min_range, d.sonar_belt.max_range);
+  d.sonar_belt.field_of_view = b.positive("field_of_view");
+  d.sonar_belt.rate = b.positive("rate");
+  d.sonar_belt.z = b.finite("z");
+  const YamlReader ts = sequence(b, "transducers", 12);
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const YamlReader t = ts.at(i);
+    d.sonar_belt.transducers.push_back(
+        {t.get<std::string>("name"), t.finite("x"), t.finite("y"), t.finite("yaw_deg") * kDeg});
+  }
+
+  const YamlReader tu = r.child("turrets");
+  d.turrets.step_deg = tu.positive("step_deg");
+  d.turrets.min_range = tu.positive("min_range");
+  d.turrets.max_range = tu.positive("max_range");
+  checkRange(tu, d.turrets.min_range, d.turrets.max_range);
+  d.turrets.field_of_view = tu.positive("field_of_view");
+  d.turrets.rate = tu.positive("rate");
+  const YamlReader units = sequence(tu, "units", 2);
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    const YamlReader u = units.at(i);
+    Turret t;
+    t.name = u.get<std::string>("name");
+    t.x = u.finite("x");
+    t.y = u.finite("y");
+    t.z = u.finite("z");
+    t.zero_yaw = u.finite("zero_yaw_deg") * kDeg;
+    const YamlReader rx = sequence(u, "receivers", 3);
+    for (std::size_t k = 0; k < rx.size(); ++k) {
+      t.receivers.push_back({rx.at(k).get<std::string>("name"), rx.at(k).finite("offset")});
+    }
+    d.turrets.units.push_back(t);
+  }
+
+  const YamlReader br = r.child("beacon_receivers");
+  d.beacon_receivers.rate = br.positive("rate");
+  d.beacon_receivers.range_stddev = br.positive("range_stddev");
+  const YamlReader bu = sequence(br, "units", 2);
+  for (std::size_t i = 0; i < bu.size(); ++i) {
+    const YamlReader u = bu.at(i);
+    d.beacon_receivers.units.push_back(
+        {u.get<std::string>("name"), u.finite("x"), u.finite("y"), u.finite("z")});
+  }
+  return d;
+}
+
+RobotDescription loadRobotDescription(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read robot description " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parseRobotDescription(text.str());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace config
+}  // namespace robot_driver
