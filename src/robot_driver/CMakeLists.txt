@@ -17,7 +17,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
 # Board-level code (protocol, NMEA, counters, odometry, timing, transports): no ROS.
-set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing config)
+set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing config boards)
 set(ROBOT_DRIVER_CORE_SOURCES)
 set(ROBOT_DRIVER_CORE_TESTS)
 foreach(_area ${ROBOT_DRIVER_CORE_AREAS})

@@ -1,0 +1,52 @@
+#include "robot_driver/boards/beacon_board.h"
+
+#include <gtest/gtest.h>
+
+#include "board_test_util.h"
+
+namespace robot_driver {
+namespace boards {
+namespace {
+
+namespace p = protocol;
+using testing::feed;
+using testing::frameBytes;
+
+TEST(BeaconBoard, RangesAreStampedWithTheirMeasurementTime) {
+  std::vector<BeaconRangeOutput> out;
+  BeaconBoardConfig c;
+  c.emitters = 2;
+  BeaconBoard board(c, [&](const BeaconRangeOutput& r) { out.push_back(r); });
+  // The board clock runs 500 s behind; frames arrive 40 ms (the first) or 5 ms late.
+  const auto range = [](uint32_t us, uint8_t rx, uint8_t em, bool valid, uint16_t mm) {
+    p::BeaconRange m;
+    m.time_us = us;
+    m.receiver = rx;
+    m.emitter = em;
+    m.valid = valid;
+    m.range_mm = mm;
+    return p::encode(m);
+  };
+  feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 0, range(0, 0, 0, true, 5000)),
+       500.040);
+  feed(board,
+       frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 1, range(1500000, 1, 1, true, 7250)),
+       501.505);
+  feed(board,
+       frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 2, range(3000000, 0, 2, true, 100)),
+       503.01);
+  feed(board,
+       frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 3, range(3000000, 1, 0, false, 0)),
+       503.01);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[1].stamp, 501.5, 0.0051);
+  EXPECT_EQ(out[1].receiver, 1);
+  EXPECT_EQ(out[1].emitter, 1);
+  EXPECT_DOUBLE_EQ(out[1].range, 7.25);
+  EXPECT_EQ(board.stats().rejected.count("BEACON_RANGE: emitter 2 is not in the beacon map"), 1u);
+  EXPECT_EQ(board.noSignal().count("receiver 1, emitter 0"), 1u);
+}
+
+}  // namespace
+}  // namespace boards
+}  // namespace robot_driver

@@ -1,0 +1,77 @@
+#include "robot_driver/boards/board_link.h"
+
+namespace robot_driver {
+namespace boards {
+
+namespace p = protocol;
+
+BoardLink::BoardLink(p::BoardId board, const BoardLinkConfig& config, FrameHandler on_frame)
+    : board_(board),
+      config_(config),
+      on_frame_(std::move(on_frame)),
+      decoder_([this](const p::Frame& f) { onFrame(f); },
+               [this](p::FrameError e) { stats_.rejected.add(p::frameErrorName(e)); }),
+      clock_(config.clock_window) {}
+
+void BoardLink::onBytes(const uint8_t* data, std::size_t size, double receive_time) {
+  receive_time_ = receive_time;
+  decoder_.feed(data, size);
+}
+
+double BoardLink::stamp(uint32_t board_us, double receive) {
+  if (!config_.use_board_time) return receive - config_.latency;
+  return clock_.toHost(board_us, receive);
+}
+
+std::vector<uint8_t> BoardLink::command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,
+                                        uint8_t* sequence) {
+  p::Frame f;
+  f.board = static_cast<uint8_t>(board_);
+  f.type = type;
+  f.sequence = command_sequence_++;
+  f.payload = std::move(payload);
+  if (sequence != nullptr) *sequence = f.sequence;
+  if (expect_ack) acks_.expect(f.type, f.sequence);
+  return p::encodeFrame(f);
+}
+
+LinkStats BoardLink::stats() const {
+  LinkStats s = stats_;
+  s.discarded_bytes = decoder_.discardedBytes();
+  s.clock_resets = clock_.resets();
+  s.clock_offset = clock_.offset();
+  s.last_delay = clock_.lastDelay();
+  return s;
+}
+
+void BoardLink::onFrame(const p::Frame& f) {
+  if (f.board != static_cast<uint8_t>(board_)) {
+    stats_.rejected.add("frame from another board (id " + std::to_string(f.board) + ")");
+    return;
+  }
+  if (p::isHostToBoard(f.type)) {
+    stats_.rejected.add("host-to-board frame received (loopback?)");
+    return;
+  }
+  ++stats_.frames;
+  if (last_sequence_) {
+    stats_.lost_frames += static_cast<uint8_t>(f.sequence - *last_sequence_ - 1);
+  }
+  last_sequence_ = f.sequence;
+  if (f.type == p::msg::kIdent) {
+    const auto d = p::decodeIdent(f.payload);
+    if (!d.ok()) return reject(std::string("IDENT: ") + p::payloadErrorName(d.error));
+    stats_.ident = *d.value;
+    return;
+  }
+  if (f.type == p::msg::kAck) {
+    const auto d = p::decodeAck(f.payload);
+    if (!d.ok()) return reject(std::string("ACK: ") + p::payloadErrorName(d.error));
+    if (!acks_.resolve(*d.value)) reject("unexpected acknowledgement");
+    return;
+  }
+  on_frame_(f, receive_time_);
+}
+
+}  // namespace boards
+}  // namespace robot_driver
