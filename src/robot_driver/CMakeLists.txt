@@ -17,7 +17,7 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
 # Board-level code (protocol, NMEA, counters, odometry, timing, transports): no ROS.
-set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing config boards)
+set(ROBOT_DRIVER_CORE_AREAS protocol nmea compass encoders sonar timing config boards transport)
 set(ROBOT_DRIVER_CORE_SOURCES)
 set(ROBOT_DRIVER_CORE_TESTS)
 foreach(_area ${ROBOT_DRIVER_CORE_AREAS})
@@ -42,6 +42,11 @@ set_target_properties(robot_driver_emulation PROPERTIES POSITION_INDEPENDENT_COD
 target_link_libraries(robot_driver_emulation robot_driver_core util)
 
 if(CATKIN_ENABLE_TESTING)
+  # The transport tests need ptys, which the emulation library makes.
+  set(ROBOT_DRIVER_TRANSPORT_TESTS ${ROBOT_DRIVER_CORE_TESTS})
+  list(FILTER ROBOT_DRIVER_TRANSPORT_TESTS INCLUDE REGEX "/transport/")
+  list(FILTER ROBOT_DRIVER_CORE_TESTS EXCLUDE REGEX "/transport/")
+  list(APPEND ROBOT_DRIVER_EMULATION_TESTS ${ROBOT_DRIVER_TRANSPORT_TESTS})
   fusion_add_gtest(robot_driver_core_test ${ROBOT_DRIVER_CORE_TESTS})
   target_link_libraries(robot_driver_core_test robot_driver_core)
   target_compile_definitions(robot_driver_core_test PRIVATE
