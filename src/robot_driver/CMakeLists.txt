@@ -2,7 +2,10 @@ cmake_minimum_required(VERSION 3.10)
 project(robot_driver)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
-find_package(catkin REQUIRED COMPONENTS roscpp)
+set(ROBOT_DRIVER_CATKIN_COMPONENTS
+  roscpp nodelet pluginlib fusion_msgs sensor_msgs nav_msgs geometry_msgs diagnostic_msgs
+  diagnostic_updater tf2_ros)
+find_package(catkin REQUIRED COMPONENTS ${ROBOT_DRIVER_CATKIN_COMPONENTS})
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -10,7 +13,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES robot_driver_core robot_driver_emulation
-  CATKIN_DEPENDS roscpp
+  CATKIN_DEPENDS ${ROBOT_DRIVER_CATKIN_COMPONENTS}
   DEPENDS Boost)
 
 include_directories(include)
@@ -41,6 +44,19 @@ add_library(robot_driver_emulation ${ROBOT_DRIVER_EMULATION_SOURCES})
 set_target_properties(robot_driver_emulation PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(robot_driver_emulation robot_driver_core util)
 
+# Bench tool: the emulators on ptys, replaying scripted readings (rosrun robot_driver board_emulators).
+add_executable(board_emulators src/tools/board_emulators_main.cpp)
+target_link_libraries(board_emulators robot_driver_emulation)
+
+# The ROS adapter: the driver as a nodelet and as a node.
+file(GLOB ROBOT_DRIVER_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+list(FILTER ROBOT_DRIVER_ROS_SOURCES EXCLUDE REGEX "(_test|_node)\\.cpp$")
+add_library(robot_driver_nodelet ${ROBOT_DRIVER_ROS_SOURCES})
+target_link_libraries(robot_driver_nodelet robot_driver_core ${catkin_LIBRARIES})
+add_dependencies(robot_driver_nodelet ${catkin_EXPORTED_TARGETS})
+add_executable(robot_driver_node src/ros/driver_node.cpp)
+target_link_libraries(robot_driver_node robot_driver_nodelet)
+
 if(CATKIN_ENABLE_TESTING)
   # The transport tests need ptys, which the emulation library makes.
   set(ROBOT_DRIVER_TRANSPORT_TESTS ${ROBOT_DRIVER_CORE_TESTS})
@@ -55,7 +71,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
 endif()
 
-install(TARGETS robot_driver_core robot_driver_emulation
+install(TARGETS robot_driver_core robot_driver_emulation robot_driver_nodelet robot_driver_node
+  board_emulators
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config doc DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/robot_driver DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -19,8 +19,8 @@ void BoardLink::onBytes(const uint8_t* data, std::size_t size, double receive_ti
 }
 
 double BoardLink::stamp(uint32_t board_us, double receive) {
-  if (!config_.use_board_time) return receive - config_.latency;
-  return clock_.toHost(board_us, receive);
+  const double host = clock_.toHost(board_us, receive);  // also unwraps the board time
+  return config_.use_board_time ? host : receive - config_.latency;
 }
 
 std::vector<uint8_t> BoardLink::command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,

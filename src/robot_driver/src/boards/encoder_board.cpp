@@ -30,7 +30,8 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
   const p::WheelSample& s = *d.value;
   const double stamp = link_.stamp(s.time_us, receive_time);
   const double vl = s.left_speed_mm_s * 1e-3, vr = s.right_speed_mm_s * 1e-3;
-  const auto u = tracker_.update(s.left_count, s.right_count, stamp, vl, vr);
+  // Intervals from the board's clock: exact, unlike host stamps while the offset settles.
+  const auto u = tracker_.update(s.left_count, s.right_count, link_.boardSeconds(), vl, vr);
   switch (u.status) {
     case Status::kGlitch:
       link_.reject(u.left_glitch && u.right_glitch ? "counter glitch (both wheels)"
@@ -42,7 +43,7 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
       have_previous_ = false;  // no motion across the discontinuity
       return;
     case Status::kBadStamp:
-      link_.reject("wheel sample not newer than the last one");
+      link_.reject("wheel sample not newer than the last one (board clock)");
       return;
     case Status::kFirst:
     case Status::kOk:

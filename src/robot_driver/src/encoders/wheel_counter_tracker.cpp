@@ -81,6 +81,11 @@ WheelCounterTracker::Update WheelCounterTracker::update(uint16_t left_raw, uint1
   u.dt = stamp - stamp_;
   if (!(u.dt > 0.0)) {
     u.status = Status::kBadStamp;
+    if (++consecutive_glitches_ >= limits_.resync_after) {  // e.g. the board clock restarted
+      anchor();
+      ++resyncs_;
+      u.status = Status::kResynced;
+    }
     return u;
   }
   const auto left =

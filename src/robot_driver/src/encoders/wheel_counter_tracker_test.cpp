@@ -186,6 +186,19 @@ TEST(WheelCounterTracker, StampsMustAdvance) {
   EXPECT_EQ(tracker.update(1, 1, 1.0, 0, 0).status, Status::kBadStamp);
   EXPECT_EQ(tracker.update(1, 1, 0.5, 0, 0).status, Status::kBadStamp);
   EXPECT_EQ(tracker.update(1, 1, 1.05, 0.0, 0.0).status, Status::kOk);
+  EXPECT_EQ(tracker.left(), 1);
+}
+
+TEST(WheelCounterTracker, ReanchorsWhenTheBoardClockRestarts) {
+  WheelCounterTracker tracker(thesisRobot());
+  tracker.update(0, 0, 500.0, 0, 0);
+  tracker.update(10, 10, 500.05, 0.2, 0.2);
+  // The board rebooted: its clock and counters start again from zero.
+  EXPECT_EQ(tracker.update(0, 0, 0.05, 0, 0).status, Status::kBadStamp);
+  EXPECT_EQ(tracker.update(2, 2, 0.10, 0, 0).status, Status::kBadStamp);
+  EXPECT_EQ(tracker.update(4, 4, 0.15, 0, 0).status, Status::kResynced);
+  EXPECT_EQ(tracker.update(6, 6, 0.20, 0, 0).status, Status::kOk);
+  EXPECT_EQ(tracker.left(), 12);
 }
 
 }  // namespace

@@ -96,8 +96,9 @@ void SerialTransport::open() {
     ++stats_.connections;
     stats_.last_error.clear();
   }
+  opened_at_ = std::chrono::steady_clock::now();
   readSome();
-  if (!queue_.empty() && !writing_) writeNext();
+  if (on_connected_) on_connected_();
 }
 
 void SerialTransport::fail(const std::string& what, const boost::system::error_code& ec) {
@@ -127,23 +128,26 @@ void SerialTransport::scheduleReopen() {
 
 void SerialTransport::readSome() {
   ++pending_;
-  port_.async_read_some(asio::buffer(buffer_),
-                        [this](const boost::system::error_code& ec, std::size_t n) {
-                          if (!stopped_ && ec != asio::error::operation_aborted) {
-                            if (ec) {
-                              fail("read " + settings_.device, ec);
-                            } else {
-                              const double stamp = clock_();
-                              {
-                                std::lock_guard<std::mutex> lock(stats_mutex_);
-                                stats_.bytes_read += n;
-                              }
-                              on_data_(buffer_.data(), n, stamp);
-                              readSome();
-                            }
-                          }
-                          --pending_;  // last access to this object
-                        });
+  port_.async_read_some(
+      asio::buffer(buffer_), [this](const boost::system::error_code& ec, std::size_t n) {
+        if (!stopped_ && ec != asio::error::operation_aborted) {
+          if (ec) {
+            fail("read " + settings_.device, ec);
+          } else {
+            const double stamp = clock_();
+            const bool stale = std::chrono::steady_clock::now() - opened_at_ <
+                               std::chrono::duration<double>(settings_.discard_after_open);
+            {
+              std::lock_guard<std::mutex> lock(stats_mutex_);
+              stats_.bytes_read += n;
+              if (stale) stats_.stale_bytes += n;
+            }
+            if (!stale) on_data_(buffer_.data(), n, stamp);
+            readSome();
+          }
+        }
+        --pending_;  // last access to this object
+      });
 }
 
 void SerialTransport::write(std::vector<uint8_t> bytes) {

@@ -54,6 +54,9 @@ TEST(SerialTransport, ReadsAndWritesAPseudoTerminalAtNmeaSettings) {
   PseudoTerminal pty;
   IoThread io;
   Received rx;
+  // Bytes already waiting in the device when it is opened are stale and dropped.
+  pty.queue({'x', 'y'});
+  pty.flush();
   SerialSettings s;
   s.device = pty.slavePath();
   s.baud = 4800;
@@ -62,6 +65,8 @@ TEST(SerialTransport, ReadsAndWritesAPseudoTerminalAtNmeaSettings) {
       [&](const uint8_t* d, std::size_t n, double stamp) { rx.add(d, n, stamp); });
   t.start();
   ASSERT_TRUE(waitFor([&] { return t.stats().connected; }));
+  ASSERT_TRUE(waitFor([&] { return t.stats().stale_bytes == 2; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));  // past discard_after_open
   const std::string sentence = "$HCHDM,45.8,M*10\r\n";
   pty.queue(std::vector<uint8_t>(sentence.begin(), sentence.end()));
   pty.flush();
@@ -102,6 +107,7 @@ TEST(SerialTransport, ReconnectsWhenTheDeviceComesBack) {
     PseudoTerminal first;
     first.link(link);
     ASSERT_TRUE(waitFor([&] { return t.stats().connected; }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(60));
     first.queue({7});
     first.flush();
     ASSERT_TRUE(waitFor([&] { return rx.size() == 1; }));
@@ -110,6 +116,7 @@ TEST(SerialTransport, ReconnectsWhenTheDeviceComesBack) {
   PseudoTerminal second;
   second.link(link);
   ASSERT_TRUE(waitFor([&] { return t.stats().connected; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
   second.queue({8, 9});
   second.flush();
   ASSERT_TRUE(waitFor([&] { return rx.size() == 3; }));

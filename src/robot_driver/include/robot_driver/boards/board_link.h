@@ -48,6 +48,8 @@ class BoardLink {
 
   // Host time of a measurement the board stamped board_us, in a frame received at `receive`.
   double stamp(uint32_t board_us, double receive);
+  // Unwrapped board time (s) of the last stamp() call; restarts when the board resets.
+  double boardSeconds() const { return clock_.boardSeconds(); }
 
   // A command frame with the next sequence number. With expect_ack the tracker waits for it.
   std::vector<uint8_t> command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,

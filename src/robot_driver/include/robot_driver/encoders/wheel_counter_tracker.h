@@ -9,8 +9,8 @@
 // the same shaft, so a wrong byte read from the counter (the classic +-256 jump of an 8-bit
 // bus read during a carry) shows up as a disagreement even when it stays below the speed
 // limit. A glitch leaves the reference sample unchanged, so the next good sample carries
-// the whole motion; after `resync_after` glitches in a row the tracker re-anchors on the
-// current counters (the board was reset, or the counters were cleared).
+// the whole motion; after `resync_after` glitches (or stale stamps) in a row the tracker
+// re-anchors on the current sample (the board was reset, or the counters were cleared).
 //
 // Wrap-around: between two samples the counter is ambiguous modulo 2^16. When the robot
 // cannot move half the counter range (32768 counts) in the elapsed time, the shortest
@@ -61,7 +61,8 @@ class WheelCounterTracker {
 
   explicit WheelCounterTracker(const CounterLimits& limits);
 
-  // speeds: dynamo rim speeds, m/s, forward positive.
+  // stamp: s, only its differences matter (the board's clock); speeds: dynamo rim speeds,
+  // m/s, forward positive.
   Update update(uint16_t left_raw, uint16_t right_raw, double stamp, double left_speed,
                 double right_speed);
 

@@ -30,6 +30,8 @@ class BoardClock {
   // Current offset host - board (s) and the delay of the last frame above it (s).
   double offset() const { return samples_.empty() ? 0.0 : samples_.front().offset; }
   double lastDelay() const { return last_delay_; }
+  // The unwrapped board time of the last toHost() call, s: exact intervals between frames.
+  double boardSeconds() const { return static_cast<double>(board_us_) * 1e-6; }
 
  private:
   struct Sample {

@@ -29,6 +29,9 @@ struct SerialSettings {
   unsigned stop_bits = 1;  // 1 or 2
   bool hardware_flow_control = false;
   double reconnect_period = 1.0;  // s between attempts to (re)open the device
+  // Bytes that arrive within this time (s) of opening were queued in the device before the
+  // driver opened it: stale, and they would arrive as one burst, so they are discarded.
+  double discard_after_open = 0.05;
 };
 
 // "8N1" -> char_size 8, parity N, stop bits 1; false (settings untouched) if malformed.
@@ -39,6 +42,7 @@ struct TransportStats {
   uint64_t bytes_read = 0;
   uint64_t bytes_written = 0;
   uint64_t bytes_dropped = 0;  // writes while disconnected
+  uint64_t stale_bytes = 0;    // discarded because they arrived right after opening
   uint64_t connections = 0;
   std::string last_error;
 };
@@ -54,6 +58,10 @@ class SerialTransport {
   SerialTransport(const SerialTransport&) = delete;
   SerialTransport& operator=(const SerialTransport&) = delete;
 
+  // Runs on the io thread each time the device was (re)opened, e.g. to re-send a mode.
+  void setConnectedHandler(std::function<void()> on_connected) {
+    on_connected_ = std::move(on_connected);
+  }
   void start();  // opens now or keeps retrying
   void stop();   // closes; blocks until no handler runs any more
   void write(std::vector<uint8_t> bytes);
@@ -71,11 +79,13 @@ class SerialTransport {
   SerialSettings settings_;
   Clock clock_;
   DataHandler on_data_;
+  std::function<void()> on_connected_;
   boost::asio::serial_port port_;
   boost::asio::steady_timer retry_;
   std::array<uint8_t, 512> buffer_{};
   std::deque<std::vector<uint8_t>> queue_;  // io thread only
   bool writing_ = false;
+  std::chrono::steady_clock::time_point opened_at_;
   std::atomic<bool> stopped_{true};
   std::atomic<int> pending_{0};  // posted or started handlers that have not finished
   mutable std::mutex stats_mutex_;

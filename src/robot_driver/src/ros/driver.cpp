@@ -1,0 +1,645 @@
+#include "driver.h"
+
+#include <fusion_msgs/BeaconRange.h>
+#include <fusion_msgs/CompassHeading.h>
+#include <fusion_msgs/OdometryIncrement.h>
+#include <fusion_msgs/WheelTicks.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "robot_driver/sonar/range_limits.h"
+
+namespace robot_driver {
+namespace ros_adapter {
+
+namespace p = protocol;
+
+namespace {
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
+                                          double x, double y, double z, double yaw,
+                                          const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = x;
+  t.transform.translation.y = y;
+  t.transform.translation.z = z;
+  t.transform.rotation = yawQuaternion(yaw);
+  return t;
+}
+
+sensor_msgs::Range rangeTemplate(const std::string& frame, double fov, double min_range,
+                                 double max_range) {
+  sensor_msgs::Range r;
+  r.header.frame_id = frame;
+  r.radiation_type = sensor_msgs::Range::ULTRASOUND;
+  r.field_of_view = static_cast<float>(fov);
+  r.min_range = static_cast<float>(min_range);
+  r.max_range = static_cast<float>(max_range);
+  return r;
+}
+
+const char* rangeClassName(sonar::RangeClass c) {
+  return c == sonar::RangeClass::kTooClose ? "echo inside the dead zone (published as -Inf)"
+                                           : "echo beyond max_range (published as +Inf)";
+}
+
+// 6x6 pose covariance with the planar (x, y, yaw) block from a 3x3 one.
+void planarCovariance(const std::array<double, 9>& c, double unobserved,
+                      boost::array<double, 36>& out) {
+  out.fill(0.0);
+  const int index[3] = {0, 1, 5};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[6 * index[i] + index[j]] = c[3 * i + j];
+  out[14] = out[21] = out[28] = unobserved;
+}
+
+}  // namespace
+
+Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : params_(readDriverParams(pnh)) {
+  const config::RobotDescription& r = params_.robot;
+  encoders_.name = "encoders";
+  encoders_.period = 1.0 / r.encoders.read_rate;
+  compass_.name = "compass";
+  compass_.period = 1.0 / r.compass.rate;
+  sonar_.name = "sonar";
+  sonar_.period = 1.0 / std::min(r.sonar_belt.rate, r.turrets.rate);
+  beacons_.name = "beacons";
+  beacons_.period = 1.0 / r.beacon_receivers.rate;
+  belt_pattern_ = params_.initial_pattern;
+  belt_max_range_ = params_.initial_max_range;
+
+  setUpPublishers(nh);
+  setUpBoards();
+  if (params_.publish_sensor_tf) publishStaticTransforms();
+
+  cmd_vel_sub_ = nh.subscribe("cmd_vel", 10, &Driver::onCmdVel, this);
+  command_timer_ =
+      nh.createTimer(ros::Duration(1.0 / params_.command_rate), &Driver::sendWheelSpeeds, this);
+  if (params_.publish_sensor_tf) {
+    turret_tf_timer_ = nh.createTimer(ros::Duration(0.1), &Driver::republishTurretTransforms, this);
+  }
+  set_mode_srv_ = nh.advertiseService("sonar/set_mode", &Driver::setSonarMode, this);
+  turret_srv_ = nh.advertiseService("sonar/turret_command", &Driver::turretCommand, this);
+
+  // The updater drops the first character of the name (the leading '/' of a node name).
+  diagnostics_ = std::make_unique<diagnostic_updater::Updater>(
+      nh, pnh, !name.empty() && name[0] == '/' ? name : "/" + name);
+  diagnostics_->setHardwareID("robot_driver");
+  diagnostics_->add("encoders", this, &Driver::diagnoseEncoders);
+  diagnostics_->add("compass", this, &Driver::diagnoseCompass);
+  diagnostics_->add("sonar", this, &Driver::diagnoseSonar);
+  diagnostics_->add("beacons", this, &Driver::diagnoseBeacons);
+  diagnostics_timer_ = nh.createTimer(ros::Duration(0.1),
+                                      [this](const ros::TimerEvent&) { diagnostics_->update(); });
+
+  startTransports();
+}
+
+Driver::~Driver() {
+  command_timer_.stop();
+  diagnostics_timer_.stop();
+  turret_tf_timer_.stop();
+  // Transports first: their handlers use the boards.
+  for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) {
+    if (d->transport) d->transport->stop();
+  }
+  io_.stop();
+}
+
+void Driver::setUpPublishers(ros::NodeHandle& nh) {
+  const config::RobotDescription& r = params_.robot;
+  ticks_pub_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
+  wheel_joints_pub_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
+  increment_pub_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
+  imu_pub_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
+  heading_pub_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
+  for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
+    char topic[32];
+    std::snprintf(topic, sizeof(topic), "sonar/belt_%02zu", i);
+    belt_pubs_.push_back(nh.advertise<sensor_msgs::Range>(topic, 20));
+    belt_ranges_.push_back(rangeTemplate(r.beltFrame(i), r.sonar_belt.field_of_view,
+                                         r.sonar_belt.min_range, belt_max_range_));
+  }
+  for (std::size_t t = 0; t < 2; ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& turret = r.turrets.units[t];
+      turret_pubs_[t][k] = nh.advertise<sensor_msgs::Range>(
+          "sonar/" + turret.name + "/" + turret.receivers[k].name, 20);
+      turret_ranges_[t][k] = rangeTemplate(r.receiverFrame(t, k), r.turrets.field_of_view,
+                                           r.turrets.min_range, r.turrets.max_range);
+    }
+  }
+  turret_joints_pub_ = nh.advertise<sensor_msgs::JointState>("sonar/turrets/joint_states", 20);
+  beacon_pub_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
+}
+
+void Driver::setUpBoards() {
+  encoder_board_ = std::make_unique<boards::EncoderBoard>(
+      params_.encoders,
+      boards::EncoderBoard::Outputs{[this](const boards::WheelState& w) { onWheels(w); },
+                                    [this](const boards::OdometryStep& o) { onOdometry(o); }});
+  compass_device_ = std::make_unique<boards::CompassDevice>(
+      params_.compass, [this](const boards::CompassOutput& h) { onHeading(h); });
+  sonar_board_ = std::make_unique<boards::SonarBoard>(
+      params_.sonar, boards::SonarBoard::Outputs{
+                         [this](const boards::BeltEcho& e) { onBelt(e); },
+                         [this](const boards::TurretEcho& e) { onTurret(e); },
+                         [this](const boards::TurretPosition& e) { onTurretPosition(e); }});
+  beacon_board_ = std::make_unique<boards::BeaconBoard>(
+      params_.beacons_board, [this](const boards::BeaconRangeOutput& r) { onBeaconRange(r); });
+}
+
+bool Driver::clockRunning(Device& device, std::size_t bytes) {
+  // Under simulated time, ROS time is 0 until the first /clock: nothing can be stamped.
+  if (!ros::Time::now().isZero()) return true;
+  device.dropped_before_clock += bytes;
+  return false;
+}
+
+void Driver::startTransports() {
+  const auto clock = [] { return ros::Time::now().toSec(); };
+  const auto make = [&](Device& d, const transport::SerialSettings& s, auto&& feed) {
+    d.transport = std::make_unique<transport::SerialTransport>(
+        io_.context(), s, clock, [this, &d, feed](const uint8_t* data, std::size_t n, double t) {
+          std::lock_guard<std::mutex> lock(d.mutex);
+          if (clockRunning(d, n)) feed(data, n, t);
+        });
+  };
+  make(encoders_, params_.encoder_port,
+       [this](const uint8_t* b, std::size_t n, double t) { encoder_board_->onBytes(b, n, t); });
+  make(compass_, params_.compass_port,
+       [this](const uint8_t* b, std::size_t n, double t) { compass_device_->onBytes(b, n, t); });
+  make(sonar_, params_.sonar_port,
+       [this](const uint8_t* b, std::size_t n, double t) { sonar_board_->onBytes(b, n, t); });
+  make(beacons_, params_.beacon_port,
+       [this](const uint8_t* b, std::size_t n, double t) { beacon_board_->onBytes(b, n, t); });
+
+  encoders_.transport->setConnectedHandler([this] {
+    std::lock_guard<std::mutex> lock(encoders_.mutex);
+    encoders_.transport->write(encoder_board_->identRequest());
+  });
+  sonar_.transport->setConnectedHandler([this] { onSonarConnected(); });
+  beacons_.transport->setConnectedHandler([this] {
+    std::lock_guard<std::mutex> lock(beacons_.mutex);
+    beacons_.transport->write(beacon_board_->identRequest());
+  });
+  for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) d->transport->start();
+}
+
+void Driver::publishStaticTransforms() {
+  const config::RobotDescription& r = params_.robot;
+  const ros::Time now = ros::Time::now();
+  std::vector<geometry_msgs::TransformStamped> ts;
+  ts.push_back(
+      transform(r.base_frame, r.compass.frame, r.compass.x, r.compass.y, r.compass.z, 0, now));
+  for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
+    const auto& t = r.sonar_belt.transducers[i];
+    ts.push_back(transform(r.base_frame, r.beltFrame(i), t.x, t.y, r.sonar_belt.z, t.yaw, now));
+  }
+  for (std::size_t t = 0; t < r.turrets.units.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      ts.push_back(transform(r.turretFrame(t), r.receiverFrame(t, k), 0.0,
+                             r.turrets.units[t].receivers[k].offset, 0.0, 0.0, now));
+    }
+    publishTurretTransform(static_cast<uint8_t>(t), 0.0, now);
+  }
+  for (const auto& b : r.beacon_receivers.units) {
+    ts.push_back(transform(r.base_frame, b.name, b.x, b.y, b.z, 0.0, now));
+  }
+  static_tf_.sendTransform(ts);
+}
+
+void Driver::publishTurretTransform(uint8_t turret, double angle, const ros::Time& stamp) {
+  const config::RobotDescription& r = params_.robot;
+  const auto& u = r.turrets.units[turret];
+  tf_.sendTransform(
+      transform(r.base_frame, r.turretFrame(turret), u.x, u.y, u.z, u.zero_yaw + angle, stamp));
+}
+
+void Driver::republishTurretTransforms(const ros::TimerEvent&) {
+  std::array<double, 2> angles;
+  {
+    std::lock_guard<std::mutex> lock(sonar_.mutex);
+    angles = turret_angle_;
+  }
+  const ros::Time now = ros::Time::now();
+  for (uint8_t t = 0; t < 2; ++t) publishTurretTransform(t, angles[t], now);
+}
+
+// ---- board outputs (io thread, under the device's mutex) ----
+
+void Driver::onWheels(const boards::WheelState& w) {
+  ++encoders_.outputs;
+  encoders_.last_output = ros::Time::now();
+  const ros::Time stamp(w.stamp);
+  fusion_msgs::WheelTicks ticks;
+  ticks.header.stamp = stamp;
+  ticks.header.frame_id = params_.robot.base_frame;
+  ticks.left = w.left;
+  ticks.right = w.right;
+  ticks.left_raw = w.left_raw;
+  ticks.right_raw = w.right_raw;
+  ticks.glitches = static_cast<uint32_t>(w.glitches);
+  ticks_pub_.publish(ticks);
+
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = {params_.robot.wheels.left_joint, params_.robot.wheels.right_joint};
+  joints.position = {w.left_angle, w.right_angle};
+  joints.velocity = {w.left_speed / params_.robot.wheels.radius,
+                     w.right_speed / params_.robot.wheels.radius};
+  wheel_joints_pub_.publish(joints);
+}
+
+void Driver::onOdometry(const boards::OdometryStep& o) {
+  const ros::Time stamp(o.stamp);
+  fusion_msgs::OdometryIncrement inc;
+  inc.header.stamp = stamp;
+  inc.header.frame_id = params_.robot.base_frame;
+  inc.start = ros::Time(o.start);
+  inc.dx = o.increment.dx;
+  inc.dy = o.increment.dy;
+  inc.dtheta = o.increment.dtheta;
+  inc.distance = o.increment.distance;
+  std::copy(o.increment.covariance.begin(), o.increment.covariance.end(), inc.covariance.begin());
+  increment_pub_.publish(inc);
+
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = params_.odom_frame;
+  odom.child_frame_id = params_.robot.base_frame;
+  odom.pose.pose.position.x = o.pose.x;
+  odom.pose.pose.position.y = o.pose.y;
+  odom.pose.pose.orientation = yawQuaternion(o.pose.yaw);
+  planarCovariance(o.pose.covariance, params_.pose_unobserved_variance, odom.pose.covariance);
+  odom.twist.twist.linear.x = o.linear;
+  odom.twist.twist.angular.z = o.angular;
+  odom.twist.covariance[0] = o.linear_variance;
+  odom.twist.covariance[35] = o.angular_variance;
+  for (int i : {7, 14, 21, 28}) odom.twist.covariance[i] = params_.pose_unobserved_variance;
+  odom_pub_.publish(odom);
+
+  if (params_.publish_odom_tf) {
+    tf_.sendTransform(transform(params_.odom_frame, params_.robot.base_frame, o.pose.x, o.pose.y,
+                                0.0, o.pose.yaw, stamp));
+  }
+}
+
+void Driver::onHeading(const boards::CompassOutput& h) {
+  ++compass_.outputs;
+  compass_.last_output = ros::Time::now();
+  const ros::Time stamp(h.stamp);
+  sensor_msgs::Imu imu;
+  imu.header.stamp = stamp;
+  imu.header.frame_id = params_.robot.compass.frame;
+  imu.orientation = yawQuaternion(h.heading.yaw);
+  imu.orientation_covariance = {params_.roll_pitch_variance, 0, 0, 0,
+                                params_.roll_pitch_variance, 0, 0, 0,
+                                h.heading.yaw_variance};
+  imu.angular_velocity_covariance[0] = -1.0;  // REP-145: not measured
+  imu.linear_acceleration_covariance[0] = -1.0;
+  imu_pub_.publish(imu);
+
+  fusion_msgs::CompassHeading msg;
+  msg.header = imu.header;
+  msg.sentence = nmea::headingKindName(h.heading.kind);
+  msg.sensor_heading_deg = h.heading.sensor_deg;
+  msg.magnetic_heading_deg = h.heading.magnetic_deg;
+  msg.true_heading_deg = h.heading.true_deg;
+  msg.yaw = h.heading.yaw;
+  msg.yaw_variance = h.heading.yaw_variance;
+  heading_pub_.publish(msg);
+}
+
+void Driver::onBelt(const boards::BeltEcho& e) {
+  ++sonar_.outputs;
+  sonar_.last_output = ros::Time::now();
+  sensor_msgs::Range r = belt_ranges_[e.transducer];
+  double max_range;
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    max_range = belt_max_range_;
+  }
+  r.max_range = static_cast<float>(max_range);
+  r.header.stamp = ros::Time(e.stamp);
+  const auto c = sonar::classifyRange(e.echo, e.range, r.min_range, max_range);
+  if (c == sonar::RangeClass::kTooClose || c == sonar::RangeClass::kTooFar) {
+    sonar_.out_of_limits.add(std::string("belt: ") + rangeClassName(c));
+  }
+  r.range = sonar::rep117Range(c, e.range);
+  belt_pubs_[e.transducer].publish(r);
+}
+
+void Driver::onTurret(const boards::TurretEcho& e) {
+  ++sonar_.outputs;
+  sonar_.last_output = ros::Time::now();
+  const ros::Time stamp(e.stamp);
+  turret_angle_[e.turret] = e.angle;
+  if (params_.publish_sensor_tf) publishTurretTransform(e.turret, e.angle, stamp);
+  for (std::size_t k = 0; k < 3; ++k) {
+    sensor_msgs::Range r = turret_ranges_[e.turret][k];
+    r.header.stamp = stamp;
+    const auto c = sonar::classifyRange(e.echo[k], e.range[k], r.min_range, r.max_range);
+    if (c == sonar::RangeClass::kTooClose || c == sonar::RangeClass::kTooFar) {
+      sonar_.out_of_limits.add(std::string("turret: ") + rangeClassName(c));
+    }
+    r.range = sonar::rep117Range(c, e.range[k]);
+    turret_pubs_[e.turret][k].publish(r);
+  }
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = {"turret_front_joint", "turret_rear_joint"};
+  joints.position = {turret_angle_[0], turret_angle_[1]};
+  turret_joints_pub_.publish(joints);
+}
+
+void Driver::onTurretPosition(const boards::TurretPosition& pos) {
+  turret_angle_[pos.turret] = pos.angle;
+  const ros::Time stamp(pos.stamp);
+  if (params_.publish_sensor_tf) publishTurretTransform(pos.turret, pos.angle, stamp);
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = {"turret_front_joint", "turret_rear_joint"};
+  joints.position = {turret_angle_[0], turret_angle_[1]};
+  turret_joints_pub_.publish(joints);
+}
+
+void Driver::onBeaconRange(const boards::BeaconRangeOutput& r) {
+  ++beacons_.outputs;
+  beacons_.last_output = ros::Time::now();
+  fusion_msgs::BeaconRange msg;
+  msg.header.stamp = ros::Time(r.stamp);
+  msg.header.frame_id = params_.robot.beacon_receivers.units[r.receiver].name;
+  msg.receiver = r.receiver;
+  msg.emitter = r.emitter;
+  msg.range = r.range;
+  const double sd = params_.robot.beacon_receivers.range_stddev;
+  msg.variance = sd * sd;
+  beacon_pub_.publish(msg);
+}
+
+// ---- commands ----
+
+void Driver::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(command_mutex_);
+  last_cmd_vel_ = *msg;
+  last_cmd_vel_time_ = ros::Time::now();
+}
+
+void Driver::sendWheelSpeeds(const ros::TimerEvent&) {
+  double linear = 0.0, angular = 0.0;
+  {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    const bool fresh = !last_cmd_vel_time_.isZero() &&
+                       (ros::Time::now() - last_cmd_vel_time_).toSec() <= params_.cmd_vel_timeout;
+    if (fresh) {
+      linear = last_cmd_vel_.linear.x;
+      angular = last_cmd_vel_.angular.z;
+    }
+  }
+  const auto [left, right] =
+      boards::EncoderBoard::wheelSpeeds(linear, angular, params_.robot.wheels.track);
+  std::lock_guard<std::mutex> lock(encoders_.mutex);
+  encoders_.transport->write(encoder_board_->wheelSpeedCommand(left, right));
+}
+
+void Driver::onSonarConnected() {
+  std::lock_guard<std::mutex> lock(sonar_.mutex);
+  sonar_.transport->write(sonar_board_->identRequest());
+  p::BeltPattern pattern;
+  double range;
+  {
+    std::lock_guard<std::mutex> command_lock(command_mutex_);
+    pattern = belt_pattern_;
+    range = belt_max_range_;
+  }
+  // Re-applies the current mode after a (re)connection; its acknowledgement is not awaited.
+  uint8_t sequence = 0;
+  sonar_.transport->write(sonar_board_->modeCommand(pattern, range, &sequence));
+}
+
+bool Driver::sendSonarCommand(const std::vector<uint8_t>& bytes, uint8_t type, uint8_t sequence,
+                              std::string* message) {
+  if (!sonar_.transport->stats().connected) {
+    *message = "sonar board not connected (" + sonar_.transport->stats().last_error + ")";
+    sonar_board_->acks().wait(type, sequence, std::chrono::milliseconds(0));  // forget it
+    return false;
+  }
+  sonar_.transport->write(bytes);
+  const auto status = sonar_board_->acks().wait(
+      type, sequence,
+      std::chrono::milliseconds(static_cast<int64_t>(params_.command_timeout * 1000)));
+  if (!status) {
+    *message = "no acknowledgement from the sonar board within " +
+               std::to_string(params_.command_timeout) + " s";
+    return false;
+  }
+  if (*status != p::AckStatus::kOk) {
+    *message = std::string("sonar board refused the command: ") + p::ackStatusName(*status);
+    return false;
+  }
+  *message = "ok";
+  return true;
+}
+
+bool Driver::setSonarMode(fusion_msgs::SetSonarMode::Request& req,
+                          fusion_msgs::SetSonarMode::Response& res) {
+  const auto& belt = params_.robot.sonar_belt;
+  if (req.pattern > fusion_msgs::SetSonarMode::Request::PATTERN_ALTERNATING) {
+    res.success = false;
+    res.message = "pattern must be 0 (front only), 1 (circular) or 2 (alternating)";
+    return true;
+  }
+  if (!(req.max_range >= belt.min_range && req.max_range <= belt.max_range)) {
+    res.success = false;
+    res.message = "max_range must lie within [" + std::to_string(belt.min_range) + ", " +
+                  std::to_string(belt.max_range) + "] m";
+    return true;
+  }
+  std::lock_guard<std::mutex> in_flight(service_mutex_);
+  const auto pattern = static_cast<p::BeltPattern>(req.pattern);
+  std::vector<uint8_t> bytes;
+  uint8_t sequence = 0;
+  {
+    std::lock_guard<std::mutex> lock(sonar_.mutex);
+    bytes = sonar_board_->modeCommand(pattern, req.max_range, &sequence);
+  }
+  res.success = sendSonarCommand(bytes, p::msg::kSetSonarMode, sequence, &res.message);
+  if (res.success) {
+    std::lock_guard<std::mutex> lock(command_mutex_);
+    belt_pattern_ = pattern;
+    belt_max_range_ = req.max_range;
+  }
+  return true;
+}
+
+bool Driver::turretCommand(fusion_msgs::TurretCommand::Request& req,
+                           fusion_msgs::TurretCommand::Response& res) {
+  if (req.turret > fusion_msgs::TurretCommand::Request::TURRET_REAR) {
+    res.success = false;
+    res.message = "turret must be 0 (front) or 1 (rear)";
+    return true;
+  }
+  if (req.command > fusion_msgs::TurretCommand::Request::COMMAND_POINT_TO ||
+      !std::isfinite(req.angle)) {
+    res.success = false;
+    res.message = "command must be 0 (reset) or 1 (point to a finite angle)";
+    return true;
+  }
+  std::lock_guard<std::mutex> in_flight(service_mutex_);
+  std::vector<uint8_t> bytes;
+  uint8_t sequence = 0, type = 0;
+  {
+    std::lock_guard<std::mutex> lock(sonar_.mutex);
+    if (req.command == fusion_msgs::TurretCommand::Request::COMMAND_RESET) {
+      bytes = sonar_board_->turretResetCommand(req.turret, &sequence);
+      type = p::msg::kTurretReset;
+      res.angle = 0.0;
+    } else {
+      bytes = sonar_board_->turretPointCommand(req.turret, req.angle, &res.angle, &sequence);
+      type = p::msg::kTurretPoint;
+    }
+  }
+  res.success = sendSonarCommand(bytes, type, sequence, &res.message);
+  return true;
+}
+
+// ---- diagnostics ----
+
+void Driver::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s,
+                          const boards::LinkStats& link) {
+  s.add("frames", link.frames);
+  s.add("lost frames (sequence gaps)", link.lost_frames);
+  s.add("discarded bytes", link.discarded_bytes);
+  s.add("board clock offset (s)", link.clock_offset);
+  s.add("last frame delay (s)", link.last_delay);
+  s.add("board clock resets", link.clock_resets);
+  s.add("firmware", link.ident ? std::to_string(link.ident->firmware_major) + "." +
+                                     std::to_string(link.ident->firmware_minor)
+                               : std::string("unknown"));
+}
+
+namespace {
+
+void addCommon(diagnostic_updater::DiagnosticStatusWrapper& s, const transport::SerialTransport& t,
+               uint64_t outputs, uint64_t before_clock) {
+  const transport::TransportStats ts = t.stats();
+  s.add("port", t.settings().device);
+  s.add("baud", t.settings().baud);
+  s.add("connected", ts.connected);
+  s.add("connections", ts.connections);
+  s.add("bytes read", ts.bytes_read);
+  s.add("bytes written", ts.bytes_written);
+  s.add("bytes dropped while disconnected", ts.bytes_dropped);
+  s.add("stale bytes discarded after opening", ts.stale_bytes);
+  s.add("bytes received before ROS time started", before_clock);
+  s.add("published readings", outputs);
+  if (!ts.last_error.empty()) s.add("last error", ts.last_error);
+}
+
+void addCounts(diagnostic_updater::DiagnosticStatusWrapper& s, const std::string& prefix,
+               const diagnostics::EventCounter& c) {
+  s.add(prefix, c.total());
+  for (const auto& [reason, n] : c.byReason()) s.add(prefix + ": " + reason, n);
+}
+
+}  // namespace
+
+// Level: ERROR when disconnected, WARN when stale or when rejections grew since the last
+// report, else OK.
+static void summarise(diagnostic_updater::DiagnosticStatusWrapper& s,
+                      const transport::SerialTransport& t, const ros::Time& last_output,
+                      double stale_after, uint64_t rejected, uint64_t* reported) {
+  using diagnostic_msgs::DiagnosticStatus;
+  const transport::TransportStats ts = t.stats();
+  const double silent = last_output.isZero() ? -1.0 : (ros::Time::now() - last_output).toSec();
+  if (!ts.connected) {
+    s.summary(DiagnosticStatus::ERROR, "not connected: " + ts.last_error);
+  } else if (last_output.isZero()) {
+    s.summary(DiagnosticStatus::WARN, "connected, no data yet");
+  } else if (silent > stale_after) {
+    s.summary(DiagnosticStatus::WARN, "no data for " + std::to_string(silent) + " s");
+  } else if (rejected > *reported) {
+    s.summary(DiagnosticStatus::WARN,
+              std::to_string(rejected - *reported) + " rejected since the last report");
+  } else {
+    s.summary(DiagnosticStatus::OK, "ok");
+  }
+  *reported = rejected;
+}
+
+void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {
+  std::lock_guard<std::mutex> lock(encoders_.mutex);
+  const boards::LinkStats link = encoder_board_->stats();
+  addCommon(s, *encoders_.transport, encoders_.outputs, encoders_.dropped_before_clock);
+  diagnoseLink(s, link);
+  s.add("glitches", encoder_board_->tracker().glitches());
+  s.add("counter re-anchorings", encoder_board_->tracker().resyncs());
+  addCounts(s, "rejected", link.rejected);
+  summarise(s, *encoders_.transport, encoders_.last_output,
+            params_.stale_periods * encoders_.period, link.rejected.total(),
+            &encoders_.reported_rejections);
+}
+
+void Driver::diagnoseCompass(diagnostic_updater::DiagnosticStatusWrapper& s) {
+  std::lock_guard<std::mutex> lock(compass_.mutex);
+  const boards::CompassStats cs = compass_device_->stats();
+  addCommon(s, *compass_.transport, compass_.outputs, compass_.dropped_before_clock);
+  s.add("sentences", cs.sentences);
+  s.add("headings", cs.headings);
+  s.add("discarded bytes", cs.discarded_bytes);
+  addCounts(s, "rejected", cs.rejected);
+  addCounts(s, "ignored", cs.ignored);
+  summarise(s, *compass_.transport, compass_.last_output, params_.stale_periods * compass_.period,
+            cs.rejected.total(), &compass_.reported_rejections);
+}
+
+void Driver::diagnoseSonar(diagnostic_updater::DiagnosticStatusWrapper& s) {
+  std::lock_guard<std::mutex> lock(sonar_.mutex);
+  const boards::LinkStats link = sonar_board_->stats();
+  addCommon(s, *sonar_.transport, sonar_.outputs, sonar_.dropped_before_clock);
+  diagnoseLink(s, link);
+  {
+    std::lock_guard<std::mutex> command_lock(command_mutex_);
+    s.add("belt pattern", static_cast<int>(belt_pattern_));
+    s.add("belt max range (m)", belt_max_range_);
+  }
+  s.add("turret_front angle (rad)", turret_angle_[0]);
+  s.add("turret_rear angle (rad)", turret_angle_[1]);
+  addCounts(s, "rejected", link.rejected);
+  addCounts(s, "out of limits", sonar_.out_of_limits);
+  summarise(s, *sonar_.transport, sonar_.last_output, params_.stale_periods * sonar_.period,
+            link.rejected.total() + sonar_.out_of_limits.total(), &sonar_.reported_rejections);
+}
+
+void Driver::diagnoseBeacons(diagnostic_updater::DiagnosticStatusWrapper& s) {
+  std::lock_guard<std::mutex> lock(beacons_.mutex);
+  const boards::LinkStats link = beacon_board_->stats();
+  addCommon(s, *beacons_.transport, beacons_.outputs, beacons_.dropped_before_clock);
+  diagnoseLink(s, link);
+  s.add("emitters", params_.beacons.emitters.size());
+  addCounts(s, "rejected", link.rejected);
+  addCounts(s, "no signal", beacon_board_->noSignal());
+  summarise(s, *beacons_.transport, beacons_.last_output, params_.stale_periods * beacons_.period,
+            link.rejected.total(), &beacons_.reported_rejections);
+}
+
+}  // namespace ros_adapter
+}  // namespace robot_driver
