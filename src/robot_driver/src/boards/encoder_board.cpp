@@ -49,6 +49,7 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
     case Status::kOk:
       break;
   }
+  if (u.dynamo_disagreement) link_.reject("dynamo speeds disagree with the counters (kept counts)");
 
   WheelState w;
   w.stamp = stamp;

@@ -30,38 +30,44 @@ std::optional<std::string> checkReadRate(const CounterLimits& limits, double rea
 
 WheelCounterTracker::WheelCounterTracker(const CounterLimits& limits) : limits_(limits) {}
 
-std::optional<int64_t> WheelCounterTracker::wheelDelta(uint16_t previous, uint16_t current,
-                                                       double dt, double speed,
-                                                       double previous_speed, int direction) const {
+WheelCounterTracker::WheelDelta WheelCounterTracker::wheelDelta(uint16_t previous, uint16_t current,
+                                                                double dt, double speed,
+                                                                double previous_speed,
+                                                                int direction) const {
   const double limit = limits_.max_speed * limits_.speed_margin * limits_.counts_per_metre * dt +
                        limits_.slack_counts;
   // Predicted motion in counter units from the mean dynamo speed over the interval.
-  const double predicted = 0.5 * (speed + previous_speed) * limits_.counts_per_metre * dt *
-                           static_cast<double>(direction);
-  int64_t delta = counterDelta(previous, current);
+  const double scale = limits_.counts_per_metre * dt * static_cast<double>(direction);
+  const double predicted = 0.5 * (speed + previous_speed) * scale;
+  WheelDelta w;
+  w.delta = counterDelta(previous, current);
   if (limit >= kCounterRange / 2) {
     // Several wraps are possible: take the candidate nearest to the dynamo's prediction.
-    const double k = std::round((predicted - static_cast<double>(delta)) / kCounterRange);
-    delta += static_cast<int64_t>(k) * 65536;
+    const double k = std::round((predicted - static_cast<double>(w.delta)) / kCounterRange);
+    w.delta += static_cast<int64_t>(k) * 65536;
   }
-  if (std::fabs(static_cast<double>(delta)) > limit) return std::nullopt;
-  if (limits_.dynamo_check) {
+  const double d = static_cast<double>(w.delta);
+  if (std::fabs(d) > limit) {
+    w.verdict = Verdict::kTooFast;
+  } else if (limits_.dynamo_check) {
     // The mean speed over the interval lies between the two dynamo readings (speed changes
     // monotonically within one sampling period), plus the tolerance.
-    const double scale = limits_.counts_per_metre * dt * static_cast<double>(direction);
     const double a = speed * scale, b = previous_speed * scale;
     const double tolerance =
         limits_.dynamo_tolerance * limits_.counts_per_metre * dt + limits_.slack_counts;
-    const double d = static_cast<double>(delta);
-    if (d < std::min(a, b) - tolerance || d > std::max(a, b) + tolerance) return std::nullopt;
+    if (d < std::min(a, b) - tolerance || d > std::max(a, b) + tolerance) {
+      w.verdict = Verdict::kDynamoMismatch;
+    }
   }
-  return delta;
+  return w;
 }
 
 WheelCounterTracker::Update WheelCounterTracker::update(uint16_t left_raw, uint16_t right_raw,
                                                         double stamp, double left_speed,
                                                         double right_speed) {
   Update u;
+  if (!std::isfinite(left_speed)) left_speed = 0.0;
+  if (!std::isfinite(right_speed)) right_speed = 0.0;
   const auto anchor = [&] {
     left_raw_ = left_raw;
     right_raw_ = right_raw;
@@ -70,8 +76,16 @@ WheelCounterTracker::Update WheelCounterTracker::update(uint16_t left_raw, uint1
     right_speed_ = right_speed;
     consecutive_glitches_ = 0;
   };
-  if (!std::isfinite(left_speed)) left_speed = 0.0;
-  if (!std::isfinite(right_speed)) right_speed = 0.0;
+  const auto glitch = [&] {
+    ++glitches_;
+    if (++consecutive_glitches_ >= limits_.resync_after) {
+      anchor();
+      ++resyncs_;
+      u.status = Status::kResynced;
+    } else {
+      u.status = Status::kGlitch;
+    }
+  };
   if (!initialised_) {
     initialised_ = true;
     anchor();
@@ -88,25 +102,35 @@ WheelCounterTracker::Update WheelCounterTracker::update(uint16_t left_raw, uint1
     }
     return u;
   }
-  const auto left =
+  const WheelDelta left =
       wheelDelta(left_raw_, left_raw, u.dt, left_speed, left_speed_, limits_.left_direction);
-  const auto right =
+  const WheelDelta right =
       wheelDelta(right_raw_, right_raw, u.dt, right_speed, right_speed_, limits_.right_direction);
-  if (!left || !right) {
-    u.left_glitch = !left;
-    u.right_glitch = !right;
-    ++glitches_;
-    if (++consecutive_glitches_ >= limits_.resync_after) {
-      anchor();
-      ++resyncs_;
-      u.status = Status::kResynced;
-    } else {
-      u.status = Status::kGlitch;
-    }
+  const bool too_fast = left.verdict == Verdict::kTooFast || right.verdict == Verdict::kTooFast;
+  const bool mismatch = !too_fast && (left.verdict == Verdict::kDynamoMismatch ||
+                                      right.verdict == Verdict::kDynamoMismatch);
+  u.left_glitch = left.verdict != Verdict::kOk;
+  u.right_glitch = right.verdict != Verdict::kOk;
+  if (too_fast) {
+    glitch();
     return u;
   }
-  u.left_delta = *left * limits_.left_direction;
-  u.right_delta = *right * limits_.right_direction;
+  if (mismatch && dynamo_trusted_) {
+    if (consecutive_glitches_ + 1 < limits_.resync_after) {
+      glitch();
+      return u;
+    }
+    dynamo_trusted_ = false;  // the counts persist: believe them, not the dynamo
+  }
+  if (mismatch) {
+    u.dynamo_disagreement = true;
+    ++dynamo_disagreements_;
+  } else {
+    dynamo_trusted_ = true;
+  }
+  u.left_glitch = u.right_glitch = false;
+  u.left_delta = left.delta * limits_.left_direction;
+  u.right_delta = right.delta * limits_.right_direction;
   left_ += u.left_delta;
   right_ += u.right_delta;
   anchor();

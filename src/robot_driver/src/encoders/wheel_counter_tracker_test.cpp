@@ -180,6 +180,38 @@ TEST(WheelCounterTracker, ResynchronisesAfterRepeatedGlitches) {
   EXPECT_EQ(tracker.resyncs(), 1u);
 }
 
+TEST(WheelCounterTracker, AFailedDynamoIsDistrustedAndTheCountsKept) {
+  const CounterLimits l = thesisRobot();
+  WheelCounterTracker tracker(l);
+  const double v = 0.5, per = v * l.counts_per_metre / 20.0;
+  double counts = 0.0, t = 0.0;
+  tracker.update(0, 0, t, v, v);
+  // The dynamos fail and read 0 while the wheels keep turning.
+  std::vector<Status> statuses;
+  for (int i = 0; i < 6; ++i) {
+    counts += per;
+    t += 0.05;
+    statuses.push_back(tracker.update(rawOf(counts), rawOf(counts), t, 0.0, 0.0).status);
+  }
+  // The first interval is still consistent (the speed may have dropped within it); then two
+  // rejections, after which the dynamo is distrusted and the counts accepted again.
+  EXPECT_EQ(statuses, (std::vector<Status>{Status::kOk, Status::kGlitch, Status::kGlitch,
+                                           Status::kOk, Status::kOk, Status::kOk}));
+  EXPECT_FALSE(tracker.dynamoTrusted());
+  EXPECT_EQ(tracker.dynamoDisagreements(), 3u);
+  EXPECT_EQ(tracker.left(), std::llround(counts));  // no motion lost
+  // The dynamos recover; a byte-read glitch is caught again.
+  counts += per;
+  t += 0.05;
+  EXPECT_EQ(tracker.update(rawOf(counts), rawOf(counts), t, v, v).status, Status::kOk);
+  EXPECT_TRUE(tracker.dynamoTrusted());
+  counts += per;
+  t += 0.05;
+  EXPECT_EQ(
+      tracker.update(static_cast<uint16_t>(rawOf(counts) - 256), rawOf(counts), t, v, v).status,
+      Status::kGlitch);
+}
+
 TEST(WheelCounterTracker, StampsMustAdvance) {
   WheelCounterTracker tracker(thesisRobot());
   tracker.update(0, 0, 1.0, 0, 0);

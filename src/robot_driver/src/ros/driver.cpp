@@ -592,6 +592,7 @@ void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {
   diagnoseLink(s, link);
   s.add("glitches", encoder_board_->tracker().glitches());
   s.add("counter re-anchorings", encoder_board_->tracker().resyncs());
+  s.add("dynamo trusted", encoder_board_->tracker().dynamoTrusted());
   addCounts(s, "rejected", link.rejected);
   summarise(s, *encoders_.transport, encoders_.last_output,
             params_.stale_periods * encoders_.period, link.rejected.total(),

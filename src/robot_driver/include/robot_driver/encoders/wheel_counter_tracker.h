@@ -12,6 +12,11 @@
 // the whole motion; after `resync_after` glitches (or stale stamps) in a row the tracker
 // re-anchors on the current sample (the board was reset, or the counters were cleared).
 //
+// A dynamo can fail too. When the only objection to `resync_after` samples in a row is the
+// dynamo, the counts are plausible and persistent: the dynamo is distrusted, the sample is
+// accepted (with its whole motion) and so are the following ones, flagged as dynamo
+// disagreements, until the dynamo agrees with the counts again.
+//
 // Wrap-around: between two samples the counter is ambiguous modulo 2^16. When the robot
 // cannot move half the counter range (32768 counts) in the elapsed time, the shortest
 // signed difference is the motion; otherwise (lost samples at high speed) the dynamo speed
@@ -57,6 +62,7 @@ class WheelCounterTracker {
     double dt = 0.0;  // s since the last accepted sample
     bool left_glitch = false;
     bool right_glitch = false;
+    bool dynamo_disagreement = false;  // accepted although the dynamo speeds contradict it
   };
 
   explicit WheelCounterTracker(const CounterLimits& limits);
@@ -70,12 +76,18 @@ class WheelCounterTracker {
   int64_t right() const { return right_; }
   uint64_t glitches() const { return glitches_; }
   uint64_t resyncs() const { return resyncs_; }
+  uint64_t dynamoDisagreements() const { return dynamo_disagreements_; }
+  bool dynamoTrusted() const { return dynamo_trusted_; }
   const CounterLimits& limits() const { return limits_; }
 
  private:
-  // Motion of one wheel in counter units; nullopt if impossible.
-  std::optional<int64_t> wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
-                                    double previous_speed, int direction) const;
+  enum class Verdict : uint8_t { kOk, kTooFast, kDynamoMismatch };
+  struct WheelDelta {
+    int64_t delta = 0;  // counter units
+    Verdict verdict = Verdict::kOk;
+  };
+  WheelDelta wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
+                        double previous_speed, int direction) const;
 
   CounterLimits limits_;
   bool initialised_ = false;
@@ -86,6 +98,8 @@ class WheelCounterTracker {
   int consecutive_glitches_ = 0;
   uint64_t glitches_ = 0;
   uint64_t resyncs_ = 0;
+  bool dynamo_trusted_ = true;
+  uint64_t dynamo_disagreements_ = 0;
 };
 
 }  // namespace encoders
