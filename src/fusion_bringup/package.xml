@@ -12,6 +12,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>fusion_msgs</exec_depend>
   <exec_depend>fusion_nodes</exec_depend>
+  <exec_depend>robot_driver</exec_depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

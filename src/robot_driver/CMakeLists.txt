@@ -69,6 +69,13 @@ if(CATKIN_ENABLE_TESTING)
     ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   fusion_add_gtest(robot_driver_emulation_test ${ROBOT_DRIVER_EMULATION_TESTS})
   target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
+
+  # The test node of the workspace's rostest test/robot_driver_emulated.test.
+  find_package(rostest REQUIRED)
+  catkin_add_executable_with_gtest(emulated_driver_test test/emulated_driver_test.cpp
+    EXCLUDE_FROM_ALL)
+  target_link_libraries(emulated_driver_test robot_driver_emulation ${catkin_LIBRARIES})
+  add_dependencies(emulated_driver_test ${catkin_EXPORTED_TARGETS})
 endif()
 
 install(TARGETS robot_driver_core robot_driver_emulation robot_driver_nodelet robot_driver_node

@@ -12,6 +12,7 @@ pose_unobserved_variance: 1.0e6  # z, roll, pitch (and their rates) of odometry/
 reconnect_period: 1.0   # s between attempts to reopen a missing or failed serial device
 stale_periods: 5.0      # a device is stale (WARN) after this many of its periods without data
 command_timeout: 1.0    # s a sonar service call waits for the board's acknowledgement
+clock_sync_period: 2.0  # s between IDENT requests; their prompt answers synchronise board time
 diagnostic_period: 1.0  # s between /diagnostics reports (diagnostic_updater)
 
 # Board time: every board frame carries its measurement time on the board's clock. With

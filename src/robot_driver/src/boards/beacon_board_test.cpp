@@ -47,6 +47,25 @@ TEST(BeaconBoard, RangesAreStampedWithTheirMeasurementTime) {
   EXPECT_EQ(board.noSignal().count("receiver 1, emitter 0"), 1u);
 }
 
+TEST(BeaconBoard, IdentAnswersSynchroniseTheClockForLateMeasurements) {
+  // Every range reaches the host 0.3 s after its measurement (time of flight, processing);
+  // only the prompt IDENT answer shows the true offset.
+  std::vector<BeaconRangeOutput> out;
+  BeaconBoard board({}, [&](const BeaconRangeOutput& r) { out.push_back(r); });
+  feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kIdent, 0, p::encode(p::Ident{1, 2, 1000})),
+       70.0011);
+  p::BeaconRange m;
+  m.time_us = 2000000;  // measured at host time 72.0001
+  m.valid = true;
+  m.range_mm = 3000;
+  feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 1, p::encode(m)), 72.3001);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].stamp, 72.0001, 1e-6);
+  EXPECT_EQ(board.stats().time_syncs, 1u);
+  ASSERT_TRUE(board.stats().ident);
+  EXPECT_EQ(board.stats().ident->firmware_minor, 2);
+}
+
 }  // namespace
 }  // namespace boards
 }  // namespace robot_driver

@@ -62,6 +62,8 @@ void BoardLink::onFrame(const p::Frame& f) {
     const auto d = p::decodeIdent(f.payload);
     if (!d.ok()) return reject(std::string("IDENT: ") + p::payloadErrorName(d.error));
     stats_.ident = *d.value;
+    ++stats_.time_syncs;
+    clock_.toHost(d.value->time_us, receive_time_);  // a prompt answer: a good offset sample
     return;
   }
   if (f.type == p::msg::kAck) {

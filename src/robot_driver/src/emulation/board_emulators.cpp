@@ -86,9 +86,13 @@ struct BoardEmulators::Impl {
     send(c, p::msg::kAck, p::encode(p::Ack{command.type, command.sequence, status}));
   }
 
+  double boardNow() const {
+    return (options.clock ? options.clock() : latest_stamp) + options.board_clock_offset;
+  }
+
   void turretPosition(Channel& c, uint8_t turret, uint16_t step) {
     p::TurretPosition m;
-    m.time_us = timing::toBoardMicros(latest_stamp + options.board_clock_offset);
+    m.time_us = timing::toBoardMicros(boardNow());
     m.turret = turret;
     m.state = p::TurretState::kIdle;
     m.step = step;
@@ -102,7 +106,9 @@ struct BoardEmulators::Impl {
     }
     if (f.type == p::msg::kRequestIdent) {
       ++c.stats.commands;
-      send(c, p::msg::kIdent, p::encode(p::Ident{options.firmware_major, options.firmware_minor}));
+      const uint32_t time_us = timing::toBoardMicros(boardNow());
+      send(c, p::msg::kIdent,
+           p::encode(p::Ident{options.firmware_major, options.firmware_minor, time_us}));
       return;
     }
     if (c.board == Board::kEncoders && f.type == p::msg::kSetWheelSpeeds) {

@@ -21,7 +21,7 @@ Decoded<T> accept(const T& value) {
 }
 
 // Payload sizes, one per message type.
-constexpr std::size_t kIdentSize = 2;
+constexpr std::size_t kIdentSize = 6;
 constexpr std::size_t kAckSize = 3;
 constexpr std::size_t kWheelSampleSize = 12;
 constexpr std::size_t kWheelSpeedsSize = 4;
@@ -63,6 +63,7 @@ std::vector<uint8_t> encode(const Ident& m) {
   ByteWriter w;
   w.u8(m.firmware_major);
   w.u8(m.firmware_minor);
+  w.u32(m.time_us);
   return w.take();
 }
 
@@ -155,6 +156,7 @@ Decoded<Ident> decodeIdent(const std::vector<uint8_t>& payload) {
   Ident m;
   m.firmware_major = r.u8();
   m.firmware_minor = r.u8();
+  m.time_us = r.u32();
   return accept(m);
 }
 

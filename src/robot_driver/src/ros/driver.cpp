@@ -94,6 +94,8 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
   if (params_.publish_sensor_tf) {
     turret_tf_timer_ = nh.createTimer(ros::Duration(0.1), &Driver::republishTurretTransforms, this);
   }
+  clock_sync_timer_ =
+      nh.createTimer(ros::Duration(params_.clock_sync_period), &Driver::requestIdents, this);
   set_mode_srv_ = nh.advertiseService("sonar/set_mode", &Driver::setSonarMode, this);
   turret_srv_ = nh.advertiseService("sonar/turret_command", &Driver::turretCommand, this);
 
@@ -115,6 +117,7 @@ Driver::~Driver() {
   command_timer_.stop();
   diagnostics_timer_.stop();
   turret_tf_timer_.stop();
+  clock_sync_timer_.stop();
   // Transports first: their handlers use the boards.
   for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) {
     if (d->transport) d->transport->stop();
@@ -201,6 +204,19 @@ void Driver::startTransports() {
     beacons_.transport->write(beacon_board_->identRequest());
   });
   for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) d->transport->start();
+}
+
+void Driver::requestIdents(const ros::TimerEvent&) {
+  {
+    std::lock_guard<std::mutex> lock(encoders_.mutex);
+    encoders_.transport->write(encoder_board_->identRequest());
+  }
+  {
+    std::lock_guard<std::mutex> lock(sonar_.mutex);
+    sonar_.transport->write(sonar_board_->identRequest());
+  }
+  std::lock_guard<std::mutex> lock(beacons_.mutex);
+  beacons_.transport->write(beacon_board_->identRequest());
 }
 
 void Driver::publishStaticTransforms() {
@@ -531,6 +547,7 @@ void Driver::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s,
   s.add("board clock offset (s)", link.clock_offset);
   s.add("last frame delay (s)", link.last_delay);
   s.add("board clock resets", link.clock_resets);
+  s.add("clock synchronisations (IDENT)", link.time_syncs);
   s.add("firmware", link.ident ? std::to_string(link.ident->firmware_major) + "." +
                                      std::to_string(link.ident->firmware_minor)
                                : std::string("unknown"));

@@ -108,7 +108,8 @@ class Driver {
 
   ros::Subscriber cmd_vel_sub_;
   std::array<double, 2> turret_angle_{};  // latest known, under sonar_.mutex
-  ros::Timer command_timer_, diagnostics_timer_, turret_tf_timer_;
+  ros::Timer command_timer_, diagnostics_timer_, turret_tf_timer_, clock_sync_timer_;
+  void requestIdents(const ros::TimerEvent&);
   ros::ServiceServer set_mode_srv_, turret_srv_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };

@@ -129,6 +129,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   const double reconnect = p.positive("reconnect_period", 1.0);
   d.stale_periods = p.positive("stale_periods", 5.0);
   d.command_timeout = p.positive("command_timeout", 1.0);
+  d.clock_sync_period = p.positive("clock_sync_period", 2.0);
 
   boards::BoardLinkConfig link;
   link.use_board_time = p.get("use_board_time", true);

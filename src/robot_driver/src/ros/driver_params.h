@@ -39,6 +39,7 @@ struct DriverParams {
   double initial_max_range = 5.0;  // m
   double command_timeout = 1.0;    // s to wait for a board's acknowledgement
   double stale_periods = 5.0;      // data periods without data before a board is stale
+  double clock_sync_period = 2.0;  // s between IDENT requests (clock synchronisation)
 };
 
 DriverParams readDriverParams(const ros::NodeHandle& pnh);

@@ -29,7 +29,8 @@ SerialTransport::SerialTransport(asio::io_context& io, SerialSettings settings, 
       clock_(std::move(clock)),
       on_data_(std::move(on_data)),
       port_(io),
-      retry_(io) {}
+      retry_(io),
+      settle_(io) {}
 
 SerialTransport::~SerialTransport() { stop(); }
 
@@ -53,6 +54,7 @@ void SerialTransport::stop() {
   asio::post(io_, [this] {
     boost::system::error_code ec;
     retry_.cancel();
+    settle_.cancel();
     port_.close(ec);
     --pending_;
   });
@@ -98,7 +100,13 @@ void SerialTransport::open() {
   }
   opened_at_ = std::chrono::steady_clock::now();
   readSome();
-  if (on_connected_) on_connected_();
+  ++pending_;
+  settle_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(settings_.discard_after_open)));
+  settle_.async_wait([this](const boost::system::error_code& ec) {
+    if (!ec && !stopped_ && port_.is_open() && on_connected_) on_connected_();
+    --pending_;  // last access to this object
+  });
 }
 
 void SerialTransport::fail(const std::string& what, const boost::system::error_code& ec) {

@@ -2,8 +2,10 @@
 // The host's end of one framed board (motor/encoder, sonar or beacon): decodes frames from
 // the byte stream, rejects those that are not for this board or not from a board, counts
 // lost frames from the sequence numbers, answers identification and acknowledgements, maps
-// board time to host time, and builds the command frames. Not thread-safe except for the
-// AckTracker; the ROS adapter serialises calls per board.
+// board time to host time, and builds the command frames. IDENT answers carry the board's
+// time when sent; requested regularly, they keep the clock offset estimate exact even for
+// boards whose measurements all reach the host late (the beacons' time of flight). Not thread-safe
+// except for the AckTracker; the ROS adapter serialises calls per board.
 
 #include <cstdint>
 #include <functional>
@@ -31,6 +33,7 @@ struct LinkStats {
   uint64_t lost_frames = 0;      // gaps in the board's sequence numbers
   uint64_t discarded_bytes = 0;  // bytes outside frames
   uint64_t clock_resets = 0;
+  uint64_t time_syncs = 0;  // IDENT answers used as clock samples
   std::optional<protocol::Ident> ident;
   double clock_offset = 0.0;  // s, host - board
   double last_delay = 0.0;    // s, receive time - measurement time of the last frame

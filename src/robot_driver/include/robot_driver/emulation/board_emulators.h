@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,6 +48,10 @@ struct EmulatorOptions {
   std::size_t max_pending_bytes = 64 * 1024;
   uint8_t firmware_major = 1;
   uint8_t firmware_minor = 0;
+  // The time now, in the readings' time base (e.g. the simulator's clock). Answers the
+  // boards send on their own (IDENT, turret positions) carry it as board time; the driver
+  // uses IDENT answers to synchronise its clock estimate. Unset: the latest reading's stamp.
+  std::function<double()> clock;
 };
 
 struct BoardStats {

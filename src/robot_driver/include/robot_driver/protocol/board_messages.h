@@ -51,9 +51,11 @@ struct Decoded {
 };
 
 // --- any board ---
+// Sent at once on request, so its board time also synchronises the clocks.
 struct Ident {
   uint8_t firmware_major = 1;
   uint8_t firmware_minor = 0;
+  uint32_t time_us = 0;  // board time when the answer was sent
 };
 enum class AckStatus : uint8_t { kOk = 0, kBadParameter = 1, kUnknownCommand = 2, kBusy = 3 };
 struct Ack {

@@ -58,7 +58,8 @@ class SerialTransport {
   SerialTransport(const SerialTransport&) = delete;
   SerialTransport& operator=(const SerialTransport&) = delete;
 
-  // Runs on the io thread each time the device was (re)opened, e.g. to re-send a mode.
+  // Runs on the io thread each time the device was (re)opened, once the stale bytes are
+  // discarded (so answers to what it sends are kept), e.g. to re-send a mode.
   void setConnectedHandler(std::function<void()> on_connected) {
     on_connected_ = std::move(on_connected);
   }
@@ -82,6 +83,7 @@ class SerialTransport {
   std::function<void()> on_connected_;
   boost::asio::serial_port port_;
   boost::asio::steady_timer retry_;
+  boost::asio::steady_timer settle_;  // end of discard_after_open
   std::array<uint8_t, 512> buffer_{};
   std::deque<std::vector<uint8_t>> queue_;  // io thread only
   bool writing_ = false;
