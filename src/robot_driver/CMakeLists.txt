@@ -48,6 +48,10 @@ target_link_libraries(robot_driver_emulation robot_driver_core util)
 add_executable(board_emulators src/tools/board_emulators_main.cpp)
 target_link_libraries(board_emulators robot_driver_emulation)
 
+# The NMEA parser on stdin (for compass logs, and the differential test against pynmea2).
+add_executable(nmea_parse src/tools/nmea_parse_main.cpp)
+target_link_libraries(nmea_parse robot_driver_core)
+
 # The ROS adapter: the driver as a nodelet and as a node.
 file(GLOB ROBOT_DRIVER_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 list(FILTER ROBOT_DRIVER_ROS_SOURCES EXCLUDE REGEX "(_test|_node)\\.cpp$")
@@ -76,10 +80,13 @@ if(CATKIN_ENABLE_TESTING)
     EXCLUDE_FROM_ALL)
   target_link_libraries(emulated_driver_test robot_driver_emulation ${catkin_LIBRARIES})
   add_dependencies(emulated_driver_test ${catkin_EXPORTED_TARGETS})
+
+  # The NMEA parser against python3-nmea2 on a corpus of valid and corrupted sentences.
+  fusion_add_pytest(test/nmea_differential_test.py)
 endif()
 
 install(TARGETS robot_driver_core robot_driver_emulation robot_driver_nodelet robot_driver_node
-  board_emulators
+  board_emulators nmea_parse
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
