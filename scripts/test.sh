@@ -40,7 +40,7 @@ if [ "$build_first" = 1 ]; then
 fi
 
 results="$ROOT/$build/test_results"
-rm -rf "$results/build" "$results/format"
+rm -rf "$results/build" "$results/format" "$results/fuzz"
 mkdir -p "$results"
 cd "$ROOT"
 
@@ -52,6 +52,16 @@ python3 "$ROOT/scripts/check_format.py" "$results/format/format-clang-format.xml
 if [ "$colcon_check" = 1 ] && [ "$sanitize" = 0 ]; then
   python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" colcon_build \
     -- "$ROOT/scripts/build.sh" --colcon || true
+fi
+
+# libFuzzer targets of the driver's parsers (clang, ASan + UBSan), about 14 s each.
+fuzz="$ROOT/src/robot_driver/fuzz/fuzz.sh"
+if python3 "$ROOT/scripts/record_result.py" "$results/fuzz/fuzz-build.xml" fuzz_build \
+    -- "$fuzz" build; then
+  for target in $("$fuzz" list); do
+    python3 "$ROOT/scripts/record_result.py" "$results/fuzz/fuzz-$target.xml" "fuzz_$target" \
+      -- "$fuzz" run "$target" 14 || true
+  done
 fi
 
 # Tests run one at a time (-j1): every rostest starts its own ROS master.

@@ -1,0 +1,27 @@
+// The beacon board's byte stream: frame decoder, beacon ranges, IDENT clock samples.
+#include <cmath>
+
+#include "fuzz_checks.h"
+#include "robot_driver/boards/beacon_board.h"
+
+using namespace robot_driver;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
+                                [](protocol::FrameError) {});
+  boards::BeaconBoardConfig c;
+  c.emitters = 3;
+  double last_receive = 0.0;
+  boards::BeaconBoard board(c, [&](const boards::BeaconRangeOutput& r) {
+    fuzz::require(r.receiver < 2 && r.emitter < 3, "receiver and emitter indices");
+    fuzz::require(r.range >= 0.0 && r.range <= c.max_range, "range within limits");
+    fuzz::require(fuzz::finite(r.stamp) && r.stamp <= last_receive + 1e-9,
+                  "stamp never after reception");
+  });
+  fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
+    last_receive = t;
+    frames.feed(d, n);
+    board.onBytes(d, n, t);
+  });
+  return 0;
+}

@@ -1,0 +1,39 @@
+// The sonar board's byte stream: frame decoder, belt and turret echoes, turret positions,
+// acknowledgements.
+#include <cmath>
+
+#include "fuzz_checks.h"
+#include "robot_driver/boards/sonar_board.h"
+
+using namespace robot_driver;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
+                                [](protocol::FrameError) {});
+  const auto angle_ok = [](double a) { return a >= 0.0 && a < 2.0 * M_PI; };
+  boards::SonarBoard board(
+      {}, boards::SonarBoard::Outputs{
+              [](const boards::BeltEcho& e) {
+                fuzz::require(e.transducer < 12 && e.range >= 0.0 && e.range <= 65.535,
+                              "belt echo fields");
+              },
+              [&](const boards::TurretEcho& e) {
+                fuzz::require(e.turret < 2 && angle_ok(e.angle), "turret echo fields");
+                for (double r : e.range) fuzz::require(r >= 0.0 && r <= 65.535, "turret range");
+              },
+              [&](const boards::TurretPosition& p) {
+                fuzz::require(p.turret < 2 && angle_ok(p.angle), "turret position fields");
+              }});
+  // Commands in flight, so that acknowledgements in the input can match them.
+  uint8_t sequence = 0;
+  for (int i = 0; i < 4; ++i)
+    (void)board.modeCommand(protocol::BeltPattern::kCircular, 2.0, &sequence);
+  fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
+    frames.feed(d, n);
+    board.onBytes(d, n, t);
+  });
+  double rounded = 0.0;
+  (void)board.turretPointCommand(1, data[0] * 0.1 - 10.0, &rounded, &sequence);
+  fuzz::require(angle_ok(rounded), "rounded turret angle in [0, 2 pi)");
+  return 0;
+}
