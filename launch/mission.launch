@@ -16,6 +16,11 @@
 
   <include file="$(dirname)/state_fusion.launch"/>
 
+  <!-- The real robot's boards: the driver in the same nodelet manager (ports: /dev/robot/*). -->
+  <include if="$(eval mode == 'hardware')" file="$(dirname)/driver.launch">
+    <arg name="start_manager" value="false"/>
+  </include>
+
   <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player"
         args="--clock --quiet $(arg bag)" required="true" output="screen"/>
 

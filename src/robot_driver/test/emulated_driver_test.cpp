@@ -20,6 +20,7 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -468,8 +469,10 @@ int main(int argc, char** argv) {
   spinner.start();
   Bench b;
   bench = &b;
-  b.start(nh, pnh.param<std::string>("port_dir", "/tmp/robot_driver_emulated_test"));
+  const std::string port_dir = pnh.param<std::string>("port_dir", "/tmp/robot_driver_emulated");
+  b.start(nh, port_dir);
   const int result = RUN_ALL_TESTS();
-  b.stop();
+  b.stop();  // removes the links
+  ::rmdir(port_dir.c_str());
   return result;
 }
