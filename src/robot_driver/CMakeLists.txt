@@ -52,6 +52,17 @@ target_link_libraries(board_emulators robot_driver_emulation)
 add_executable(nmea_parse src/tools/nmea_parse_main.cpp)
 target_link_libraries(nmea_parse robot_driver_core)
 
+# Benchmarks (google-benchmark): benchmark/<name>.cpp -> robot_driver_bench_<name>.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB ROBOT_DRIVER_BENCHMARKS CONFIGURE_DEPENDS benchmark/*.cpp)
+  foreach(_bench ${ROBOT_DRIVER_BENCHMARKS})
+    get_filename_component(_name ${_bench} NAME_WE)
+    add_executable(robot_driver_bench_${_name} ${_bench})
+    target_link_libraries(robot_driver_bench_${_name} robot_driver_core benchmark::benchmark)
+  endforeach()
+endif()
+
 # The ROS adapter: the driver as a nodelet and as a node.
 file(GLOB ROBOT_DRIVER_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 list(FILTER ROBOT_DRIVER_ROS_SOURCES EXCLUDE REGEX "(_test|_node)\\.cpp$")

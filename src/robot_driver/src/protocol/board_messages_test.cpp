@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 namespace robot_driver {
 namespace protocol {
 namespace {
@@ -117,6 +120,59 @@ TEST(BoardMessages, BeaconAndCommandsRoundTrip) {
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(s.value->left_mm_s, -250);
   EXPECT_EQ(s.value->right_mm_s, 32767);
+}
+
+std::string hex(const std::vector<uint8_t>& bytes) {
+  std::string out;
+  char byte[4];
+  for (uint8_t b : bytes) {
+    std::snprintf(byte, sizeof(byte), out.empty() ? "%02X" : " %02X", b);
+    out += byte;
+  }
+  return out;
+}
+
+std::vector<uint8_t> frame(BoardId board, uint8_t type, uint8_t sequence,
+                           std::vector<uint8_t> payload) {
+  Frame f;
+  f.board = static_cast<uint8_t>(board);
+  f.type = type;
+  f.sequence = sequence;
+  f.payload = std::move(payload);
+  return encodeFrame(f);
+}
+
+// The worked examples of doc/board_protocol.md, byte for byte.
+TEST(BoardMessages, SpecWorkedExamples) {
+  WheelSample w;
+  w.time_us = 1000000;
+  w.left_count = 65535;
+  w.right_count = 3;
+  w.left_speed_mm_s = 250;
+  w.right_speed_mm_s = -125;
+  EXPECT_EQ(hex(frame(BoardId::kMotor, msg::kWheelSample, 0x2A, encode(w))),
+            "A5 5A 01 01 01 2A 0C 40 42 0F 00 FF FF 03 00 FA 00 83 FF D3 68");
+  EXPECT_EQ(hex(frame(BoardId::kMotor, msg::kSetWheelSpeeds, 7, encode(WheelSpeeds{200, 600}))),
+            "A5 5A 01 01 81 07 04 C8 00 58 02 6E 77");
+  EXPECT_EQ(hex(frame(BoardId::kSonar, msg::kSetSonarMode, 0x10,
+                      encode(SonarMode{BeltPattern::kCircular, 5000}))),
+            "A5 5A 01 02 81 10 03 01 88 13 5B 9F");
+  EXPECT_EQ(hex(frame(BoardId::kSonar, msg::kTurretPoint, 0x11, encode(TurretPoint{0, 33}))),
+            "A5 5A 01 02 83 11 03 00 21 00 CE 0C");
+  EXPECT_EQ(hex(frame(BoardId::kSonar, msg::kAck, 5,
+                      encode(Ack{msg::kTurretPoint, 0x11, AckStatus::kOk}))),
+            "A5 5A 01 02 7F 05 03 83 11 00 52 7C");
+  BeaconRange r;
+  r.time_us = 2500000;
+  r.receiver = 1;
+  r.emitter = 0;
+  r.valid = true;
+  r.range_mm = 7250;
+  EXPECT_EQ(hex(frame(BoardId::kBeacon, msg::kBeaconRange, 0, encode(r))),
+            "A5 5A 01 03 01 00 09 A0 25 26 00 01 00 01 52 1C 9F F9");
+  EXPECT_EQ(hex(frame(BoardId::kBeacon, msg::kRequestIdent, 0, {})), "A5 5A 01 03 80 00 00 DB 1B");
+  EXPECT_EQ(hex(frame(BoardId::kBeacon, msg::kIdent, 1, encode(Ident{1, 0, 2600000}))),
+            "A5 5A 01 03 00 01 06 01 00 40 AC 27 00 CF 27");
 }
 
 }  // namespace
