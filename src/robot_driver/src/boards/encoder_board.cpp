@@ -40,7 +40,9 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
       return;
     case Status::kResynced:
       link_.reject("counter glitch, counters re-anchored");
-      have_previous_ = false;  // no motion across the discontinuity
+      // No motion across the discontinuity; the next increment starts here.
+      have_previous_ = true;
+      previous_stamp_ = stamp;
       return;
     case Status::kBadStamp:
       link_.reject("wheel sample not newer than the last one (board clock)");
