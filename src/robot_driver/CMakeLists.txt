@@ -91,6 +91,7 @@ if(CATKIN_ENABLE_TESTING)
     EXCLUDE_FROM_ALL)
   target_link_libraries(emulated_driver_test robot_driver_emulation ${catkin_LIBRARIES})
   add_dependencies(emulated_driver_test ${catkin_EXPORTED_TARGETS})
+  add_dependencies(tests emulated_driver_test)  # built by `make tests`, before run_tests
 
   # The NMEA parser against python3-nmea2 on a corpus of valid and corrupted sentences.
   fusion_add_pytest(test/nmea_differential_test.py)

@@ -24,12 +24,8 @@ std::vector<uint8_t> wheelStream(int samples) {
     w.time_us = static_cast<uint32_t>(50000u * i);
     w.left_count = w.right_count = static_cast<uint16_t>(159 * i);
     w.left_speed_mm_s = w.right_speed_mm_s = 1000;
-    p::Frame f;
-    f.board = 1;
-    f.type = p::msg::kWheelSample;
-    f.sequence = static_cast<uint8_t>(i);
-    f.payload = p::encode(w);
-    const auto bytes = p::encodeFrame(f);
+    const auto bytes = p::encodeFrame(p::BoardId::kMotor, p::msg::kWheelSample,
+                                      static_cast<uint8_t>(i), p::encode(w));
     out.insert(out.end(), bytes.begin(), bytes.end());
   }
   return out;

@@ -17,12 +17,7 @@ namespace p = protocol;
 namespace {
 
 std::vector<uint8_t> frame(p::BoardId board, uint8_t type, uint8_t seq, std::vector<uint8_t> pl) {
-  p::Frame f;
-  f.board = static_cast<uint8_t>(board);
-  f.type = type;
-  f.sequence = seq;
-  f.payload = std::move(pl);
-  return p::encodeFrame(f);
+  return p::encodeFrame(board, type, seq, std::move(pl));
 }
 
 void write(const std::string& dir, int n, const std::vector<uint8_t>& stream) {

@@ -412,18 +412,14 @@ TEST(EmulatedDriver, CmdVelBecomesWheelSpeedsThenTimesOut) {
 
 TEST(EmulatedDriver, CorruptedInputIsCountedOnDiagnosticsWithItsReason) {
   // Encoder board: a frame with a flipped payload bit.
-  p::Frame f;
-  f.board = static_cast<uint8_t>(p::BoardId::kMotor);
-  f.type = p::msg::kWheelSample;
-  f.payload = p::encode(p::WheelSample{});
-  auto bad = p::encodeFrame(f);
+  auto bad =
+      p::encodeFrame(p::BoardId::kMotor, p::msg::kWheelSample, 0, p::encode(p::WheelSample{}));
   bad[10] ^= 0x01;
   bench->emulators->injectBytes(em::Board::kEncoders, bad);
   // Sonar board: a beacon board's frame on the sonar line (swapped cables).
-  f.board = static_cast<uint8_t>(p::BoardId::kBeacon);
-  f.type = p::msg::kBeaconRange;
-  f.payload = p::encode(p::BeaconRange{});
-  bench->emulators->injectBytes(em::Board::kSonar, p::encodeFrame(f));
+  bench->emulators->injectBytes(
+      em::Board::kSonar,
+      p::encodeFrame(p::BoardId::kBeacon, p::msg::kBeaconRange, 0, p::encode(p::BeaconRange{})));
   // Compass: two sentences with bad checksums, one from a GPS, one truncated.
   bench->emulators->injectBytes(em::Board::kCompass,
                                 std::string("$HCHDM,238.5,M*29\r\n$HCHDG,98.3,0.0,E,12.6,W*58\r\n"

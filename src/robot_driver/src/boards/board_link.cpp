@@ -25,14 +25,10 @@ double BoardLink::stamp(uint32_t board_us, double receive) {
 
 std::vector<uint8_t> BoardLink::command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,
                                         uint8_t* sequence) {
-  p::Frame f;
-  f.board = static_cast<uint8_t>(board_);
-  f.type = type;
-  f.sequence = command_sequence_++;
-  f.payload = std::move(payload);
-  if (sequence != nullptr) *sequence = f.sequence;
-  if (expect_ack) acks_.expect(f.type, f.sequence);
-  return p::encodeFrame(f);
+  const uint8_t seq = command_sequence_++;
+  if (sequence != nullptr) *sequence = seq;
+  if (expect_ack) acks_.expect(type, seq);
+  return p::encodeFrame(board_, type, seq, std::move(payload));
 }
 
 LinkStats BoardLink::stats() const {

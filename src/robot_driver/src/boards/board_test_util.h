@@ -12,12 +12,7 @@ namespace testing {
 
 inline std::vector<uint8_t> frameBytes(protocol::BoardId board, uint8_t type, uint8_t sequence,
                                        std::vector<uint8_t> payload) {
-  protocol::Frame f;
-  f.board = static_cast<uint8_t>(board);
-  f.type = type;
-  f.sequence = sequence;
-  f.payload = std::move(payload);
-  return protocol::encodeFrame(f);
+  return protocol::encodeFrame(board, type, sequence, std::move(payload));
 }
 
 template <typename Board>

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <mutex>
+#include <optional>
 
 #include "robot_driver/emulation/pseudo_terminal.h"
 #include "robot_driver/emulation/reading_encoding.h"
@@ -60,20 +61,16 @@ struct BoardEmulators::Impl {
   mutable std::mutex mutex;
   BoardCommandListener* listener = nullptr;
   std::array<Channel, 4> channels;
-  std::vector<Command> commands;  // decoded during poll(), dispatched after the lock is released
-  double latest_stamp = 0.0;      // board time of answers that carry one
+  std::vector<Command> commands;    // decoded during poll(), dispatched after the lock is released
+  double latest_stamp = 0.0;        // board time of answers that carry one, without a clock
+  std::optional<double> poll_time;  // options.clock() at the start of this poll()
 
   explicit Impl(EmulatorOptions o) : options(std::move(o)), steps(options.turret_step_deg) {}
 
   Channel& channel(Board b) { return channels[static_cast<std::size_t>(b)]; }
 
   void send(Channel& c, uint8_t type, std::vector<uint8_t> payload) {
-    p::Frame f;
-    f.board = static_cast<uint8_t>(frameBoardId(c.board));
-    f.type = type;
-    f.sequence = c.sequence++;
-    f.payload = std::move(payload);
-    c.pty->queue(p::encodeFrame(f));
+    c.pty->queue(p::encodeFrame(frameBoardId(c.board), type, c.sequence++, std::move(payload)));
     ++c.stats.messages_sent;
   }
 
@@ -86,9 +83,7 @@ struct BoardEmulators::Impl {
     send(c, p::msg::kAck, p::encode(p::Ack{command.type, command.sequence, status}));
   }
 
-  double boardNow() const {
-    return (options.clock ? options.clock() : latest_stamp) + options.board_clock_offset;
-  }
+  double boardNow() const { return poll_time.value_or(latest_stamp) + options.board_clock_offset; }
 
   void turretPosition(Channel& c, uint8_t turret, uint16_t step) {
     p::TurretPosition m;
@@ -235,8 +230,12 @@ void BoardEmulators::onBeacon(const BeaconReading& reading) {
 void BoardEmulators::poll() {
   std::vector<Command> commands;
   BoardCommandListener* listener = nullptr;
+  // Outside the lock: the clock may take a lock of its own that is held while readings come.
+  std::optional<double> now;
+  if (impl_->options.clock) now = impl_->options.clock();
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
+    impl_->poll_time = now;
     for (Channel& c : impl_->channels) {
       const std::vector<uint8_t> in = c.pty->readAvailable();
       c.stats.bytes_received += in.size();

@@ -182,14 +182,12 @@ TEST(BoardEmulators, WheelSpeedCommandsAndCorruptCommands) {
   BoardEmulators e(&rec);
   DriverEnd driver(e.devicePath(Board::kEncoders));
   ASSERT_TRUE(driver.ok());
-  p::Frame f;
-  f.board = static_cast<uint8_t>(p::BoardId::kMotor);
-  f.type = p::msg::kSetWheelSpeeds;
-  f.payload = p::encode(p::WheelSpeeds{-300, 450});
-  auto corrupt = p::encodeFrame(f);
+  const auto command = p::encodeFrame(p::BoardId::kMotor, p::msg::kSetWheelSpeeds, 0,
+                                      p::encode(p::WheelSpeeds{-300, 450}));
+  auto corrupt = command;
   corrupt[8] ^= 1;
   driver.write(corrupt);
-  driver.write(p::encodeFrame(f));
+  driver.write(command);
   pollUntil(e, [&] { return !rec.speeds.empty(); });
   ASSERT_EQ(rec.speeds.size(), 1u);
   EXPECT_DOUBLE_EQ(rec.speeds[0].first, -0.3);

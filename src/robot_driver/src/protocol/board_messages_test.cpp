@@ -132,15 +132,9 @@ std::string hex(const std::vector<uint8_t>& bytes) {
   return out;
 }
 
-std::vector<uint8_t> frame(BoardId board, uint8_t type, uint8_t sequence,
-                           std::vector<uint8_t> payload) {
-  Frame f;
-  f.board = static_cast<uint8_t>(board);
-  f.type = type;
-  f.sequence = sequence;
-  f.payload = std::move(payload);
-  return encodeFrame(f);
-}
+const auto frame = [](BoardId board, uint8_t type, uint8_t sequence, std::vector<uint8_t> payload) {
+  return encodeFrame(board, type, sequence, std::move(payload));
+};
 
 // The worked examples of doc/board_protocol.md, byte for byte.
 TEST(BoardMessages, SpecWorkedExamples) {

@@ -29,6 +29,16 @@ std::vector<uint8_t> encodeFrame(const Frame& frame) {
   return out;
 }
 
+std::vector<uint8_t> encodeFrame(BoardId board, uint8_t type, uint8_t sequence,
+                                 std::vector<uint8_t> payload) {
+  Frame f;
+  f.board = static_cast<uint8_t>(board);
+  f.type = type;
+  f.sequence = sequence;
+  f.payload = std::move(payload);
+  return encodeFrame(f);
+}
+
 const char* frameErrorName(FrameError error) {
   switch (error) {
     case FrameError::kUnsupportedVersion:

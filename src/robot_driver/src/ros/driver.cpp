@@ -344,6 +344,25 @@ void Driver::onHeading(const boards::CompassOutput& h) {
   heading_pub_.publish(msg);
 }
 
+float Driver::rangeValue(bool echo, double range, double min_range, double max_range,
+                         const char* sensor) {
+  const auto c = sonar::classifyRange(echo, range, min_range, max_range);
+  if (c == sonar::RangeClass::kTooClose || c == sonar::RangeClass::kTooFar) {
+    sonar_.out_of_limits.add(std::string(sensor) + ": " + rangeClassName(c));
+  }
+  return sonar::rep117Range(c, range);
+}
+
+void Driver::turretMoved(uint8_t turret, double angle, const ros::Time& stamp) {
+  turret_angle_[turret] = angle;
+  if (params_.publish_sensor_tf) publishTurretTransform(turret, angle, stamp);
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = {"turret_front_joint", "turret_rear_joint"};
+  joints.position = {turret_angle_[0], turret_angle_[1]};
+  turret_joints_pub_.publish(joints);
+}
+
 void Driver::onBelt(const boards::BeltEcho& e) {
   ++sonar_.outputs;
   sonar_.last_output = ros::Time::now();
@@ -355,11 +374,7 @@ void Driver::onBelt(const boards::BeltEcho& e) {
   }
   r.max_range = static_cast<float>(max_range);
   r.header.stamp = ros::Time(e.stamp);
-  const auto c = sonar::classifyRange(e.echo, e.range, r.min_range, max_range);
-  if (c == sonar::RangeClass::kTooClose || c == sonar::RangeClass::kTooFar) {
-    sonar_.out_of_limits.add(std::string("belt: ") + rangeClassName(c));
-  }
-  r.range = sonar::rep117Range(c, e.range);
+  r.range = rangeValue(e.echo, e.range, r.min_range, max_range, "belt");
   belt_pubs_[e.transducer].publish(r);
 }
 
@@ -367,34 +382,17 @@ void Driver::onTurret(const boards::TurretEcho& e) {
   ++sonar_.outputs;
   sonar_.last_output = ros::Time::now();
   const ros::Time stamp(e.stamp);
-  turret_angle_[e.turret] = e.angle;
-  if (params_.publish_sensor_tf) publishTurretTransform(e.turret, e.angle, stamp);
   for (std::size_t k = 0; k < 3; ++k) {
     sensor_msgs::Range r = turret_ranges_[e.turret][k];
     r.header.stamp = stamp;
-    const auto c = sonar::classifyRange(e.echo[k], e.range[k], r.min_range, r.max_range);
-    if (c == sonar::RangeClass::kTooClose || c == sonar::RangeClass::kTooFar) {
-      sonar_.out_of_limits.add(std::string("turret: ") + rangeClassName(c));
-    }
-    r.range = sonar::rep117Range(c, e.range[k]);
+    r.range = rangeValue(e.echo[k], e.range[k], r.min_range, r.max_range, "turret");
     turret_pubs_[e.turret][k].publish(r);
   }
-  sensor_msgs::JointState joints;
-  joints.header.stamp = stamp;
-  joints.name = {"turret_front_joint", "turret_rear_joint"};
-  joints.position = {turret_angle_[0], turret_angle_[1]};
-  turret_joints_pub_.publish(joints);
+  turretMoved(e.turret, e.angle, stamp);
 }
 
 void Driver::onTurretPosition(const boards::TurretPosition& pos) {
-  turret_angle_[pos.turret] = pos.angle;
-  const ros::Time stamp(pos.stamp);
-  if (params_.publish_sensor_tf) publishTurretTransform(pos.turret, pos.angle, stamp);
-  sensor_msgs::JointState joints;
-  joints.header.stamp = stamp;
-  joints.name = {"turret_front_joint", "turret_rear_joint"};
-  joints.position = {turret_angle_[0], turret_angle_[1]};
-  turret_joints_pub_.publish(joints);
+  turretMoved(pos.turret, pos.angle, ros::Time(pos.stamp));
 }
 
 void Driver::onBeaconRange(const boards::BeaconRangeOutput& r) {
@@ -409,254 +407,6 @@ void Driver::onBeaconRange(const boards::BeaconRangeOutput& r) {
   const double sd = params_.robot.beacon_receivers.range_stddev;
   msg.variance = sd * sd;
   beacon_pub_.publish(msg);
-}
-
-// ---- commands ----
-
-void Driver::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(command_mutex_);
-  last_cmd_vel_ = *msg;
-  last_cmd_vel_time_ = ros::Time::now();
-}
-
-void Driver::sendWheelSpeeds(const ros::TimerEvent&) {
-  double linear = 0.0, angular = 0.0;
-  {
-    std::lock_guard<std::mutex> lock(command_mutex_);
-    const bool fresh = !last_cmd_vel_time_.isZero() &&
-                       (ros::Time::now() - last_cmd_vel_time_).toSec() <= params_.cmd_vel_timeout;
-    if (fresh) {
-      linear = last_cmd_vel_.linear.x;
-      angular = last_cmd_vel_.angular.z;
-    }
-  }
-  const auto [left, right] =
-      boards::EncoderBoard::wheelSpeeds(linear, angular, params_.robot.wheels.track);
-  std::lock_guard<std::mutex> lock(encoders_.mutex);
-  encoders_.transport->write(encoder_board_->wheelSpeedCommand(left, right));
-}
-
-void Driver::onSonarConnected() {
-  std::lock_guard<std::mutex> lock(sonar_.mutex);
-  sonar_.transport->write(sonar_board_->identRequest());
-  p::BeltPattern pattern;
-  double range;
-  {
-    std::lock_guard<std::mutex> command_lock(command_mutex_);
-    pattern = belt_pattern_;
-    range = belt_max_range_;
-  }
-  // Re-applies the current mode after a (re)connection; its acknowledgement is not awaited.
-  uint8_t sequence = 0;
-  sonar_.transport->write(sonar_board_->modeCommand(pattern, range, &sequence));
-}
-
-bool Driver::sendSonarCommand(const std::vector<uint8_t>& bytes, uint8_t type, uint8_t sequence,
-                              std::string* message) {
-  if (!sonar_.transport->stats().connected) {
-    *message = "sonar board not connected (" + sonar_.transport->stats().last_error + ")";
-    sonar_board_->acks().wait(type, sequence, std::chrono::milliseconds(0));  // forget it
-    return false;
-  }
-  sonar_.transport->write(bytes);
-  const auto status = sonar_board_->acks().wait(
-      type, sequence,
-      std::chrono::milliseconds(static_cast<int64_t>(params_.command_timeout * 1000)));
-  if (!status) {
-    *message = "no acknowledgement from the sonar board within " +
-               std::to_string(params_.command_timeout) + " s";
-    return false;
-  }
-  if (*status != p::AckStatus::kOk) {
-    *message = std::string("sonar board refused the command: ") + p::ackStatusName(*status);
-    return false;
-  }
-  *message = "ok";
-  return true;
-}
-
-bool Driver::setSonarMode(fusion_msgs::SetSonarMode::Request& req,
-                          fusion_msgs::SetSonarMode::Response& res) {
-  const auto& belt = params_.robot.sonar_belt;
-  if (req.pattern > fusion_msgs::SetSonarMode::Request::PATTERN_ALTERNATING) {
-    res.success = false;
-    res.message = "pattern must be 0 (front only), 1 (circular) or 2 (alternating)";
-    return true;
-  }
-  if (!(req.max_range >= belt.min_range && req.max_range <= belt.max_range)) {
-    res.success = false;
-    res.message = "max_range must lie within [" + std::to_string(belt.min_range) + ", " +
-                  std::to_string(belt.max_range) + "] m";
-    return true;
-  }
-  std::lock_guard<std::mutex> in_flight(service_mutex_);
-  const auto pattern = static_cast<p::BeltPattern>(req.pattern);
-  std::vector<uint8_t> bytes;
-  uint8_t sequence = 0;
-  {
-    std::lock_guard<std::mutex> lock(sonar_.mutex);
-    bytes = sonar_board_->modeCommand(pattern, req.max_range, &sequence);
-  }
-  res.success = sendSonarCommand(bytes, p::msg::kSetSonarMode, sequence, &res.message);
-  if (res.success) {
-    std::lock_guard<std::mutex> lock(command_mutex_);
-    belt_pattern_ = pattern;
-    belt_max_range_ = req.max_range;
-  }
-  return true;
-}
-
-bool Driver::turretCommand(fusion_msgs::TurretCommand::Request& req,
-                           fusion_msgs::TurretCommand::Response& res) {
-  if (req.turret > fusion_msgs::TurretCommand::Request::TURRET_REAR) {
-    res.success = false;
-    res.message = "turret must be 0 (front) or 1 (rear)";
-    return true;
-  }
-  if (req.command > fusion_msgs::TurretCommand::Request::COMMAND_POINT_TO ||
-      !std::isfinite(req.angle)) {
-    res.success = false;
-    res.message = "command must be 0 (reset) or 1 (point to a finite angle)";
-    return true;
-  }
-  std::lock_guard<std::mutex> in_flight(service_mutex_);
-  std::vector<uint8_t> bytes;
-  uint8_t sequence = 0, type = 0;
-  {
-    std::lock_guard<std::mutex> lock(sonar_.mutex);
-    if (req.command == fusion_msgs::TurretCommand::Request::COMMAND_RESET) {
-      bytes = sonar_board_->turretResetCommand(req.turret, &sequence);
-      type = p::msg::kTurretReset;
-      res.angle = 0.0;
-    } else {
-      bytes = sonar_board_->turretPointCommand(req.turret, req.angle, &res.angle, &sequence);
-      type = p::msg::kTurretPoint;
-    }
-  }
-  res.success = sendSonarCommand(bytes, type, sequence, &res.message);
-  return true;
-}
-
-// ---- diagnostics ----
-
-void Driver::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s,
-                          const boards::LinkStats& link) {
-  s.add("frames", link.frames);
-  s.add("lost frames (sequence gaps)", link.lost_frames);
-  s.add("discarded bytes", link.discarded_bytes);
-  s.add("board clock offset (s)", link.clock_offset);
-  s.add("last frame delay (s)", link.last_delay);
-  s.add("board clock resets", link.clock_resets);
-  s.add("clock synchronisations (IDENT)", link.time_syncs);
-  s.add("firmware", link.ident ? std::to_string(link.ident->firmware_major) + "." +
-                                     std::to_string(link.ident->firmware_minor)
-                               : std::string("unknown"));
-}
-
-namespace {
-
-void addCommon(diagnostic_updater::DiagnosticStatusWrapper& s, const transport::SerialTransport& t,
-               uint64_t outputs, uint64_t before_clock) {
-  const transport::TransportStats ts = t.stats();
-  s.add("port", t.settings().device);
-  s.add("baud", t.settings().baud);
-  s.add("connected", ts.connected);
-  s.add("connections", ts.connections);
-  s.add("bytes read", ts.bytes_read);
-  s.add("bytes written", ts.bytes_written);
-  s.add("bytes dropped while disconnected", ts.bytes_dropped);
-  s.add("stale bytes discarded after opening", ts.stale_bytes);
-  s.add("bytes received before ROS time started", before_clock);
-  s.add("published readings", outputs);
-  if (!ts.last_error.empty()) s.add("last error", ts.last_error);
-}
-
-void addCounts(diagnostic_updater::DiagnosticStatusWrapper& s, const std::string& prefix,
-               const diagnostics::EventCounter& c) {
-  s.add(prefix, c.total());
-  for (const auto& [reason, n] : c.byReason()) s.add(prefix + ": " + reason, n);
-}
-
-}  // namespace
-
-// Level: ERROR when disconnected, WARN when stale or when rejections grew since the last
-// report, else OK.
-static void summarise(diagnostic_updater::DiagnosticStatusWrapper& s,
-                      const transport::SerialTransport& t, const ros::Time& last_output,
-                      double stale_after, uint64_t rejected, uint64_t* reported) {
-  using diagnostic_msgs::DiagnosticStatus;
-  const transport::TransportStats ts = t.stats();
-  const double silent = last_output.isZero() ? -1.0 : (ros::Time::now() - last_output).toSec();
-  if (!ts.connected) {
-    s.summary(DiagnosticStatus::ERROR, "not connected: " + ts.last_error);
-  } else if (last_output.isZero()) {
-    s.summary(DiagnosticStatus::WARN, "connected, no data yet");
-  } else if (silent > stale_after) {
-    s.summary(DiagnosticStatus::WARN, "no data for " + std::to_string(silent) + " s");
-  } else if (rejected > *reported) {
-    s.summary(DiagnosticStatus::WARN,
-              std::to_string(rejected - *reported) + " rejected since the last report");
-  } else {
-    s.summary(DiagnosticStatus::OK, "ok");
-  }
-  *reported = rejected;
-}
-
-void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {
-  std::lock_guard<std::mutex> lock(encoders_.mutex);
-  const boards::LinkStats link = encoder_board_->stats();
-  addCommon(s, *encoders_.transport, encoders_.outputs, encoders_.dropped_before_clock);
-  diagnoseLink(s, link);
-  s.add("glitches", encoder_board_->tracker().glitches());
-  s.add("counter re-anchorings", encoder_board_->tracker().resyncs());
-  s.add("dynamo trusted", encoder_board_->tracker().dynamoTrusted());
-  addCounts(s, "rejected", link.rejected);
-  summarise(s, *encoders_.transport, encoders_.last_output,
-            params_.stale_periods * encoders_.period, link.rejected.total(),
-            &encoders_.reported_rejections);
-}
-
-void Driver::diagnoseCompass(diagnostic_updater::DiagnosticStatusWrapper& s) {
-  std::lock_guard<std::mutex> lock(compass_.mutex);
-  const boards::CompassStats cs = compass_device_->stats();
-  addCommon(s, *compass_.transport, compass_.outputs, compass_.dropped_before_clock);
-  s.add("sentences", cs.sentences);
-  s.add("headings", cs.headings);
-  s.add("discarded bytes", cs.discarded_bytes);
-  addCounts(s, "rejected", cs.rejected);
-  addCounts(s, "ignored", cs.ignored);
-  summarise(s, *compass_.transport, compass_.last_output, params_.stale_periods * compass_.period,
-            cs.rejected.total(), &compass_.reported_rejections);
-}
-
-void Driver::diagnoseSonar(diagnostic_updater::DiagnosticStatusWrapper& s) {
-  std::lock_guard<std::mutex> lock(sonar_.mutex);
-  const boards::LinkStats link = sonar_board_->stats();
-  addCommon(s, *sonar_.transport, sonar_.outputs, sonar_.dropped_before_clock);
-  diagnoseLink(s, link);
-  {
-    std::lock_guard<std::mutex> command_lock(command_mutex_);
-    s.add("belt pattern", static_cast<int>(belt_pattern_));
-    s.add("belt max range (m)", belt_max_range_);
-  }
-  s.add("turret_front angle (rad)", turret_angle_[0]);
-  s.add("turret_rear angle (rad)", turret_angle_[1]);
-  addCounts(s, "rejected", link.rejected);
-  addCounts(s, "out of limits", sonar_.out_of_limits);
-  summarise(s, *sonar_.transport, sonar_.last_output, params_.stale_periods * sonar_.period,
-            link.rejected.total() + sonar_.out_of_limits.total(), &sonar_.reported_rejections);
-}
-
-void Driver::diagnoseBeacons(diagnostic_updater::DiagnosticStatusWrapper& s) {
-  std::lock_guard<std::mutex> lock(beacons_.mutex);
-  const boards::LinkStats link = beacon_board_->stats();
-  addCommon(s, *beacons_.transport, beacons_.outputs, beacons_.dropped_before_clock);
-  diagnoseLink(s, link);
-  s.add("emitters", params_.beacons.emitters.size());
-  addCounts(s, "rejected", link.rejected);
-  addCounts(s, "no signal", beacon_board_->noSignal());
-  summarise(s, *beacons_.transport, beacons_.last_output, params_.stale_periods * beacons_.period,
-            link.rejected.total(), &beacons_.reported_rejections);
 }
 
 }  // namespace ros_adapter

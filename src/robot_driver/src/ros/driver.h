@@ -62,6 +62,10 @@ class Driver {
   void onTurretPosition(const boards::TurretPosition& p);
   void onBeaconRange(const boards::BeaconRangeOutput& r);
   void publishTurretTransform(uint8_t turret, double angle, const ros::Time& stamp);
+  // Records a turret's angle; publishes its frame and the turrets' joint states.
+  void turretMoved(uint8_t turret, double angle, const ros::Time& stamp);
+  // REP-117 range of an echo; counts echoes outside the limits.
+  float rangeValue(bool echo, double range, double min_range, double max_range, const char* sensor);
   void republishTurretTransforms(const ros::TimerEvent&);
 
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);

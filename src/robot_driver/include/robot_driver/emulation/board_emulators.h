@@ -51,6 +51,7 @@ struct EmulatorOptions {
   // The time now, in the readings' time base (e.g. the simulator's clock). Answers the
   // boards send on their own (IDENT, turret positions) carry it as board time; the driver
   // uses IDENT answers to synchronise its clock estimate. Unset: the latest reading's stamp.
+  // Called by poll() before it takes its lock.
   std::function<double()> clock;
 };
 

@@ -38,6 +38,8 @@ struct Frame {
 
 // Serialises a frame; the payload must not exceed kMaxPayload (throws std::length_error).
 std::vector<uint8_t> encodeFrame(const Frame& frame);
+std::vector<uint8_t> encodeFrame(BoardId board, uint8_t type, uint8_t sequence,
+                                 std::vector<uint8_t> payload);
 
 // Why the decoder dropped bytes that looked like the start of a frame.
 enum class FrameError : uint8_t {
