@@ -9,15 +9,12 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "robot_driver/sonar/range_limits.h"
 
 namespace robot_driver {
 namespace ros_adapter {
-
-namespace p = protocol;
 
 namespace {
 
