@@ -240,13 +240,17 @@ void BoardEmulators::poll() {
       const std::vector<uint8_t> in = c.pty->readAvailable();
       c.stats.bytes_received += in.size();
       if (c.decoder) c.decoder->feed(in);
-      c.pty->flush();
     }
     commands.swap(impl_->commands);
     listener = impl_->listener;
   }
-  if (listener == nullptr) return;
-  for (const Command& command : commands) command(*listener);
+  // A board acts on a command before it acknowledges it: the listener sees every command
+  // before the driver can see its acknowledgement.
+  if (listener != nullptr) {
+    for (const Command& command : commands) command(*listener);
+  }
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  for (Channel& c : impl_->channels) c.pty->flush();
 }
 
 void BoardEmulators::injectBytes(Board board, const std::vector<uint8_t>& bytes) {

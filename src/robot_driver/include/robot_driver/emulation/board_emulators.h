@@ -82,8 +82,9 @@ class BoardEmulators : public ReadingSink {
   void onTurret(const TurretReading& reading) override;
   void onBeacon(const BeaconReading& reading) override;
 
-  // Non-blocking: writes the pending bytes, reads the driver's commands, passes the valid
-  // ones to the listener and queues the boards' answers. Call it at least as often as the
+  // Non-blocking: reads the driver's commands, passes the valid ones to the listener, then
+  // writes the pending bytes with the boards' answers (so the listener has seen a command
+  // before the driver can see its acknowledgement). Call it at least as often as the
   // fastest device produces readings (e.g. 100 Hz).
   void poll();
 
