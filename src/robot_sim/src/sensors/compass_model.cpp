@@ -1,0 +1,47 @@
+#include "robot_sim/sensors/compass_model.h"
+
+#include <cmath>
+
+namespace robot_sim {
+namespace {
+
+// Signed difference a - b of two headings, in (-180, 180].
+double headingDifference(double a, double b) { return radToDeg(wrapAngle(degToRad(a - b))); }
+
+}  // namespace
+
+double magneticHeadingDeg(double true_heading_deg, double variation_deg) {
+  return wrapDegrees360(true_heading_deg - variation_deg);
+}
+
+double deviationDeg(const CompassParameters& p, double magnetic_heading_deg) {
+  const double psi = degToRad(magnetic_heading_deg);
+  const auto& d = p.deviation;
+  return d[0] + d[1] * std::sin(psi) + d[2] * std::cos(psi) + d[3] * std::sin(2 * psi) +
+         d[4] * std::cos(2 * psi);
+}
+
+double CompassModel::sensedHeadingDeg(double yaw, const Eigen::Vector2d& position,
+                                      const MagneticField& field) const {
+  const double magnetic = magneticHeadingDeg(trueHeadingDeg(yaw), field.variationDeg());
+  return wrapDegrees360(magnetic - deviationDeg(parameters_, magnetic) +
+                        field.disturbanceDeg(position));
+}
+
+void CompassModel::integrate(double dt, double sensed_heading_deg) {
+  if (dt <= 0.0) return;
+  const double tau = parameters_.time_constant;
+  const double gain = tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
+  // Follow the shorter way round, as the needle does.
+  lagged_deg_ =
+      wrapDegrees360(lagged_deg_ + gain * headingDifference(sensed_heading_deg, lagged_deg_));
+}
+
+double CompassModel::read(RandomStream& random, double offset_deg) const {
+  double h = lagged_deg_ + random.gaussian(parameters_.noise_stddev_deg) + offset_deg;
+  if (parameters_.resolution_deg > 0.0)
+    h = std::round(h / parameters_.resolution_deg) * parameters_.resolution_deg;
+  return wrapDegrees360(h);
+}
+
+}  // namespace robot_sim

@@ -1,0 +1,140 @@
+#include "robot_sim/sim/sim_config.h"
+
+#include "robot_sim/common/yaml_reader.h"
+
+namespace robot_sim {
+
+SimConfig defaultSimConfig(const RobotDescription& robot) {
+  SimConfig c;
+  c.compass.time_constant = robot.compass_time_constant;
+  c.beacons.range_stddev = robot.beacon_range_stddev;
+  c.belt.half_angle = robot.belt_field_of_view / 2;
+  c.belt.min_range = robot.belt_min_range;
+  c.belt.max_range = robot.belt_max_range;
+  c.turret = c.belt;
+  c.turret.half_angle = robot.turret_field_of_view / 2;
+  c.turret.min_range = robot.turret_min_range;
+  c.turret.max_range = robot.turret_max_range;
+  return c;
+}
+
+namespace {
+
+void readSonar(const YamlReader& s, SonarParameters& p) {
+  p.critical_angle =
+      degToRad(s.number("critical_angle_deg", radToDeg(p.critical_angle), 0.0, 90.0));
+  p.range_stddev = s.number("range_stddev", p.range_stddev, 0.0, 10.0);
+  p.range_stddev_per_metre = s.number("range_stddev_per_metre", p.range_stddev_per_metre, 0.0, 1.0);
+  p.miss_probability = s.number("miss_probability", p.miss_probability, 0.0, 1.0);
+  p.spurious_probability = s.number("spurious_probability", p.spurious_probability, 0.0, 1.0);
+}
+
+}  // namespace
+
+SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) {
+  SimConfig c = defaultSimConfig(robot);
+  const YamlReader doc = YamlReader::loadFile(path);
+  c.seed = static_cast<uint64_t>(doc.number("seed", 1.0, 0.0, 9.0e15));
+  c.physics_step = doc.number("physics_step", c.physics_step, 1e-4, 0.1);
+  c.truth_rate = doc.number("truth_rate", c.truth_rate, 0.1, 1000.0);
+
+  const YamlReader m = doc.childOrEmpty("motion");
+  auto& mp = c.motion;
+  mp.motor_time_constant = m.number("motor_time_constant", mp.motor_time_constant, 0.0, 10.0);
+  mp.speed_noise_stddev = m.number("speed_noise_stddev", mp.speed_noise_stddev, 0.0, 1.0);
+  mp.speed_noise_correlation_time =
+      m.number("speed_noise_correlation_time", mp.speed_noise_correlation_time, 0.0, 100.0);
+  mp.slip_mean = m.number("slip_mean", mp.slip_mean, -0.5, 0.9);
+  mp.slip_stddev = m.number("slip_stddev", mp.slip_stddev, 0.0, 0.5);
+  mp.slip_correlation_time =
+      m.number("slip_correlation_time", mp.slip_correlation_time, 0.0, 100.0);
+  mp.radius_scale_left = m.number("radius_scale_left", mp.radius_scale_left, 0.5, 1.5);
+  mp.radius_scale_right = m.number("radius_scale_right", mp.radius_scale_right, 0.5, 1.5);
+  c.command_timeout = m.number("command_timeout", c.command_timeout, 0.0, 1e6);
+
+  const YamlReader w = doc.childOrEmpty("wheel_board");
+  c.wheel_phase = w.number("phase", c.wheel_phase, 0.0, 100.0);
+  c.wheel_board.dynamo_stddev = w.number("dynamo_stddev", c.wheel_board.dynamo_stddev, 0.0, 1.0);
+  c.wheel_board.dynamo_scale_error =
+      w.number("dynamo_scale_error", c.wheel_board.dynamo_scale_error, -0.5, 0.5);
+  c.wheel_board.glitch_probability =
+      w.number("glitch_probability", c.wheel_board.glitch_probability, 0.0, 1.0);
+
+  const YamlReader k = doc.childOrEmpty("compass");
+  c.compass_phase = k.number("phase", c.compass_phase, 0.0, 100.0);
+  c.compass.noise_stddev_deg = k.number("noise_stddev_deg", c.compass.noise_stddev_deg, 0.0, 90.0);
+  c.compass.resolution_deg = k.number("resolution_deg", c.compass.resolution_deg, 0.0, 10.0);
+  if (k.has("deviation_deg")) {
+    const auto d = k.get<std::vector<double>>("deviation_deg");
+    if (d.size() != 5) throw k.error("deviation_deg needs 5 coefficients [A, B, C, D, E]");
+    for (int i = 0; i < 5; ++i) c.compass.deviation[i] = d[i];
+  }
+
+  const YamlReader b = doc.childOrEmpty("beacons");
+  c.beacon_phase = b.number("phase", c.beacon_phase, 0.0, 100.0);
+  c.beacons.max_range = b.number("max_range", c.beacons.max_range, 0.1, 1e4);
+  c.beacons.emitter_clearance =
+      b.number("emitter_clearance", c.beacons.emitter_clearance, 0.0, 5.0);
+
+  const YamlReader s = doc.childOrEmpty("sonar");
+  readSonar(s, c.belt);
+  readSonar(s, c.turret);
+  c.belt.min_range = s.number("dead_zone", c.belt.min_range, 0.0, c.belt.max_range);
+  c.belt_phase = s.number("belt_phase", c.belt_phase, 0.0, 100.0);
+  const std::string pattern = s.get<std::string>("pattern", "circular");
+  using P = robot_driver::emulation::SonarPattern;
+  if (pattern == "circular")
+    c.pattern = P::kCircular;
+  else if (pattern == "front_only")
+    c.pattern = P::kFrontOnly;
+  else if (pattern == "alternating")
+    c.pattern = P::kAlternating;
+  else
+    throw s.error("pattern must be circular, front_only or alternating");
+  c.surfaces.window_cells =
+      static_cast<int>(s.number("surface_window_cells", c.surfaces.window_cells, 1, 10));
+  c.surfaces.corner_eigen_ratio =
+      s.number("corner_eigen_ratio", c.surfaces.corner_eigen_ratio, 0.0, 1.0);
+
+  const YamlReader t = doc.childOrEmpty("turrets");
+  if (t.has("phases")) c.turret_phases = t.get<std::vector<double>>("phases");
+  c.turret_mechanism.turn_rate =
+      degToRad(t.number("turn_rate_deg", radToDeg(c.turret_mechanism.turn_rate), 0.0, 1e5));
+  c.turret_mechanism.missed_step_probability =
+      t.number("missed_step_probability", c.turret_mechanism.missed_step_probability, 0.0, 1.0);
+
+  const YamlReader cams = doc.childOrEmpty("cameras");
+  c.camera_phase = cams.number("phase", c.camera_phase, 0.0, 100.0);
+  for (const auto& u : cams.sequence("units")) {
+    CameraParameters p;
+    p.name = u.get<std::string>("name");
+    p.mount = {u.number("x", 0.0, -10, 10), u.number("y", 0.0, -10, 10),
+               degToRad(u.number("yaw_deg", 0.0, -360, 360))};
+    p.z = u.number("z", p.z, 0.0, 10.0);
+    p.field_of_view = degToRad(u.number("fov_deg", 45.0, 1.0, 170.0));
+    p.width = static_cast<int>(u.number("width", p.width, 1, 4096));
+    p.height = static_cast<int>(u.number("height", p.height, 1, 4096));
+    p.rate = u.number("rate", p.rate, 1e-3, 100.0);
+    p.max_range = u.number("max_range", p.max_range, 0.1, 1e4);
+    p.noise_stddev = u.number("noise_stddev", p.noise_stddev, 0.0, 255.0);
+    p.depth = u.get<bool>("depth", p.depth);
+    c.cameras.push_back(p);
+  }
+
+  const YamlReader r = doc.childOrEmpty("route");
+  auto& rp = c.route;
+  c.route_enabled = r.get<bool>("enabled", c.route_enabled);
+  rp.control_period = r.number("control_period", rp.control_period, 1e-3, 10.0);
+  rp.arrival_tolerance = r.number("arrival_tolerance", rp.arrival_tolerance, 0.01, 10.0);
+  rp.turn_in_place_angle =
+      degToRad(r.number("turn_in_place_deg", radToDeg(rp.turn_in_place_angle), 1.0, 180.0));
+  rp.heading_gain = r.number("heading_gain", rp.heading_gain, 0.0, 100.0);
+  rp.max_yaw_rate = r.number("max_yaw_rate", rp.max_yaw_rate, 0.01, 100.0);
+  rp.slow_down_distance = r.number("slow_down_distance", rp.slow_down_distance, 0.0, 100.0);
+  rp.min_speed = r.number("min_speed", rp.min_speed, 0.0, 10.0);
+
+  if (doc.has("links")) c.links = doc.get<std::vector<std::string>>("links");
+  return c;
+}
+
+}  // namespace robot_sim
