@@ -12,5 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>boost</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>
