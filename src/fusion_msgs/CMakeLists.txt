@@ -7,9 +7,12 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 add_message_files(FILES
   BeaconRange.msg
   CompassHeading.msg
+  FaultState.msg
   InformationContribution.msg
+  LinkState.msg
   NodeEstimate.msg
   OdometryIncrement.msg
+  SensorFault.msg
   SensorStatus.msg
   WheelTicks.msg
 )

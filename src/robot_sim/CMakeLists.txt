@@ -9,6 +9,19 @@ find_package(catkin REQUIRED COMPONENTS ${ROBOT_SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 
+# The core links robot_driver's ROS-free libraries only, not everything robot_driver
+# brings (roscpp): a target under catkin_make, a file path under colcon.
+foreach(_lib ${robot_driver_LIBRARIES})
+  if(_lib MATCHES "robot_driver_core(\\.so)?$")
+    set(ROBOT_DRIVER_CORE_LIBRARY ${_lib})
+  elseif(_lib MATCHES "robot_driver_emulation(\\.so)?$")
+    set(ROBOT_DRIVER_EMULATION_LIBRARY ${_lib})
+  endif()
+endforeach()
+if(NOT ROBOT_DRIVER_CORE_LIBRARY OR NOT ROBOT_DRIVER_EMULATION_LIBRARY)
+  message(FATAL_ERROR "robot_driver does not export robot_driver_core and robot_driver_emulation")
+endif()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES robot_sim_core
@@ -31,14 +44,14 @@ foreach(_area ${ROBOT_SIM_CORE_AREAS})
 endforeach()
 add_library(robot_sim_core ${ROBOT_SIM_CORE_SOURCES})
 target_include_directories(robot_sim_core SYSTEM PUBLIC ${robot_driver_INCLUDE_DIRS})
-target_link_libraries(robot_sim_core Eigen3::Eigen yaml-cpp)
+target_link_libraries(robot_sim_core ${ROBOT_DRIVER_CORE_LIBRARY} Eigen3::Eigen yaml-cpp)
 set_target_properties(robot_sim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The ROS node: a thin adapter around the core.
 file(GLOB ROBOT_SIM_NODE_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 list(FILTER ROBOT_SIM_NODE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_executable(robot_sim ${ROBOT_SIM_NODE_SOURCES})
-target_link_libraries(robot_sim robot_sim_core ${catkin_LIBRARIES})
+target_link_libraries(robot_sim robot_sim_core ${ROBOT_DRIVER_EMULATION_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(robot_sim ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)

@@ -1,5 +1,6 @@
 #include "robot_sim/common/yaml_reader.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace robot_sim {
@@ -9,6 +10,21 @@ YamlReader YamlReader::loadFile(const std::string& path) {
     return YamlReader(YAML::LoadFile(path), path);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+void YamlReader::expectKeys(const std::vector<std::string>& known) const {
+  if (!node_.IsMap()) {
+    if (node_.IsNull()) return;
+    throw error("must be a map of keys");
+  }
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw error("unknown key '" + key + "' (known: " + list + ")");
+    }
   }
 }
 

@@ -43,8 +43,8 @@ TEST(RobotDescription, NamesTheBadKey) {
     loadRobotDescription(path);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("wheels"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
   std::remove(path.c_str());
 }

@@ -14,17 +14,10 @@ double magneticHeadingDeg(double true_heading_deg, double variation_deg) {
   return wrapDegrees360(true_heading_deg - variation_deg);
 }
 
-double deviationDeg(const CompassParameters& p, double magnetic_heading_deg) {
-  const double psi = degToRad(magnetic_heading_deg);
-  const auto& d = p.deviation;
-  return d[0] + d[1] * std::sin(psi) + d[2] * std::cos(psi) + d[3] * std::sin(2 * psi) +
-         d[4] * std::cos(2 * psi);
-}
-
 double CompassModel::sensedHeadingDeg(double yaw, const Eigen::Vector2d& position,
                                       const MagneticField& field) const {
   const double magnetic = magneticHeadingDeg(trueHeadingDeg(yaw), field.variationDeg());
-  return wrapDegrees360(magnetic - deviationDeg(parameters_, magnetic) +
+  return wrapDegrees360(parameters_.deviation.sensorFromMagnetic(magnetic) +
                         field.disturbanceDeg(position));
 }
 

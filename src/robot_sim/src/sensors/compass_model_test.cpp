@@ -17,14 +17,16 @@ TEST(CompassModel, HeadingsFollowTheNauticalConvention) {
 
 TEST(CompassModel, SensesVariationDeviationAndDisturbances) {
   CompassParameters p;
-  p.deviation = {1.0, 2.0, 0.0, 0.0, 0.0};  // A + B sin(psi)
+  p.deviation =
+      robot_driver::compass::DeviationTable({{0, 2.0}, {90, 3.0}, {180, -1.0}, {270, 0.0}});
   CompassModel m(p);
   MagneticField field(-2.0, {{"steel", {10, 10}, 2.0, 8.0}});
-  // Facing east: true 90, magnetic 92, deviation 1 + 2 sin(92) ~ 2.9988: sensor = magnetic - dev.
-  const double expected = 92.0 - (1.0 + 2.0 * std::sin(degToRad(92.0)));
-  EXPECT_NEAR(m.sensedHeadingDeg(0.0, {0, 0}, field), expected, 1e-9);
-  EXPECT_NEAR(m.sensedHeadingDeg(0.0, {10, 10}, field), expected + 8.0, 1e-9);
-  EXPECT_NEAR(deviationDeg(p, 270.0), 1.0 - 2.0, 1e-12);
+  // Facing east: true 90, magnetic 92. The sensor reads s with s + deviation(s) = 92; below
+  // 90 the deviation grows from 2 at 0 to 3 at 90, so s + 2 + s / 90 = 92.
+  const double sensed = m.sensedHeadingDeg(0.0, {0, 0}, field);
+  EXPECT_NEAR(sensed + p.deviation.deviation(sensed), 92.0, 1e-9);
+  EXPECT_NEAR(sensed, 90.0 / (1.0 + 1.0 / 90.0), 1e-9);
+  EXPECT_NEAR(m.sensedHeadingDeg(0.0, {10, 10}, field), sensed + 8.0, 1e-9);
 }
 
 TEST(CompassModel, LagsAsAFirstOrderSystem) {

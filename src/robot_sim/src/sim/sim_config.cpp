@@ -34,11 +34,16 @@ void readSonar(const YamlReader& s, SonarParameters& p) {
 SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) {
   SimConfig c = defaultSimConfig(robot);
   const YamlReader doc = YamlReader::loadFile(path);
+  doc.expectKeys({"seed", "physics_step", "truth_rate", "motion", "wheel_board", "compass",
+                  "beacons", "sonar", "turrets", "cameras", "route", "links", "node"});
   c.seed = static_cast<uint64_t>(doc.number("seed", 1.0, 0.0, 9.0e15));
   c.physics_step = doc.number("physics_step", c.physics_step, 1e-4, 0.1);
   c.truth_rate = doc.number("truth_rate", c.truth_rate, 0.1, 1000.0);
 
   const YamlReader m = doc.childOrEmpty("motion");
+  m.expectKeys({"motor_time_constant", "speed_noise_stddev", "speed_noise_correlation_time",
+                "slip_mean", "slip_stddev", "slip_correlation_time", "radius_scale_left",
+                "radius_scale_right", "command_timeout"});
   auto& mp = c.motion;
   mp.motor_time_constant = m.number("motor_time_constant", mp.motor_time_constant, 0.0, 10.0);
   mp.speed_noise_stddev = m.number("speed_noise_stddev", mp.speed_noise_stddev, 0.0, 1.0);
@@ -53,6 +58,7 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   c.command_timeout = m.number("command_timeout", c.command_timeout, 0.0, 1e6);
 
   const YamlReader w = doc.childOrEmpty("wheel_board");
+  w.expectKeys({"phase", "dynamo_stddev", "dynamo_scale_error", "glitch_probability"});
   c.wheel_phase = w.number("phase", c.wheel_phase, 0.0, 100.0);
   c.wheel_board.dynamo_stddev = w.number("dynamo_stddev", c.wheel_board.dynamo_stddev, 0.0, 1.0);
   c.wheel_board.dynamo_scale_error =
@@ -61,22 +67,35 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       w.number("glitch_probability", c.wheel_board.glitch_probability, 0.0, 1.0);
 
   const YamlReader k = doc.childOrEmpty("compass");
+  k.expectKeys({"phase", "noise_stddev_deg", "resolution_deg", "deviation_table"});
   c.compass_phase = k.number("phase", c.compass_phase, 0.0, 100.0);
   c.compass.noise_stddev_deg = k.number("noise_stddev_deg", c.compass.noise_stddev_deg, 0.0, 90.0);
   c.compass.resolution_deg = k.number("resolution_deg", c.compass.resolution_deg, 0.0, 10.0);
-  if (k.has("deviation_deg")) {
-    const auto d = k.get<std::vector<double>>("deviation_deg");
-    if (d.size() != 5) throw k.error("deviation_deg needs 5 coefficients [A, B, C, D, E]");
-    for (int i = 0; i < 5; ++i) c.compass.deviation[i] = d[i];
+  if (k.has("deviation_table")) {
+    std::vector<std::pair<double, double>> points;
+    for (const auto& p : k.get<std::vector<std::vector<double>>>("deviation_table")) {
+      if (p.size() != 2)
+        throw k.error("deviation_table entries are [sensor_heading_deg, deviation_deg]");
+      points.emplace_back(p[0], p[1]);
+    }
+    try {
+      c.compass.deviation = robot_driver::compass::DeviationTable(points);
+    } catch (const std::invalid_argument& e) {
+      throw k.error(std::string("deviation_table: ") + e.what());
+    }
   }
 
   const YamlReader b = doc.childOrEmpty("beacons");
+  b.expectKeys({"phase", "max_range", "emitter_clearance"});
   c.beacon_phase = b.number("phase", c.beacon_phase, 0.0, 100.0);
   c.beacons.max_range = b.number("max_range", c.beacons.max_range, 0.1, 1e4);
   c.beacons.emitter_clearance =
       b.number("emitter_clearance", c.beacons.emitter_clearance, 0.0, 5.0);
 
   const YamlReader s = doc.childOrEmpty("sonar");
+  s.expectKeys({"belt_phase", "pattern", "dead_zone", "critical_angle_deg", "range_stddev",
+                "range_stddev_per_metre", "miss_probability", "spurious_probability",
+                "surface_window_cells", "corner_eigen_ratio"});
   readSonar(s, c.belt);
   readSonar(s, c.turret);
   c.belt.min_range = s.number("dead_zone", c.belt.min_range, 0.0, c.belt.max_range);
@@ -97,6 +116,7 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       s.number("corner_eigen_ratio", c.surfaces.corner_eigen_ratio, 0.0, 1.0);
 
   const YamlReader t = doc.childOrEmpty("turrets");
+  t.expectKeys({"phases", "turn_rate_deg", "missed_step_probability"});
   if (t.has("phases")) c.turret_phases = t.get<std::vector<double>>("phases");
   c.turret_mechanism.turn_rate =
       degToRad(t.number("turn_rate_deg", radToDeg(c.turret_mechanism.turn_rate), 0.0, 1e5));
@@ -104,8 +124,11 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       t.number("missed_step_probability", c.turret_mechanism.missed_step_probability, 0.0, 1.0);
 
   const YamlReader cams = doc.childOrEmpty("cameras");
+  cams.expectKeys({"phase", "units"});
   c.camera_phase = cams.number("phase", c.camera_phase, 0.0, 100.0);
   for (const auto& u : cams.sequence("units")) {
+    u.expectKeys({"name", "x", "y", "z", "yaw_deg", "fov_deg", "width", "height", "rate",
+                  "max_range", "noise_stddev", "depth"});
     CameraParameters p;
     p.name = u.get<std::string>("name");
     p.mount = {u.number("x", 0.0, -10, 10), u.number("y", 0.0, -10, 10),
@@ -122,6 +145,8 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   }
 
   const YamlReader r = doc.childOrEmpty("route");
+  r.expectKeys({"enabled", "control_period", "arrival_tolerance", "turn_in_place_deg",
+                "heading_gain", "max_yaw_rate", "slow_down_distance", "min_speed"});
   auto& rp = c.route;
   c.route_enabled = r.get<bool>("enabled", c.route_enabled);
   rp.control_period = r.number("control_period", rp.control_period, 1e-3, 10.0);

@@ -118,7 +118,7 @@ void Simulator::schedule() {
     events_.at(t, kFaults, [this](double) {
       if (observer_) observer_->onFaults(faultState());
     });
-  events_.every(0.0, 1.0 / config_.truth_rate, kTruth, [this](double) {
+  events_.every(1.0 / config_.truth_rate, 1.0 / config_.truth_rate, kTruth, [this](double) {
     if (observer_) observer_->onTruth(truth());
   });
 }

@@ -83,7 +83,7 @@ TEST_F(SimulatorTest, EverySensorRunsAtItsOwnRate) {
   EXPECT_NEAR(rec.sonar.size(), 60u * 12u, 12u);  // a full belt per second
   EXPECT_EQ(rec.turrets.size(), 2u * 100u);       // every 0.6 s, two turrets
   EXPECT_EQ(rec.frames.size(), 60u);
-  EXPECT_EQ(rec.truth.size(), 3001u);
+  EXPECT_EQ(rec.truth.size(), 3000u);  // 50 Hz from 0.02 s
   // Readings carry the instant they were taken.
   for (std::size_t i = 1; i < rec.compass.size(); ++i)
     EXPECT_NEAR(rec.compass[i].stamp - rec.compass[i - 1].stamp, 1.0, 1e-9);

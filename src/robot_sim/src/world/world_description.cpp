@@ -1,5 +1,6 @@
 #include "robot_sim/world/world_description.h"
 
+#include "robot_driver/config/beacon_map.h"
 #include "robot_sim/common/yaml_reader.h"
 #include "robot_sim/grid/map_file.h"
 
@@ -30,6 +31,8 @@ Eigen::Vector2d point(const YamlReader& r, const YAML::Node& node) {
 }
 
 MovingObstacleSpec movingObstacle(const YamlReader& r) {
+  r.expectKeys({"name", "shape", "radius", "length", "width", "height", "speed", "mode",
+                "start_time", "path"});
   MovingObstacleSpec s;
   s.name = r.get<std::string>("name");
   const std::string shape = r.get<std::string>("shape", "circle");
@@ -64,13 +67,12 @@ MovingObstacleSpec movingObstacle(const YamlReader& r) {
 }  // namespace
 
 std::vector<BeaconEmitter> loadBeacons(const std::string& path) {
-  const YamlReader doc = YamlReader::loadFile(path);
-  const std::string frame = doc.get<std::string>("frame", "map");
-  if (frame != "map") throw doc.error("emitters must be given in the map frame");
+  // The driver reads the same file: its parser is the one that decides what is valid.
+  const robot_driver::config::BeaconMap map = robot_driver::config::loadBeaconMap(path);
+  if (map.frame != "map")
+    throw std::runtime_error(path + ": emitters must be given in the map frame");
   std::vector<BeaconEmitter> emitters;
-  for (const auto& e : doc.sequence("emitters"))
-    emitters.push_back({e.get<std::string>("name"), {e.number("x"), e.number("y"), e.number("z")}});
-  if (emitters.size() > 255) throw doc.error("too many emitters");
+  for (const auto& e : map.emitters) emitters.push_back({e.name, {e.x, e.y, e.z}});
   return emitters;
 }
 
@@ -79,6 +81,8 @@ WorldDescription loadWorld(const std::string& folder_or_file) {
       endsWith(folder_or_file, ".yaml") ? folder_or_file : folder_or_file + "/world.yaml";
   const std::string folder = folderOf(file);
   const YamlReader doc = YamlReader::loadFile(file);
+  doc.expectKeys({"name", "description", "map", "prior", "beacons", "wall_height", "start",
+                  "magnetic", "moving_obstacles", "route"});
   WorldDescription w;
   w.folder = folder;
   const auto slash = folder.find_last_of('/');
@@ -111,10 +115,13 @@ WorldDescription loadWorld(const std::string& folder_or_file) {
   const YamlReader route = doc.childOrEmpty("route");
   w.route.loop = route.get<bool>("loop", false);
   const double default_speed = route.number("speed", 0.5, 0.01, 20.0);
-  for (const auto& p : route.sequence("waypoints"))
+  route.expectKeys({"loop", "speed", "waypoints"});
+  for (const auto& p : route.sequence("waypoints")) {
+    p.expectKeys({"x", "y", "speed", "wait"});
     w.route.waypoints.push_back({{p.number("x"), p.number("y")},
                                  p.number("speed", default_speed, 0.01, 20.0),
                                  p.number("wait", 0.0, 0.0, 1e6)});
+  }
 
   if (w.truth.occupied(w.truth.geometry().cellAt(w.start.position())) ||
       !w.truth.geometry().contains(w.truth.geometry().cellAt(w.start.position())))

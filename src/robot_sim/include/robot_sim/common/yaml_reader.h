@@ -24,6 +24,9 @@ class YamlReader {
     return std::runtime_error(context_ + ": " + message);
   }
 
+  // Throws for a key not in `known`: a misspelt parameter is an error, not a silent default.
+  void expectKeys(const std::vector<std::string>& known) const;
+
   YamlReader child(const std::string& key) const;  // required
   // The child, or an empty map when absent (its defaults apply).
   YamlReader childOrEmpty(const std::string& key) const;

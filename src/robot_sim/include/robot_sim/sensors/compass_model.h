@@ -1,15 +1,15 @@
 #pragma once
 // The Azimuth 314AC magnetic compass. It senses the direction of the local magnetic field:
-// the site's variation, the robot's own deviation (a function of heading, the classic
-// A + B sin + C cos + D sin 2 + E cos 2 curve) and the local disturbance zones. Its reading
+// the site's variation, the robot's own deviation (the driver's deviation table, read the
+// other way: the sensor heading that the table corrects to the magnetic heading) and the
+// local disturbance zones. Its reading
 // follows that direction as a first-order system with time constant tau (thesis eq. 3.81,
 // tau = 4 s), with noise and a 0.1 degree resolution.
 //
 // Headings are degrees clockwise from north, [0, 360); the map's +y axis is true north
 // (REP-103 ENU), so the true heading is 90 - yaw.
 
-#include <array>
-
+#include "robot_driver/compass/deviation_table.h"
 #include "robot_sim/common/pose2.h"
 #include "robot_sim/common/random_stream.h"
 #include "robot_sim/world/magnetic_field.h"
@@ -20,14 +20,12 @@ struct CompassParameters {
   double time_constant = 4.0;     // s
   double noise_stddev_deg = 1.0;  // Table 6-1 / App. D: R_c = pi/180, read as sigma = 1 deg
   double resolution_deg = 0.1;    // App. C
-  // Deviation (degrees, east positive, NMEA sense: magnetic = sensor + deviation) as
-  // A + B sin(psi) + C cos(psi) + D sin(2 psi) + E cos(2 psi), psi the magnetic heading.
-  std::array<double, 5> deviation{{0.0, 0.0, 0.0, 0.0, 0.0}};
+  // Deviation of the installed compass, as the driver's table: magnetic = sensor + deviation.
+  robot_driver::compass::DeviationTable deviation;
 };
 
-// The magnetic heading and the deviation at it, for a true heading.
+// The magnetic heading for a true heading and the site's variation (east positive).
 double magneticHeadingDeg(double true_heading_deg, double variation_deg);
-double deviationDeg(const CompassParameters& parameters, double magnetic_heading_deg);
 inline double trueHeadingDeg(double yaw) { return wrapDegrees360(90.0 - radToDeg(yaw)); }
 
 class CompassModel {

@@ -30,7 +30,7 @@ struct SimConfig {
   double command_timeout = 1.0;  // s
 
   WheelBoardParameters wheel_board;
-  double wheel_phase = 0.0;
+  double wheel_phase = 0.025;  // every phase > 0: no reading is stamped at time 0
 
   CompassParameters compass;  // time_constant from robot.yaml
   double compass_phase = 0.13;
@@ -41,7 +41,7 @@ struct SimConfig {
   SonarParameters belt;    // cone, ranges from robot.yaml
   SonarParameters turret;  // cone, ranges from robot.yaml
   robot_driver::emulation::SonarPattern pattern = robot_driver::emulation::SonarPattern::kCircular;
-  double belt_phase = 0.0;
+  double belt_phase = 0.05;
   SurfaceParameters surfaces;
 
   TurretParameters turret_mechanism;

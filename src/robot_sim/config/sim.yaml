@@ -1,0 +1,91 @@
+# robot_sim parameters (read by robot_sim_core's loadSimConfig and by the robot_sim node).
+#
+# The robot's geometry, the sensors' placement, ranges, cones and measurement rates are not
+# here: they come from robot_driver/config/robot.yaml, which the driver reads too (the rates
+# there are Table 6-2's periods). This file holds what only a simulator needs: the noise on
+# the truth side of every device, timing offsets, cameras, the scripted route and the node.
+# Units are SI, angles in degrees where a key ends in _deg. Where the thesis gives a figure
+# it is cited; "choice" marks a value the thesis leaves open.
+
+seed: 1                     # every noise stream derives from it: same seed, same run
+physics_step: 0.01          # s; motor response and noise update at this step; readings are
+                            # taken at their exact instants in between
+truth_rate: 50.0            # Hz of sim/ground_truth and the map -> truth/base_link transform
+
+motion:
+  motor_time_constant: 0.15       # s, response of the speed-stabilised motors (choice)
+  speed_noise_stddev: 0.005       # m/s, wheel speed noise while turning, Gauss-Markov (choice)
+  speed_noise_correlation_time: 0.5  # s
+  slip_mean: 0.0                  # fraction of the rim speed lost on the ground (choice)
+  slip_stddev: 0.01               # 1 % slip noise per wheel (choice)
+  slip_correlation_time: 2.0      # s
+  radius_scale_left: 1.0          # true / nominal effective wheel radius: systematic
+  radius_scale_right: 1.0         #   odometry error when not 1 (choice: none)
+  command_timeout: 1.0            # s without a command stops the wheels (6.2.2 watchdog)
+
+wheel_board:                # HCTL-2020 counters and dynamos, one frame
+  phase: 0.025              # s, instant of the first reading (all > 0: ROS time 0 is "unset")
+  dynamo_stddev: 0.005      # m/s; App. C: "precisely" (choice)
+  dynamo_scale_error: 0.0   # fraction
+  glitch_probability: 0.0   # per reading, one counter bit flips (exercises glitch detection)
+
+compass:                    # Azimuth 314AC; lag tau from robot.yaml (4 s, eq. 3.81)
+  phase: 0.13
+  noise_stddev_deg: 1.0     # App. D R_c = pi/180 and Table 6-1's 0.0175 rad, read as a
+                            # standard deviation (Ch. 3: an error "of one or two degrees")
+  resolution_deg: 0.1       # App. C
+  # The installed compass's deviation, as the driver's table: [sensor heading, deviation],
+  # degrees, east positive, magnetic = sensor + deviation (choice: a mild one-cycle curve;
+  # give the driver the same table to correct it).
+  deviation_table: [[0.0, 1.0], [90.0, 2.0], [180.0, -1.0], [270.0, -2.0]]
+
+beacons:                    # receivers and rate from robot.yaml (sigma 0.02 m, T = 1.5 s)
+  phase: 0.37
+  max_range: 15.0           # m; the thesis shows a limited range, no figure (choice)
+  emitter_clearance: 0.15   # m; obstacle cells this near an emitter do not hide it (wall mounts)
+
+sonar:                      # belt and turrets; cones, ranges and rates from robot.yaml
+  belt_phase: 0.05
+  pattern: circular         # circular, front_only or alternating; the driver may change it
+  # dead_zone: 0.6          # m; default robot.yaml sonar_belt.min_range (0.30); 0.6 is the
+                            #   long-range mode of 6.3.3.2
+  critical_angle_deg: 20.0  # a plane seen further off its normal reflects away (Leonard; choice)
+  range_stddev: 0.01        # m (choice)
+  range_stddev_per_metre: 0.01  # extra m per m of range (choice)
+  miss_probability: 0.01    # weak echo not detected (choice)
+  spurious_probability: 0.02  # false echo, uniform over the range (choice; 6.3.3.1)
+  surface_window_cells: 2   # half-size of the window that fits wall directions (5 x 5 cells)
+  corner_eigen_ratio: 0.4   # fits less elongated than this reflect diffusely (corners, posts)
+
+turrets:
+  phases: [0.05, 0.35]      # s, front and rear: they fire half a period apart
+  turn_rate_deg: 180.0      # deg/s of the steppers (choice)
+  missed_step_probability: 0.0  # per step; resetting the turret clears the error
+
+cameras:                    # the vision sensor's stereo pair (4.7.3: 45 degrees per camera)
+  phase: 0.21
+  units:
+    - {name: left, x: 0.30, y: 0.06, z: 1.10, yaw_deg: 0.0, fov_deg: 45.0, width: 320,
+       height: 240, rate: 1.0, max_range: 15.0, noise_stddev: 2.0, depth: true}
+    - {name: right, x: 0.30, y: -0.06, z: 1.10, yaw_deg: 0.0, fov_deg: 45.0, width: 320,
+       height: 240, rate: 1.0, max_range: 15.0, noise_stddev: 2.0, depth: true}
+
+route:                      # built-in waypoint follower for the world's route
+  enabled: true
+  control_period: 0.1       # s (the real robot: 0.5 s, 6.3.1)
+  arrival_tolerance: 0.15   # m
+  turn_in_place_deg: 35.0   # larger heading errors stop and turn first
+  heading_gain: 2.0         # rad/s per rad
+  max_yaw_rate: 1.5         # rad/s
+  slow_down_distance: 0.6   # m before a stop
+  min_speed: 0.08           # m/s while approaching a stop
+
+# Logical-sensor nodes whose network link a fault may cut (the fusion nodes' names).
+links: [odometry, compass, beacons, dynamos, sonar_belt, turrets, vision]
+
+node:                       # the ROS node only
+  output: direct            # direct: publish the driver's topics; pty: drive the board emulators
+  real_time_factor: 1.0     # simulated seconds per wall second; 0 runs as fast as it can
+  clock_step: 0.01          # s of simulated time per /clock message and loop turn
+  duration: 0.0             # s of simulated time, then the node exits; 0: until shut down
+  device_dir: /tmp/robot_sim  # pty mode: links <device_dir>/<board> to the emulators' ptys

@@ -1,0 +1,43 @@
+<!-- The simulator of the thesis robot (docs/simulator.md).
+       world:=lab|corridor|hall     a ready world (or world_dir:=/path/to/world)
+       output:=direct|pty           publish the driver's topics, or feed the board emulators
+                                    on ptys (links in device_dir) for the real driver
+       real_time_factor:=R          simulated seconds per wall second; 0: as fast as it can
+       faults:=/path/schedule.yaml  a fault schedule (config/faults/example.yaml)
+       seed:=N                      override sim.yaml's seed (-1 keeps it)
+       duration:=S                  stop after S simulated seconds (0: never)
+       route:=false                 do not drive the world's scripted route
+       cameras:=false               do not render camera images
+     It sets /use_sim_time: every node of the launch runs on the simulator's /clock. -->
+<launch>
+  <arg name="world" default="lab"/>
+  <arg name="world_dir" default="$(find robot_sim)/worlds/$(arg world)"/>
+  <arg name="output" default="direct"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="faults" default=""/>
+  <arg name="seed" default="-1"/>
+  <arg name="duration" default="0"/>
+  <arg name="route" default="true"/>
+  <arg name="cameras" default="true"/>
+  <arg name="config" default="$(find robot_sim)/config/sim.yaml"/>
+  <arg name="robot_description_file" default="$(find robot_driver)/config/robot.yaml"/>
+  <arg name="device_dir" default="/tmp/robot_sim"/>
+  <arg name="required" default="false"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <node pkg="robot_sim" type="robot_sim" name="robot_sim" output="screen"
+        required="$(arg required)">
+    <param name="robot_description_file" value="$(arg robot_description_file)"/>
+    <param name="config" value="$(arg config)"/>
+    <param name="world" value="$(arg world_dir)"/>
+    <param name="faults" value="$(arg faults)"/>
+    <param name="output" value="$(arg output)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="duration" value="$(arg duration)"/>
+    <param name="route" value="$(arg route)"/>
+    <param name="cameras" value="$(arg cameras)"/>
+    <param name="device_dir" value="$(arg device_dir)"/>
+  </node>
+</launch>

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Draws the simulator's ready worlds into map_server files.
+
+Each world below is a list of shapes: walls and static obstacles, each marked as part of the
+a-priori map or not. The script writes, per world folder,
+  map.pgm + map.yaml      the true world (every static obstacle),
+  prior.pgm + prior.yaml  the a-priori map given to the robot (without the unmapped ones).
+world.yaml and beacons.yaml are written by hand beside them.
+
+  make_worlds.py                 rewrite src/robot_sim/worlds/*
+  make_worlds.py --out DIR       write into DIR/<world>/ instead (the tests compare)
+"""
+import argparse
+import os
+
+RESOLUTION = 0.05  # m per cell
+FREE, OCCUPIED, UNKNOWN = 254, 0, 205
+
+
+def box(x0, y0, x1, y1, mapped=True):
+    return ('box', (x0, y0, x1, y1), mapped)
+
+
+def disc(x, y, r, mapped=True):
+    return ('disc', (x, y, r), mapped)
+
+
+def walls(x0, y0, x1, y1, t=0.15, doors=()):
+    """The four walls of the rectangle [x0, x1] x [y0, y1] (outer faces), with door gaps
+    given as (side, from, to): side 'S', 'N' (x range) or 'W', 'E' (y range)."""
+    sides = {
+        'S': (x0, y0, x1, y0 + t), 'N': (x0, y1 - t, x1, y1),
+        'W': (x0, y0, x0 + t, y1), 'E': (x1 - t, y0, x1, y1),
+    }
+    shapes = []
+    for side, (a0, b0, a1, b1) in sides.items():
+        gaps = sorted((g0, g1) for s, g0, g1 in doors if s == side)
+        horizontal = side in 'SN'
+        start = a0 if horizontal else b0
+        end = a1 if horizontal else b1
+        for g0, g1 in gaps + [(end, end)]:
+            if g0 > start:
+                shapes.append(box(start, b0, g0, b1) if horizontal else box(a0, start, a1, g0))
+            start = max(start, g1)
+    return shapes
+
+
+# The laboratory of the thesis's real runs (Ch. 6, 6.3.2, Figs. 6-7 and 6-8): a room with
+# benches, a steel cabinet, a column and a desk; two boxes that are not in the robot's map,
+# one on the way from (1) to (2), one hiding a beacon emitter for part of the run.
+LAB = dict(size=(12.0, 8.0), shapes=walls(0, 0, 12.0, 8.0) + [
+    box(3.0, 0.15, 7.0, 0.85),     # benches along the south wall
+    box(5.0, 7.35, 7.0, 7.85),     # steel cabinet on the north wall
+    box(5.8, 3.8, 6.2, 4.2),       # the column
+    box(9.5, 6.6, 11.85, 7.85),    # desk in the north-east corner
+    box(0.15, 4.0, 0.55, 6.5),     # bookshelf on the west wall
+    box(3.5, 2.7, 4.1, 3.3, mapped=False),  # unmapped box on the way
+    box(8.8, 2.0, 9.4, 2.8, mapped=False),  # unmapped cabinet hiding emitter_1
+])
+
+# A corridor with doors to side rooms (the moving-object runs, 6.2.2.2): people cross it,
+# a trolley stands where the map says nothing is.
+CORRIDOR = dict(size=(20.0, 6.6), shapes=(
+    walls(0, 2.0, 20.0, 4.6, doors=[('S', 7.5, 8.5), ('N', 7.5, 8.5), ('N', 14.0, 15.0)]) +
+    walls(6.0, 0.0, 10.0, 2.15, doors=[('N', 7.5, 8.5)]) +     # room south of the first door
+    walls(6.0, 4.45, 10.0, 6.6, doors=[('S', 7.5, 8.5)]) +     # room north of it
+    walls(12.5, 4.45, 16.5, 6.6, doors=[('S', 14.0, 15.0)]) + [  # room at the second door
+        box(11.6, 2.15, 12.4, 2.65, mapped=False),  # trolley against the south wall
+        box(3.0, 4.0, 4.5, 4.45),                   # radiator cabinet
+    ]))
+
+# An open hall for the chapter 3 trajectory (3.5.2): straight runs at 0.5 to 1 m/s and a
+# 180-degree turn at full speed, between two rows of pillars.
+HALL = dict(size=(30.0, 14.0), shapes=walls(0, 0, 30.0, 14.0) + [
+    box(x - 0.2, y - 0.2, x + 0.2, y + 0.2) for x in (6, 12, 18, 24) for y in (4, 10)
+] + [
+    box(13.5, 4.6, 14.7, 5.4, mapped=False),  # pallet left in the hall
+    disc(26.0, 7.0, 0.3, mapped=False),       # a bin
+])
+
+WORLDS = {'lab': LAB, 'corridor': CORRIDOR, 'hall': HALL}
+
+
+def render(world, mapped_only):
+    w, h = world['size']
+    cols, rows = int(round(w / RESOLUTION)), int(round(h / RESOLUTION))
+    pixels = bytearray([FREE]) * (cols * rows)
+    for kind, args, mapped in world['shapes']:
+        if mapped_only and not mapped:
+            continue
+        for row in range(rows):
+            y = (rows - row - 0.5) * RESOLUTION  # row 0 is the top of the map
+            for col in range(cols):
+                x = (col + 0.5) * RESOLUTION
+                if kind == 'box':
+                    x0, y0, x1, y1 = args
+                    inside = x0 <= x <= x1 and y0 <= y <= y1
+                else:
+                    cx, cy, r = args
+                    inside = (x - cx) ** 2 + (y - cy) ** 2 <= r * r
+                if inside:
+                    pixels[row * cols + col] = OCCUPIED
+    return cols, rows, bytes(pixels)
+
+
+def write_map(folder, stem, world, mapped_only):
+    cols, rows, pixels = render(world, mapped_only)
+    with open(os.path.join(folder, stem + '.pgm'), 'wb') as f:
+        f.write(b'P5\n%d %d\n255\n' % (cols, rows))
+        f.write(pixels)
+    with open(os.path.join(folder, stem + '.yaml'), 'w') as f:
+        what = 'a-priori map given to the robot' if mapped_only else 'true world'
+        f.write('# The %s (map_server format); generated by scripts/make_worlds.py.\n' % what)
+        f.write('image: %s.pgm\nresolution: %.2f\norigin: [0.0, 0.0, 0.0]\n' % (stem, RESOLUTION))
+        f.write('negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n')
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--out', default=os.path.join(here, '..', 'worlds'))
+    args = parser.parse_args()
+    for name, world in WORLDS.items():
+        folder = os.path.join(args.out, name)
+        os.makedirs(folder, exist_ok=True)
+        write_map(folder, 'map', world, mapped_only=False)
+        write_map(folder, 'prior', world, mapped_only=True)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,66 @@
+#pragma once
+// Direct mode: the simulator stands in for the driver and publishes the driver's topics
+// (docs/INTERFACES.md) from the device readings, with the driver's own ROS-free code for
+// counter tracking, odometry and heading conversion, so both modes give the same data.
+// It also offers the driver's sonar services and publishes the sensor frames' transforms.
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/Twist.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <vector>
+
+#include "robot_driver/compass/deviation_table.h"
+#include "robot_driver/config/robot_description.h"
+#include "robot_driver/emulation/device_readings.h"
+#include "robot_driver/encoders/differential_odometry.h"
+#include "robot_driver/encoders/wheel_counter_tracker.h"
+#include "robot_sim/sim/simulator.h"
+
+namespace robot_sim {
+
+struct DirectTopicsOptions {
+  robot_driver::compass::DeviationTable deviation;  // what the "driver" corrects
+  double variation_deg = 0.0;
+  double yaw_stddev = 0.0175;  // rad, Table 6-1
+  robot_driver::encoders::OdometryNoise odometry_noise;
+};
+
+class DirectTopics : public robot_driver::emulation::ReadingSink {
+ public:
+  DirectTopics(ros::NodeHandle& nh, const robot_driver::config::RobotDescription& robot,
+               Simulator& simulator, const DirectTopicsOptions& options);
+
+  void onWheels(const robot_driver::emulation::WheelReading& reading) override;
+  void onCompass(const robot_driver::emulation::CompassReading& reading) override;
+  void onSonar(const robot_driver::emulation::SonarReading& reading) override;
+  void onTurret(const robot_driver::emulation::TurretReading& reading) override;
+  void onBeacon(const robot_driver::emulation::BeaconReading& reading) override;
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) const;
+
+ private:
+  void publishStaticFrames();
+  void onCmdVel(const geometry_msgs::Twist& twist);
+
+  robot_driver::config::RobotDescription robot_;
+  Simulator& simulator_;
+  DirectTopicsOptions options_;
+  robot_driver::encoders::WheelCounterTracker tracker_;
+  robot_driver::encoders::Pose2D odometry_;
+  double last_wheel_stamp_ = 0.0;
+  uint64_t glitches_ = 0;
+
+  ros::Publisher ticks_, wheel_joints_, increment_, odometry_pub_, imu_, heading_, turret_joints_,
+      beacons_;
+  std::vector<ros::Publisher> belt_;
+  std::vector<std::vector<ros::Publisher>> turret_receivers_;
+  ros::Subscriber cmd_vel_;
+  ros::ServiceServer set_mode_, turret_command_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+};
+
+}  // namespace robot_sim

@@ -1,0 +1,59 @@
+#include "robot_sim/sim/sim_config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "../testing/test_worlds.h"
+
+namespace robot_sim {
+namespace {
+
+class SimConfigTest : public ::testing::Test {
+ protected:
+  RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
+  std::string shipped = testing::sourceDir() + "/config/sim.yaml";
+};
+
+TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
+  const SimConfig c = loadSimConfig(shipped, robot);
+  EXPECT_DOUBLE_EQ(c.compass.time_constant, 4.0);     // eq. 3.81, from robot.yaml
+  EXPECT_DOUBLE_EQ(c.compass.noise_stddev_deg, 1.0);  // App. D / Table 6-1
+  EXPECT_DOUBLE_EQ(c.beacons.range_stddev, 0.02);     // Table 6-1, robot.yaml
+  EXPECT_DOUBLE_EQ(c.belt.min_range, 0.30);           // App. C dead zone
+  EXPECT_DOUBLE_EQ(c.belt.max_range, 5.0);
+  EXPECT_NEAR(c.belt.half_angle, robot.belt_field_of_view / 2, 1e-12);
+  EXPECT_FALSE(c.compass.deviation.empty());
+  EXPECT_EQ(c.cameras.size(), 2u);
+  EXPECT_NEAR(c.cameras[0].field_of_view, M_PI / 4, 1e-12);  // 4.7.3
+  EXPECT_TRUE(c.route_enabled);
+  EXPECT_EQ(c.links.size(), 7u);
+}
+
+TEST_F(SimConfigTest, DefaultsComeFromTheRobot) {
+  const SimConfig c = defaultSimConfig(robot);
+  EXPECT_DOUBLE_EQ(c.turret.max_range, robot.turret_max_range);
+  EXPECT_TRUE(c.cameras.empty());
+}
+
+TEST_F(SimConfigTest, RejectsMisspeltKeysAndBadValues) {
+  const std::string path = "/tmp/robot_sim_config_test.yaml";
+  auto expectError = [&](const std::string& text, const std::string& fragment) {
+    std::ofstream(path) << text;
+    try {
+      loadSimConfig(path, robot);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectError("compass: {noise_stdev_deg: 1.0}\n", "noise_stdev_deg");
+  expectError("sonar: {miss_probability: 1.5}\n", "miss_probability");
+  expectError("physics_step: .nan\n", "physics_step");
+  expectError("sonar: {pattern: spiral}\n", "pattern");
+  expectError("compass: {deviation_table: [[0, 50]]}\n", "deviation_table");
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace robot_sim
