@@ -3,7 +3,7 @@ project(robot_sim)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 set(ROBOT_SIM_CATKIN_COMPONENTS
-  robot_driver fusion_msgs roscpp rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs
+  robot_driver fusion_msgs roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
   visualization_msgs diagnostic_msgs diagnostic_updater tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${ROBOT_SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)

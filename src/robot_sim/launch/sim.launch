@@ -8,6 +8,7 @@
        duration:=S                  stop after S simulated seconds (0: never)
        route:=false                 do not drive the world's scripted route
        cameras:=false               do not render camera images
+       paused:=true                 start with the clock stopped; call sim/unpause
      It sets /use_sim_time: every node of the launch runs on the simulator's /clock. -->
 <launch>
   <arg name="world" default="lab"/>
@@ -23,6 +24,7 @@
   <arg name="robot_description_file" default="$(find robot_driver)/config/robot.yaml"/>
   <arg name="device_dir" default="/tmp/robot_sim"/>
   <arg name="required" default="false"/>
+  <arg name="paused" default="false"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -39,5 +41,6 @@
     <param name="route" value="$(arg route)"/>
     <param name="cameras" value="$(arg cameras)"/>
     <param name="device_dir" value="$(arg device_dir)"/>
+    <param name="paused" value="$(arg paused)"/>
   </node>
 </launch>

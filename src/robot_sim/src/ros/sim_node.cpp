@@ -6,6 +6,7 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
+#include <std_srvs/Empty.h>
 #include <sys/stat.h>
 
 #include <memory>
@@ -115,6 +116,21 @@ int run() {
   SimTopics topics(nh, sim, driver_robot.base_frame);
   sim.setObserver(&topics);
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // Paused, the clock stands still: a test subscribes (and waits for the driver) first.
+  bool paused = false;
+  pnh.param("paused", paused, paused);
+  ros::ServiceServer pause =
+      nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("sim/pause",
+                                                                               [&](auto&, auto&) {
+                                                                                 paused = true;
+                                                                                 return true;
+                                                                               });
+  ros::ServiceServer unpause =
+      nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("sim/unpause",
+                                                                               [&](auto&, auto&) {
+                                                                                 paused = false;
+                                                                                 return true;
+                                                                               });
 
   RealTimePacer pacer(options.real_time_factor);
   diagnostic_updater::Updater updater(nh);
@@ -149,6 +165,16 @@ int run() {
            static_cast<unsigned long long>(config.seed));
   pacer.start(sim.time());
   while (ros::ok()) {
+    if (paused) {
+      rosgraph_msgs::Clock c;
+      c.clock = ros::Time(sim.time());
+      clock.publish(c);
+      if (emulators) emulators->poll();
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+      if (!paused) pacer.start(sim.time());
+      continue;
+    }
     const double t = sim.time() + options.clock_step;
     sim.advanceTo(t);
     if (emulators) emulators->poll();

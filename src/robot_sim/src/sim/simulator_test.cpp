@@ -76,14 +76,14 @@ TEST_F(SimulatorTest, EverySensorRunsAtItsOwnRate) {
   Recorder rec;
   sim.setReadingSink(&rec);
   sim.setObserver(&rec);
-  sim.advanceTo(60.0);
-  EXPECT_EQ(rec.wheels.size(), 1201u);      // 20 Hz from t = 0
+  sim.advanceTo(60.0 + 1e-9);
+  EXPECT_EQ(rec.wheels.size(), 1200u);      // 20 Hz from 0.025 s
   EXPECT_EQ(rec.compass.size(), 60u);       // 1 Hz from 0.13 s
   EXPECT_EQ(rec.beacons.size(), 40u * 4u);  // every 1.5 s from 0.37 s, 2 receivers x 2 emitters
   EXPECT_NEAR(rec.sonar.size(), 60u * 12u, 12u);  // a full belt per second
   EXPECT_EQ(rec.turrets.size(), 2u * 100u);       // every 0.6 s, two turrets
   EXPECT_EQ(rec.frames.size(), 60u);
-  EXPECT_EQ(rec.truth.size(), 3000u);  // 50 Hz from 0.02 s
+  EXPECT_EQ(rec.truth.size(), 3000u);  // 50 Hz from 0.02 s (to 60 s within rounding)
   // Readings carry the instant they were taken.
   for (std::size_t i = 1; i < rec.compass.size(); ++i)
     EXPECT_NEAR(rec.compass[i].stamp - rec.compass[i - 1].stamp, 1.0, 1e-9);

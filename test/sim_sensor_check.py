@@ -1,0 +1,375 @@
+#!/usr/bin/python3
+"""Runs the simulator (with the driver over ptys, or in direct mode) for a stretch of
+simulated time and checks, from the driver's topics and the ground truth:
+  - every sensor's rate against robot.yaml (and the camera's against sim.yaml);
+  - the noise of compass, beacons, dynamos and sonar against sim.yaml / robot.yaml;
+  - that the encoders follow the true motion;
+  - that each scheduled fault (test/sim_sensor_faults.yaml) happens when scheduled;
+  - the real-time factor.
+The simulator starts paused; this node unpauses it once every topic has a publisher."""
+import bisect
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+import yaml
+from fusion_msgs.msg import BeaconRange, CompassHeading, FaultState, WheelTicks
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import CameraInfo, JointState, Range
+from std_srvs.srv import Empty
+
+
+def load(path):
+    with open(path) as f:
+        return yaml.safe_load(f)
+
+
+def wrap180(deg):
+    return (deg + 180.0) % 360.0 - 180.0
+
+
+def mean_std(values):
+    n = len(values)
+    m = sum(values) / n
+    return m, math.sqrt(sum((v - m) ** 2 for v in values) / max(1, n - 1))
+
+
+class DeviationTable:
+    """The driver's deviation table (magnetic = sensor + deviation(sensor)), and its inverse."""
+
+    def __init__(self, points):
+        self.points = sorted((float(h), float(d)) for h, d in points)
+
+    def deviation(self, sensor):
+        p = self.points
+        if not p:
+            return 0.0
+        if len(p) == 1:
+            return p[0][1]
+        h = sensor % 360.0
+        i = bisect.bisect_right([q[0] for q in p], h)
+        a, b = p[i - 1], p[i % len(p)]
+        span = (b[0] - a[0]) % 360.0 or 360.0
+        return a[1] + (b[1] - a[1]) * ((h - a[0]) % 360.0) / span
+
+    def sensor_from_magnetic(self, magnetic):
+        s = magnetic
+        for _ in range(50):  # the deviation varies slowly: a fixed point converges
+            s = (magnetic - self.deviation(s)) % 360.0
+        return s
+
+
+class SimSensorCheck(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.duration = rospy.get_param('~duration', 60.0)
+        cls.min_rtf = rospy.get_param('~min_real_time_factor', 10.0)
+        cls.robot = load(rospy.get_param('~robot_description_file'))
+        cls.sim = load(rospy.get_param('~sim_config'))
+        world_dir = rospy.get_param('~world_dir')
+        cls.world = load(world_dir + '/world.yaml')
+        cls.emitters = load(world_dir + '/beacons.yaml')['emitters']
+        cls.faults = load(rospy.get_param('~faults'))['faults']
+        cls.cameras = rospy.get_param('~cameras', True)
+
+        cls.data = {}
+        subs = []
+
+        def keep(name, extract):
+            cls.data[name] = []
+            return lambda m: cls.data[name].append(extract(m))
+
+        stamp = lambda m: m.header.stamp.to_sec()
+        subs.append(rospy.Subscriber('sim/ground_truth', Odometry, keep('truth', lambda m: (
+            stamp(m), m.pose.pose.position.x, m.pose.pose.position.y,
+            2 * math.atan2(m.pose.pose.orientation.z, m.pose.pose.orientation.w),
+            m.twist.twist.linear.x, m.twist.twist.angular.z, m.header.frame_id, m.child_frame_id))))
+        subs.append(rospy.Subscriber('wheels/ticks', WheelTicks, keep('ticks', lambda m: (
+            stamp(m), m.left, m.right))))
+        subs.append(rospy.Subscriber('wheels/joint_states', JointState, keep('joints', lambda m: (
+            stamp(m), m.velocity[0], m.velocity[1]))))
+        subs.append(rospy.Subscriber('compass/heading', CompassHeading, keep('compass', lambda m: (
+            stamp(m), m.sensor_heading_deg, m.true_heading_deg))))
+        subs.append(rospy.Subscriber('beacons/ranges', BeaconRange, keep('beacons', lambda m: (
+            stamp(m), m.receiver, m.emitter, m.range))))
+        subs.append(rospy.Subscriber('sim/faults', FaultState, keep('faults', lambda m: (
+            stamp(m), {l.name: (l.incoming_up, l.outgoing_up) for l in m.links},
+            [(f.sensor, f.type) for f in m.active]))))
+        cls.belt_names = [t['name'] for t in cls.robot['sonar_belt']['transducers']]
+        for name in cls.belt_names:
+            subs.append(rospy.Subscriber('sonar/' + name, Range, keep(name, lambda m: (
+                stamp(m), m.range))))
+        for unit in cls.robot['turrets']['units']:
+            for rx in unit['receivers']:
+                key = unit['name'] + '/' + rx['name']
+                subs.append(rospy.Subscriber('sonar/' + key, Range, keep(key, lambda m: (
+                    stamp(m), m.range))))
+        if cls.cameras:
+            subs.append(rospy.Subscriber('camera/left/camera_info', CameraInfo,
+                                         keep('camera', stamp)))
+
+        # Start only when every topic is connected: nothing is missed at the start.
+        deadline = time.time() + 60.0
+        while time.time() < deadline and not all(s.get_num_connections() > 0 for s in subs):
+            time.sleep(0.1)
+        cls.unconnected = [s.name for s in subs if s.get_num_connections() == 0]
+        rospy.wait_for_service('sim/unpause', timeout=30.0)
+        time.sleep(0.5)
+        wall0, sim0 = time.time(), rospy.get_rostime().to_sec()
+        rospy.ServiceProxy('sim/unpause', Empty)()
+        cls.progress = []
+        deadline = time.time() + 5.0 * cls.duration / cls.min_rtf + 30.0
+        while rospy.get_rostime().to_sec() < cls.duration + 1.0 and time.time() < deadline:
+            cls.progress.append((time.time(), rospy.get_rostime().to_sec()))
+            time.sleep(0.02)
+        cls.progress.append((time.time(), rospy.get_rostime().to_sec()))
+        cls.start = (wall0, sim0)
+        for s in subs:
+            s.unregister()
+        cls.truth = sorted(cls.data['truth'])
+        cls.truth_t = [s[0] for s in cls.truth]
+
+    # -- helpers ------------------------------------------------------------------------
+    def within(self, series, t0, t1):
+        return [s for s in series if t0 <= s[0] < t1]
+
+    def fault_windows(self, sensors, kinds=('silent', 'stuck', 'bias', 'noisy')):
+        return [(f['start'], f['end']) for f in self.faults
+                if f['sensor'] in sensors and f['type'] in kinds]
+
+    def clean(self, series, windows):
+        return [s for s in series if not any(a <= s[0] < b for a, b in windows)]
+
+    def pose_at(self, t):
+        i = bisect.bisect_left(self.truth_t, t)
+        if i <= 0 or i >= len(self.truth):
+            return None
+        a, b = self.truth[i - 1], self.truth[i]
+        u = (t - a[0]) / (b[0] - a[0])
+        yaw = a[3] + u * wrap180(math.degrees(b[3] - a[3])) * math.pi / 180.0
+        return a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]), yaw
+
+    def at_rest(self, t, margin=0.5):
+        """True when the robot has not moved for `margin` s around t."""
+        i0 = bisect.bisect_left(self.truth_t, t - margin)
+        i1 = bisect.bisect_right(self.truth_t, t + margin)
+        window = self.truth[i0:i1]
+        return len(window) > 2 and all(abs(s[4]) < 1e-6 and abs(s[5]) < 1e-6 for s in window)
+
+    def check_rate(self, name, stamps, rate, t0, t1, windows=()):
+        stamps = sorted(s for s in stamps if t0 <= s < t1
+                        and not any(a - 1.0 / rate <= s < b for a, b in windows))
+        span = (t1 - t0) - sum(min(b, t1) - max(a, t0) + 1.0 / rate for a, b in windows
+                                if b > t0 and a < t1)
+        expected = span * rate
+        self.assertGreater(len(stamps), 2, '%s: no messages' % name)
+        self.assertLess(abs(len(stamps) - expected), max(2.0, 0.03 * expected),
+                        '%s: %d messages in %.1f s, expected %.1f at %.3f Hz'
+                        % (name, len(stamps), span, expected, rate))
+        gaps = sorted(b - a for a, b in zip(stamps, stamps[1:]))
+        self.assertAlmostEqual(gaps[len(gaps) // 2], 1.0 / rate, delta=0.02 / rate,
+                               msg='%s: median period %.4f s' % (name, gaps[len(gaps) // 2]))
+
+    # -- tests --------------------------------------------------------------------------
+    def test_0_everything_connected_and_truth_in_its_own_frame(self):
+        self.assertEqual(self.unconnected, [])
+        self.assertGreater(len(self.truth), 100)
+        self.assertEqual(self.truth[0][6], 'map')
+        self.assertEqual(self.truth[0][7], 'truth/base_link')
+
+    def test_real_time_factor(self):
+        (w0, s0), (w1, s1) = self.progress[0], self.progress[-1]
+        self.assertGreaterEqual(s1, self.duration, 'the simulation did not reach %.0f s (%.1f)'
+                                % (self.duration, s1))
+        rtf = (s1 - s0) / (w1 - w0)
+        rospy.loginfo('real-time factor %.1f over %.1f simulated s', rtf, s1 - s0)
+        self.assertGreaterEqual(rtf, self.min_rtf)
+
+    def test_sensor_rates(self):
+        t0, t1 = 1.0, self.duration
+        r = self.robot
+        self.check_rate('wheels/ticks', [s[0] for s in self.data['ticks']],
+                        r['encoders']['read_rate'], t0, t1)
+        self.check_rate('compass/heading', [s[0] for s in self.data['compass']],
+                        r['compass']['rate'], t0, t1, self.fault_windows(['compass'], ['silent']))
+        for name in self.belt_names:
+            self.check_rate('sonar/' + name, [s[0] for s in self.data[name]],
+                            r['sonar_belt']['rate'], t0, t1)
+        for unit in r['turrets']['units']:
+            for rx in unit['receivers']:
+                key = unit['name'] + '/' + rx['name']
+                self.check_rate('sonar/' + key, [s[0] for s in self.data[key]],
+                                r['turrets']['rate'], t0, t1)
+        # Beacon ranges come in cycles; an occluded emitter gives none, so count the cycles.
+        cycles = sorted(set(round(s[0], 3) for s in self.data['beacons']))
+        self.check_rate('beacons/ranges cycles', cycles, r['beacon_receivers']['rate'], t0, t1)
+        if self.cameras:
+            self.check_rate('camera/left', self.data['camera'],
+                            self.sim['cameras']['units'][0]['rate'], t0, t1)
+
+    def test_compass_noise_and_lag(self):
+        table = DeviationTable(self.sim['compass'].get('deviation_table', []))
+        variation = self.world.get('magnetic', {}).get('variation_deg', 0.0)
+        zones = self.world.get('magnetic', {}).get('disturbances', [])
+        tau = self.robot['compass']['time_constant']
+
+        def sensed(x, y, yaw):
+            true = (90.0 - math.degrees(yaw)) % 360.0
+            s = table.sensor_from_magnetic((true - variation) % 360.0)
+            for z in zones:
+                d = math.hypot(x - z['x'], y - z['y'])
+                if d < z['radius']:
+                    s += z['peak_deg'] * 0.5 * (1 + math.cos(math.pi * d / z['radius']))
+            return s % 360.0
+
+        # The first-order lag of eq. 3.81 run over the true headings.
+        lagged = []
+        state = sensed(*self.truth[0][1:4])
+        for a, b in zip(self.truth, self.truth[1:]):
+            gain = 1.0 - math.exp(-(b[0] - a[0]) / tau)
+            state = (state + gain * wrap180(sensed(*b[1:4]) - state)) % 360.0
+            lagged.append((b[0], state))
+        lag_t = [s[0] for s in lagged]
+        residuals = []
+        for t, sensor, _ in self.clean(self.data['compass'], self.fault_windows(['compass'])):
+            i = bisect.bisect_left(lag_t, t)
+            if 0 < i < len(lagged):
+                residuals.append(wrap180(sensor - lagged[i][1]))
+        sigma = self.sim['compass']['noise_stddev_deg']
+        self.assertGreater(len(residuals), 30)
+        m, s = mean_std(residuals)
+        rospy.loginfo('compass residual %.3f +- %.3f deg (configured sigma %.2f)', m, s, sigma)
+        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.1)
+        self.assertAlmostEqual(s, sigma, delta=0.3 * sigma)
+
+    def beacon_residuals(self):
+        receivers = self.robot['beacon_receivers']['units']
+        out = []
+        for t, rx, em, rng in self.data['beacons']:
+            pose = self.pose_at(t)
+            if pose is None:
+                continue
+            x, y, yaw = pose
+            u = receivers[rx]
+            px = x + math.cos(yaw) * u['x'] - math.sin(yaw) * u['y']
+            py = y + math.sin(yaw) * u['x'] + math.cos(yaw) * u['y']
+            e = self.emitters[em]
+            true = math.sqrt((e['x'] - px) ** 2 + (e['y'] - py) ** 2 + (e['z'] - u['z']) ** 2)
+            out.append((t, rx, rng - true))
+        return out
+
+    def test_beacon_noise(self):
+        names = ['beacons'] + [u['name'] for u in self.robot['beacon_receivers']['units']]
+        residuals = [r for _, _, r in self.clean(self.beacon_residuals(), self.fault_windows(names))]
+        sigma = self.robot['beacon_receivers']['range_stddev']
+        self.assertGreater(len(residuals), 50)
+        m, s = mean_std(residuals)
+        rospy.loginfo('beacon residual %.4f +- %.4f m (configured sigma %.3f)', m, s, sigma)
+        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.002)
+        self.assertAlmostEqual(s, sigma, delta=0.25 * sigma)
+
+    def test_dynamo_noise_at_rest(self):
+        radius = self.robot['wheels']['radius']
+        speeds = []
+        for t, left, right in self.clean(self.data['joints'], self.fault_windows(
+                ['wheels', 'dynamos'])):
+            if self.at_rest(t):
+                speeds += [left * radius, right * radius]
+        sigma = self.sim['wheel_board']['dynamo_stddev']
+        self.assertGreater(len(speeds), 100)
+        m, s = mean_std(speeds)
+        rospy.loginfo('dynamo at rest %.5f +- %.5f m/s (configured %.4f)', m, s, sigma)
+        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(speeds)))
+        self.assertAlmostEqual(s, sigma, delta=0.2 * sigma)
+
+    def test_sonar_noise_at_rest(self):
+        sonar = self.sim['sonar']
+        base, per_m = sonar['range_stddev'], sonar['range_stddev_per_metre']
+        z = []
+        for name in self.belt_names:
+            windows = self.fault_windows(['sonar', 'sonar_belt', 'sonar_' + name])
+            readings = [(t, r) for t, r in self.clean(self.data[name], windows)
+                        if math.isfinite(r) and self.at_rest(t)]
+            # Group the readings by stationary stretch, compare each with the stretch's median.
+            stretches = []
+            for t, r in readings:
+                if stretches and t - stretches[-1][-1][0] < 1.5:
+                    stretches[-1].append((t, r))
+                else:
+                    stretches.append([(t, r)])
+            for stretch in stretches:
+                values = sorted(r for _, r in stretch)
+                if len(values) < 5:
+                    continue
+                med = values[len(values) // 2]
+                sigma = base + per_m * med
+                scores = [(r - med) / sigma for r in values]
+                inliers = [v for v in scores if abs(v) < 5]
+                if len(inliers) >= 0.7 * len(scores):  # else it watched something move
+                    z += inliers
+        self.assertGreater(len(z), 100)
+        m, s = mean_std(z)
+        rospy.loginfo('sonar at rest: normalised residual %.3f +- %.3f over %d readings',
+                      m, s, len(z))
+        self.assertAlmostEqual(s, 1.0, delta=0.25)
+
+    def test_encoders_follow_the_motion(self):
+        ticks = self.data['ticks']
+        r = self.robot
+        cpm = (r['encoders']['counts_per_revolution'] * r['encoders']['gear_ratio']
+               / (2 * math.pi * r['wheels']['radius']))
+        counted = ((ticks[-1][1] - ticks[0][1]) + (ticks[-1][2] - ticks[0][2])) / 2 / cpm
+        path = 0.0
+        for a, b in zip(self.truth, self.truth[1:]):
+            if ticks[0][0] <= a[0] and b[0] <= ticks[-1][0]:
+                path += math.hypot(b[1] - a[1], b[2] - a[2])
+        rospy.loginfo('encoders: %.3f m counted, %.3f m travelled', counted, path)
+        self.assertGreater(path, 3.0, 'the robot hardly moved')
+        self.assertAlmostEqual(counted, path, delta=0.03 * path)
+
+    def test_faults_happen_as_scheduled(self):
+        for f in self.faults:
+            a, b = f['start'], f['end']
+            if f['type'] == 'silent' and f['sensor'] == 'compass':
+                stamps = [s[0] for s in self.data['compass']]
+                self.assertFalse([s for s in stamps if a <= s < b], 'compass spoke while silent')
+                self.assertTrue([s for s in stamps if a - 5 <= s < a], 'no compass before')
+                self.assertTrue([s for s in stamps if b <= s < b + 5], 'no compass after')
+            elif f['type'] == 'bias' and f['sensor'] == 'beacon_rx_left':
+                res = self.beacon_residuals()
+                during = [r for t, rx, r in res if rx == 0 and a <= t < b]
+                other = [r for t, rx, r in res if rx == 1 and a <= t < b]
+                self.assertGreater(len(during), 3)
+                self.assertAlmostEqual(mean_std(during)[0], f['value'], delta=0.03)
+                self.assertAlmostEqual(mean_std(other)[0], 0.0, delta=0.03)
+            elif f['type'] == 'stuck' and f['sensor'].startswith('sonar_'):
+                name = f['sensor'][len('sonar_'):]
+                series = sorted(self.data[name])
+                during = [r for t, r in series if a <= t < b]
+                before = [r for t, r in series if t < a]
+                self.assertGreater(len(during), 5)
+                self.assertTrue(all(r == before[-1] for r in during),
+                                '%s not stuck at %r: %r' % (name, before[-1], during))
+            elif f['type'] == 'link_cut':
+                states = sorted(self.data['faults'], key=lambda s: s[0])
+
+                def link(t):
+                    last = [s for s in states if s[0] <= t]
+                    return last[-1][1][f['sensor']] if last else None
+
+                incoming = f.get('direction', 'both') != 'outgoing'
+                outgoing = f.get('direction', 'both') != 'incoming'
+                self.assertEqual(link(a - 0.01), (True, True))
+                self.assertEqual(link(a), (not incoming, not outgoing))
+                self.assertEqual(link((a + b) / 2), (not incoming, not outgoing))
+                self.assertEqual(link(b), (True, True))
+                changes = [s[0] for s in states]
+                self.assertIn(a, changes)
+                self.assertIn(b, changes)
+
+
+if __name__ == '__main__':
+    rospy.init_node('sim_sensor_check')
+    rostest.rosrun('fusion_bringup', 'sim_sensor_check', SimSensorCheck)
