@@ -9,8 +9,13 @@
 // the same shaft, so a wrong byte read from the counter (the classic +-256 jump of an 8-bit
 // bus read during a carry) shows up as a disagreement even when it stays below the speed
 // limit. A glitch leaves the reference sample unchanged, so the next good sample carries
-// the whole motion; after `resync_after` glitches in a row the tracker re-anchors on the
-// current counters (the board was reset, or the counters were cleared).
+// the whole motion; after `resync_after` glitches (or stale stamps) in a row the tracker
+// re-anchors on the current sample (the board was reset, or the counters were cleared).
+//
+// A dynamo can fail too. When the only objection to `resync_after` samples in a row is the
+// dynamo, the counts are plausible and persistent: the dynamo is distrusted, the sample is
+// accepted (with its whole motion) and so are the following ones, flagged as dynamo
+// disagreements, until the dynamo agrees with the counts again.
 //
 // Wrap-around: between two samples the counter is ambiguous modulo 2^16. When the robot
 // cannot move half the counter range (32768 counts) in the elapsed time, the shortest
@@ -57,11 +62,13 @@ class WheelCounterTracker {
     double dt = 0.0;  // s since the last accepted sample
     bool left_glitch = false;
     bool right_glitch = false;
+    bool dynamo_disagreement = false;  // accepted although the dynamo speeds contradict it
   };
 
   explicit WheelCounterTracker(const CounterLimits& limits);
 
-  // speeds: dynamo rim speeds, m/s, forward positive.
+  // stamp: s, only its differences matter (the board's clock); speeds: dynamo rim speeds,
+  // m/s, forward positive.
   Update update(uint16_t left_raw, uint16_t right_raw, double stamp, double left_speed,
                 double right_speed);
 
@@ -69,12 +76,18 @@ class WheelCounterTracker {
   int64_t right() const { return right_; }
   uint64_t glitches() const { return glitches_; }
   uint64_t resyncs() const { return resyncs_; }
+  uint64_t dynamoDisagreements() const { return dynamo_disagreements_; }
+  bool dynamoTrusted() const { return dynamo_trusted_; }
   const CounterLimits& limits() const { return limits_; }
 
  private:
-  // Motion of one wheel in counter units; nullopt if impossible.
-  std::optional<int64_t> wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
-                                    double previous_speed, int direction) const;
+  enum class Verdict : uint8_t { kOk, kTooFast, kDynamoMismatch };
+  struct WheelDelta {
+    int64_t delta = 0;  // counter units
+    Verdict verdict = Verdict::kOk;
+  };
+  WheelDelta wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
+                        double previous_speed, int direction) const;
 
   CounterLimits limits_;
   bool initialised_ = false;
@@ -85,6 +98,8 @@ class WheelCounterTracker {
   int consecutive_glitches_ = 0;
   uint64_t glitches_ = 0;
   uint64_t resyncs_ = 0;
+  bool dynamo_trusted_ = true;
+  uint64_t dynamo_disagreements_ = 0;
 };
 
 }  // namespace encoders
