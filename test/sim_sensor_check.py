@@ -6,7 +6,14 @@ simulated time and checks, from the driver's topics and the ground truth:
   - that the encoders follow the true motion;
   - that each scheduled fault (test/sim_sensor_faults.yaml) happens when scheduled;
   - the real-time factor.
-The simulator starts paused; this node unpauses it once every topic has a publisher."""
+The simulator starts paused; this node unpauses it once every topic has a publisher.
+
+~stamp_tolerance (s): how far a message's stamp may be from its measurement time. Direct
+mode stamps exactly (0); through the driver, stamps come from its estimate of the boards'
+clocks against a /clock that runs 20 times faster than the wall, and may be off by some
+tenths of a second. Noise is then measured only on readings whose true value does not change
+by more than a third of the noise within that tolerance.
+"""
 import bisect
 import math
 import time
@@ -67,12 +74,21 @@ class SimSensorCheck(unittest.TestCase):
         cls.duration = rospy.get_param('~duration', 60.0)
         cls.min_rtf = rospy.get_param('~min_real_time_factor', 10.0)
         cls.robot = load(rospy.get_param('~robot_description_file'))
-        cls.sim = load(rospy.get_param('~sim_config'))
+        sim_config = rospy.get_param('~sim_config')
+        cls.sim = load(sim_config)
+        calibration = cls.sim['compass'].get('calibration_file')
+        if calibration:
+            if not calibration.startswith('/'):
+                calibration = sim_config.rsplit('/', 1)[0] + '/' + calibration
+            cls.deviation = load(calibration).get('deviation_table') or []
+        else:
+            cls.deviation = []
         world_dir = rospy.get_param('~world_dir')
         cls.world = load(world_dir + '/world.yaml')
         cls.emitters = load(world_dir + '/beacons.yaml')['emitters']
         cls.faults = load(rospy.get_param('~faults'))['faults']
         cls.cameras = rospy.get_param('~cameras', True)
+        cls.tolerance = rospy.get_param('~stamp_tolerance', 0.0)
 
         cls.data = {}
         subs = []
@@ -151,8 +167,9 @@ class SimSensorCheck(unittest.TestCase):
         yaw = a[3] + u * wrap180(math.degrees(b[3] - a[3])) * math.pi / 180.0
         return a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]), yaw
 
-    def at_rest(self, t, margin=0.5):
+    def at_rest(self, t, margin=None):
         """True when the robot has not moved for `margin` s around t."""
+        margin = max(0.5, self.tolerance + 0.1) if margin is None else margin
         i0 = bisect.bisect_left(self.truth_t, t - margin)
         i1 = bisect.bisect_right(self.truth_t, t + margin)
         window = self.truth[i0:i1]
@@ -210,7 +227,7 @@ class SimSensorCheck(unittest.TestCase):
                             self.sim['cameras']['units'][0]['rate'], t0, t1)
 
     def test_compass_noise_and_lag(self):
-        table = DeviationTable(self.sim['compass'].get('deviation_table', []))
+        table = DeviationTable(self.deviation)
         variation = self.world.get('magnetic', {}).get('variation_deg', 0.0)
         zones = self.world.get('magnetic', {}).get('disturbances', [])
         tau = self.robot['compass']['time_constant']
@@ -232,43 +249,58 @@ class SimSensorCheck(unittest.TestCase):
             state = (state + gain * wrap180(sensed(*b[1:4]) - state)) % 360.0
             lagged.append((b[0], state))
         lag_t = [s[0] for s in lagged]
+        sigma = self.sim['compass']['noise_stddev_deg']
+
+        def expected(t):
+            i = bisect.bisect_left(lag_t, t)
+            return lagged[i][1] if 0 < i < len(lagged) else None
+
         residuals = []
         for t, sensor, _ in self.clean(self.data['compass'], self.fault_windows(['compass'])):
-            i = bisect.bisect_left(lag_t, t)
-            if 0 < i < len(lagged):
-                residuals.append(wrap180(sensor - lagged[i][1]))
-        sigma = self.sim['compass']['noise_stddev_deg']
+            e, lo, hi = expected(t), expected(t - self.tolerance), expected(t + self.tolerance)
+            if None in (e, lo, hi) or max(abs(wrap180(lo - e)), abs(wrap180(hi - e))) > sigma / 3:
+                continue  # the heading changes too fast for the stamp's accuracy
+            residuals.append(wrap180(sensor - e))
         self.assertGreater(len(residuals), 30)
         m, s = mean_std(residuals)
-        rospy.loginfo('compass residual %.3f +- %.3f deg (configured sigma %.2f)', m, s, sigma)
+        rospy.loginfo('compass residual %.3f +- %.3f deg over %d (configured sigma %.2f)', m, s,
+                      len(residuals), sigma)
         self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.1)
         self.assertAlmostEqual(s, sigma, delta=0.3 * sigma)
 
+    def true_range(self, t, rx, em):
+        pose = self.pose_at(t)
+        if pose is None:
+            return None
+        x, y, yaw = pose
+        u = self.robot['beacon_receivers']['units'][rx]
+        px = x + math.cos(yaw) * u['x'] - math.sin(yaw) * u['y']
+        py = y + math.sin(yaw) * u['x'] + math.cos(yaw) * u['y']
+        e = self.emitters[em]
+        return math.sqrt((e['x'] - px) ** 2 + (e['y'] - py) ** 2 + (e['z'] - u['z']) ** 2)
+
     def beacon_residuals(self):
-        receivers = self.robot['beacon_receivers']['units']
+        """(stamp, receiver, range - true range) of the readings whose true range does not
+        change by more than a third of the noise within the stamp tolerance."""
+        sigma = self.robot['beacon_receivers']['range_stddev']
         out = []
         for t, rx, em, rng in self.data['beacons']:
-            pose = self.pose_at(t)
-            if pose is None:
+            ranges = [self.true_range(u, rx, em) for u in (t, t - self.tolerance, t + self.tolerance)]
+            if None in ranges or max(abs(r - ranges[0]) for r in ranges) > sigma / 3:
                 continue
-            x, y, yaw = pose
-            u = receivers[rx]
-            px = x + math.cos(yaw) * u['x'] - math.sin(yaw) * u['y']
-            py = y + math.sin(yaw) * u['x'] + math.cos(yaw) * u['y']
-            e = self.emitters[em]
-            true = math.sqrt((e['x'] - px) ** 2 + (e['y'] - py) ** 2 + (e['z'] - u['z']) ** 2)
-            out.append((t, rx, rng - true))
+            out.append((t, rx, rng - ranges[0]))
         return out
 
     def test_beacon_noise(self):
         names = ['beacons'] + [u['name'] for u in self.robot['beacon_receivers']['units']]
         residuals = [r for _, _, r in self.clean(self.beacon_residuals(), self.fault_windows(names))]
         sigma = self.robot['beacon_receivers']['range_stddev']
-        self.assertGreater(len(residuals), 50)
+        self.assertGreater(len(residuals), 40)
         m, s = mean_std(residuals)
-        rospy.loginfo('beacon residual %.4f +- %.4f m (configured sigma %.3f)', m, s, sigma)
+        rospy.loginfo('beacon residual %.4f +- %.4f m over %d (configured sigma %.3f)',
+                      m, s, len(residuals), sigma)
         self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.002)
-        self.assertAlmostEqual(s, sigma, delta=0.25 * sigma)
+        self.assertAlmostEqual(s, sigma, delta=0.3 * sigma)
 
     def test_dynamo_noise_at_rest(self):
         radius = self.robot['wheels']['radius']

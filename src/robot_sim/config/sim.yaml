@@ -34,10 +34,9 @@ compass:                    # Azimuth 314AC; lag tau from robot.yaml (4 s, eq. 3
   noise_stddev_deg: 1.0     # App. D R_c = pi/180 and Table 6-1's 0.0175 rad, read as a
                             # standard deviation (Ch. 3: an error "of one or two degrees")
   resolution_deg: 0.1       # App. C
-  # The installed compass's deviation, as the driver's table: [sensor heading, deviation],
-  # degrees, east positive, magnetic = sensor + deviation (choice: a mild one-cycle curve;
-  # give the driver the same table to correct it).
-  deviation_table: [[0.0, 1.0], [90.0, 2.0], [180.0, -1.0], [270.0, -2.0]]
+  # The installed compass's deviation: the deviation_table of this driver-format file
+  # (relative to this one), which the driver is given too in simulation.
+  calibration_file: compass.yaml
 
 beacons:                    # receivers and rate from robot.yaml (sigma 0.02 m, T = 1.5 s)
   phase: 0.37

@@ -100,6 +100,7 @@ int run() {
     }
     eo.compass_variation_deg = variation;
     eo.turret_step_deg = driver_robot.turrets.step_deg;
+    eo.clock = [&sim] { return sim.time(); };  // board time for IDENT answers
     emulators = std::make_unique<emu::BoardEmulators>(&sim, eo);
     sim.setReadingSink(emulators.get());
     for (emu::Board b : emu::kAllBoards)
@@ -177,11 +178,13 @@ int run() {
     }
     const double t = sim.time() + options.clock_step;
     sim.advanceTo(t);
-    if (emulators) emulators->poll();
+    // The clock first, then the bytes of the readings up to it: a driver that stamps on
+    // arrival is then never shown a reading from its future.
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(t);
     clock.publish(c);
     ros::spinOnce();
+    if (emulators) emulators->poll();
     updater.update();
     if (!pacer.wait(t))
       ROS_WARN_THROTTLE(10.0, "robot_sim: cannot keep a real-time factor of %g",

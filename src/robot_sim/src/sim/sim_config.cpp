@@ -31,6 +31,23 @@ void readSonar(const YamlReader& s, SonarParameters& p) {
 
 }  // namespace
 
+robot_driver::compass::DeviationTable loadDeviationTable(const std::string& path) {
+  const YamlReader doc = YamlReader::loadFile(path);
+  std::vector<std::pair<double, double>> points;
+  if (doc.has("deviation_table") && !doc.node()["deviation_table"].IsNull()) {
+    for (const auto& p : doc.get<std::vector<std::vector<double>>>("deviation_table")) {
+      if (p.size() != 2)
+        throw doc.error("deviation_table entries are [sensor_heading_deg, deviation_deg]");
+      points.emplace_back(p[0], p[1]);
+    }
+  }
+  try {
+    return robot_driver::compass::DeviationTable(points);
+  } catch (const std::invalid_argument& e) {
+    throw doc.error(std::string("deviation_table: ") + e.what());
+  }
+}
+
 SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) {
   SimConfig c = defaultSimConfig(robot);
   const YamlReader doc = YamlReader::loadFile(path);
@@ -67,22 +84,17 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       w.number("glitch_probability", c.wheel_board.glitch_probability, 0.0, 1.0);
 
   const YamlReader k = doc.childOrEmpty("compass");
-  k.expectKeys({"phase", "noise_stddev_deg", "resolution_deg", "deviation_table"});
+  k.expectKeys({"phase", "noise_stddev_deg", "resolution_deg", "calibration_file"});
   c.compass_phase = k.number("phase", c.compass_phase, 0.0, 100.0);
   c.compass.noise_stddev_deg = k.number("noise_stddev_deg", c.compass.noise_stddev_deg, 0.0, 90.0);
   c.compass.resolution_deg = k.number("resolution_deg", c.compass.resolution_deg, 0.0, 10.0);
-  if (k.has("deviation_table")) {
-    std::vector<std::pair<double, double>> points;
-    for (const auto& p : k.get<std::vector<std::vector<double>>>("deviation_table")) {
-      if (p.size() != 2)
-        throw k.error("deviation_table entries are [sensor_heading_deg, deviation_deg]");
-      points.emplace_back(p[0], p[1]);
+  if (k.has("calibration_file")) {
+    std::string file = k.get<std::string>("calibration_file");
+    if (!file.empty() && file[0] != '/') {
+      const auto slash = path.find_last_of('/');
+      file = (slash == std::string::npos ? std::string(".") : path.substr(0, slash)) + "/" + file;
     }
-    try {
-      c.compass.deviation = robot_driver::compass::DeviationTable(points);
-    } catch (const std::invalid_argument& e) {
-      throw k.error(std::string("deviation_table: ") + e.what());
-    }
+    c.compass.deviation = loadDeviationTable(file);
   }
 
   const YamlReader b = doc.childOrEmpty("beacons");

@@ -23,7 +23,8 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
   EXPECT_DOUBLE_EQ(c.belt.min_range, 0.30);           // App. C dead zone
   EXPECT_DOUBLE_EQ(c.belt.max_range, 5.0);
   EXPECT_NEAR(c.belt.half_angle, robot.belt_field_of_view / 2, 1e-12);
-  EXPECT_FALSE(c.compass.deviation.empty());
+  ASSERT_EQ(c.compass.deviation.points().size(), 4u);  // config/compass.yaml, the driver's too
+  EXPECT_DOUBLE_EQ(c.compass.deviation.deviation(90.0), 2.0);
   EXPECT_EQ(c.cameras.size(), 2u);
   EXPECT_NEAR(c.cameras[0].field_of_view, M_PI / 4, 1e-12);  // 4.7.3
   EXPECT_TRUE(c.route_enabled);
@@ -51,7 +52,9 @@ TEST_F(SimConfigTest, RejectsMisspeltKeysAndBadValues) {
   expectError("sonar: {miss_probability: 1.5}\n", "miss_probability");
   expectError("physics_step: .nan\n", "physics_step");
   expectError("sonar: {pattern: spiral}\n", "pattern");
-  expectError("compass: {deviation_table: [[0, 50]]}\n", "deviation_table");
+  std::ofstream("/tmp/robot_sim_bad_compass.yaml") << "deviation_table: [[0, 50]]\n";
+  expectError("compass: {calibration_file: /tmp/robot_sim_bad_compass.yaml}\n", "deviation_table");
+  std::remove("/tmp/robot_sim_bad_compass.yaml");
   std::remove(path.c_str());
 }
 

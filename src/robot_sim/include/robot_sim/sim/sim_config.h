@@ -59,6 +59,8 @@ struct SimConfig {
 
 // Defaults from the robot description alone (no sim.yaml).
 SimConfig defaultSimConfig(const RobotDescription& robot);
+// The deviation_table of a compass calibration file in the driver's format.
+robot_driver::compass::DeviationTable loadDeviationTable(const std::string& path);
 // Reads sim.yaml on top of the robot's defaults. Throws std::runtime_error naming the key.
 SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot);
 
