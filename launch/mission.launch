@@ -21,6 +21,12 @@
     <arg name="start_manager" value="false"/>
   </include>
 
+  <!-- The simulated robot: robot_sim on ptys read by the real driver (its nodelet joins the
+       fusion manager). -->
+  <include if="$(eval mode == 'sim')" file="$(dirname)/simulated_robot.launch">
+    <arg name="start_manager" value="false"/>
+  </include>
+
   <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player"
         args="--clock --quiet $(arg bag)" required="true" output="screen"/>
 

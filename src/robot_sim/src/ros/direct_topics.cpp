@@ -50,8 +50,13 @@ sensor_msgs::Range range(const std::string& frame, double fov, double min, doubl
 }  // namespace
 
 DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::RobotDescription& robot,
-                           Simulator& simulator, const DirectTopicsOptions& options)
-    : robot_(robot), simulator_(simulator), options_(options), tracker_(limitsOf(robot)) {
+                           Simulator& simulator, const DirectTopicsOptions& options,
+                           tf2_ros::StaticTransformBroadcaster& static_tf)
+    : robot_(robot),
+      simulator_(simulator),
+      options_(options),
+      tracker_(limitsOf(robot)),
+      static_tf_(static_tf) {
   ticks_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
   wheel_joints_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
   increment_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);

@@ -31,7 +31,8 @@ struct DirectTopicsOptions {
 class DirectTopics : public robot_driver::emulation::ReadingSink {
  public:
   DirectTopics(ros::NodeHandle& nh, const robot_driver::config::RobotDescription& robot,
-               Simulator& simulator, const DirectTopicsOptions& options);
+               Simulator& simulator, const DirectTopicsOptions& options,
+               tf2_ros::StaticTransformBroadcaster& static_tf);
 
   void onWheels(const robot_driver::emulation::WheelReading& reading) override;
   void onCompass(const robot_driver::emulation::CompassReading& reading) override;
@@ -60,7 +61,8 @@ class DirectTopics : public robot_driver::emulation::ReadingSink {
   ros::Subscriber cmd_vel_;
   ros::ServiceServer set_mode_, turret_command_;
   tf2_ros::TransformBroadcaster tf_;
-  tf2_ros::StaticTransformBroadcaster static_tf_;
+  // Shared: a node's /tf_static is one latched message, so one broadcaster must send all.
+  tf2_ros::StaticTransformBroadcaster& static_tf_;
 };
 
 }  // namespace robot_sim

@@ -8,6 +8,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <std_srvs/Empty.h>
 #include <sys/stat.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <memory>
 
@@ -89,6 +90,7 @@ int run() {
   Simulator sim(robot, config, world, faults);
   const double variation = world.magnetic.variationDeg();
 
+  tf2_ros::StaticTransformBroadcaster static_tf;
   std::unique_ptr<emu::BoardEmulators> emulators;
   std::unique_ptr<DirectTopics> direct;
   if (options.output == "pty") {
@@ -111,10 +113,10 @@ int run() {
     d.deviation = config.compass.deviation;  // a perfectly calibrated "driver"
     d.variation_deg = variation;
     d.yaw_stddev = degToRad(config.compass.noise_stddev_deg);
-    direct = std::make_unique<DirectTopics>(nh, driver_robot, sim, d);
+    direct = std::make_unique<DirectTopics>(nh, driver_robot, sim, d, static_tf);
     sim.setReadingSink(direct.get());
   }
-  SimTopics topics(nh, sim, driver_robot.base_frame);
+  SimTopics topics(nh, sim, driver_robot.base_frame, static_tf);
   sim.setObserver(&topics);
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Paused, the clock stands still: a test subscribes (and waits for the driver) first.

@@ -37,8 +37,9 @@ nav_msgs::OccupancyGrid occupancyMessage(const OccupancyGrid& grid) {
 
 }  // namespace
 
-SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame)
-    : simulator_(simulator), base_frame_(base_frame) {
+SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame,
+                     tf2_ros::StaticTransformBroadcaster& static_tf)
+    : simulator_(simulator), base_frame_(base_frame), static_tf_(static_tf) {
   truth_ = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 50);
   world_map_ = nh.advertise<nav_msgs::OccupancyGrid>("sim/world_map", 1, true);
   prior_map_ = nh.advertise<nav_msgs::OccupancyGrid>("prior_map", 1, true);

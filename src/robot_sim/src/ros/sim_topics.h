@@ -17,7 +17,8 @@ namespace robot_sim {
 
 class SimTopics : public SimObserver {
  public:
-  SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame);
+  SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame,
+            tf2_ros::StaticTransformBroadcaster& static_tf);
 
   void onTruth(const TruthSample& sample) override;
   void onCamera(const CameraFrame& frame) override;
@@ -36,7 +37,8 @@ class SimTopics : public SimObserver {
   };
   std::map<std::string, CameraTopics> cameras_;
   tf2_ros::TransformBroadcaster tf_;
-  tf2_ros::StaticTransformBroadcaster static_tf_;
+  // Shared: a node's /tf_static is one latched message, so one broadcaster must send all.
+  tf2_ros::StaticTransformBroadcaster& static_tf_;
   double last_markers_ = -1.0;
 };
 
