@@ -55,8 +55,11 @@ class SelectorRoundTrip(unittest.TestCase):
         self.pub.publish(make_estimate('beacons', now, 2.0, 0.1))
         self.assertTrue(self.wait_for(lambda: any(b.node == 'beacons' for b in self.best)),
                         'beacons estimate was never selected')
-        beacons_pose = [p for p in self.poses if abs(p.pose.pose.position.x - 2.0) < 1e-9]
-        self.assertTrue(beacons_pose, 'pose of the selected estimate not published')
+        # The pose travels on its own topic: it may arrive after the best estimate.
+        def selected():
+            return [p for p in self.poses if abs(p.pose.pose.position.x - 2.0) < 1e-9]
+        self.assertTrue(self.wait_for(selected), 'pose of the selected estimate not published')
+        beacons_pose = selected()
         self.assertAlmostEqual(beacons_pose[-1].pose.covariance[0], 0.1)
         self.assertEqual(beacons_pose[-1].header.frame_id, 'map')
 

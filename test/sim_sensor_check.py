@@ -16,6 +16,7 @@ by more than a third of the noise within that tolerance.
 """
 import bisect
 import math
+import os
 import time
 import unittest
 
@@ -202,7 +203,12 @@ class SimSensorCheck(unittest.TestCase):
                                 % (self.duration, s1))
         rtf = (s1 - s0) / (w1 - w0)
         rospy.loginfo('real-time factor %.1f over %.1f simulated s', rtf, s1 - s0)
-        self.assertGreaterEqual(rtf, self.min_rtf)
+        # The speed target is the optimised build's; under AddressSanitizer and UBSan (scripts/
+        # test.sh --sanitize sets FUSION_SANITIZER_PRELOAD) a Debug build runs several times slower.
+        sanitized = bool(os.environ.get('FUSION_SANITIZER_PRELOAD'))
+        minimum = rospy.get_param('~sanitized_min_real_time_factor', 1.5) if sanitized \
+            else self.min_rtf
+        self.assertGreaterEqual(rtf, minimum)
 
     def test_sensor_rates(self):
         t0, t1 = 1.0, self.duration
@@ -362,28 +368,31 @@ class SimSensorCheck(unittest.TestCase):
         self.assertAlmostEqual(counted, path, delta=0.03 * path)
 
     def test_faults_happen_as_scheduled(self):
+        tol = self.tolerance  # readings stamped this near a boundary may belong to either side
         for f in self.faults:
             a, b = f['start'], f['end']
             if f['type'] == 'silent' and f['sensor'] == 'compass':
                 stamps = [s[0] for s in self.data['compass']]
-                self.assertFalse([s for s in stamps if a <= s < b], 'compass spoke while silent')
-                self.assertTrue([s for s in stamps if a - 5 <= s < a], 'no compass before')
-                self.assertTrue([s for s in stamps if b <= s < b + 5], 'no compass after')
+                self.assertFalse([s for s in stamps if a + tol <= s < b - tol],
+                                 'compass spoke while silent')
+                self.assertTrue([s for s in stamps if a - 5 <= s < a - tol], 'no compass before')
+                self.assertTrue([s for s in stamps if b + tol <= s < b + 5], 'no compass after')
             elif f['type'] == 'bias' and f['sensor'] == 'beacon_rx_left':
                 res = self.beacon_residuals()
-                during = [r for t, rx, r in res if rx == 0 and a <= t < b]
-                other = [r for t, rx, r in res if rx == 1 and a <= t < b]
+                during = [r for t, rx, r in res if rx == 0 and a + tol <= t < b - tol]
+                other = [r for t, rx, r in res if rx == 1 and a + tol <= t < b - tol]
                 self.assertGreater(len(during), 3)
                 self.assertAlmostEqual(mean_std(during)[0], f['value'], delta=0.03)
                 self.assertAlmostEqual(mean_std(other)[0], 0.0, delta=0.03)
             elif f['type'] == 'stuck' and f['sensor'].startswith('sonar_'):
                 name = f['sensor'][len('sonar_'):]
                 series = sorted(self.data[name])
-                during = [r for t, r in series if a <= t < b]
+                during = [r for t, r in series if a + tol <= t < b - tol]
                 before = [r for t, r in series if t < a]
                 self.assertGreater(len(during), 5)
-                self.assertTrue(all(r == before[-1] for r in during),
-                                '%s not stuck at %r: %r' % (name, before[-1], during))
+                self.assertTrue(all(r == during[0] for r in during),
+                                '%s not stuck: %r' % (name, during))
+                self.assertIn(during[0], before[-3:], 'not a value from before the fault')
             elif f['type'] == 'link_cut':
                 states = sorted(self.data['faults'], key=lambda s: s[0])
 
