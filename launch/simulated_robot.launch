@@ -16,6 +16,7 @@
   <arg name="duration" default="0"/>
   <arg name="cameras" default="true"/>
   <arg name="paused" default="false"/>
+  <arg name="clock_step" default="0.01"/>
   <arg name="variation_deg" default="-2.5"/>  <!-- all the ready worlds use -2.5 -->
   <arg name="manager" default="fusion_manager"/>
   <arg name="start_manager" default="true"/>
@@ -32,6 +33,7 @@
     <arg name="duration" value="$(arg duration)"/>
     <arg name="cameras" value="$(arg cameras)"/>
     <arg name="paused" value="$(arg paused)"/>
+    <arg name="clock_step" value="$(arg clock_step)"/>
   </include>
   <include file="$(dirname)/driver.launch">
     <arg name="port_dir" value="$(arg port_dir)"/>

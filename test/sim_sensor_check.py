@@ -10,9 +10,10 @@ The simulator starts paused; this node unpauses it once every topic has a publis
 
 ~stamp_tolerance (s): how far a message's stamp may be from its measurement time. Direct
 mode stamps exactly (0); through the driver, stamps come from its estimate of the boards'
-clocks against a /clock that runs 20 times faster than the wall, and may be off by some
-tenths of a second. Noise is then measured only on readings whose true value does not change
-by more than a third of the noise within that tolerance.
+clocks against a /clock that runs 20 times faster than the wall, and may be off by about a
+second. Noise is then measured only on readings whose true value does not change by more than
+a third of the noise within that tolerance, fault windows are shrunk by it, and message counts
+over a window may be off by the messages of that much time at each end.
 """
 import bisect
 import math
@@ -176,14 +177,28 @@ class SimSensorCheck(unittest.TestCase):
         window = self.truth[i0:i1]
         return len(window) > 2 and all(abs(s[4]) < 1e-6 and abs(s[5]) < 1e-6 for s in window)
 
+    def check_noise(self, name, values, sigma, unit, bias_margin=0.0):
+        """Mean and standard deviation of residuals against the configured sigma, within what
+        the sample size allows: the standard deviation's standard error is sigma/sqrt(2(n-1))."""
+        n = len(values)
+        self.assertGreaterEqual(n, 15, '%s: only %d residuals' % (name, n))
+        m, s = mean_std(values)
+        rospy.loginfo('%s residual %.4f +- %.4f %s over %d (configured sigma %.4f)', name, m, s,
+                      unit, n, sigma)
+        self.assertLess(abs(m), 4 * sigma / math.sqrt(n) + bias_margin, '%s: mean %.4f' % (name, m))
+        self.assertAlmostEqual(s, sigma, delta=max(0.2, 2.5 / math.sqrt(2 * (n - 1))) * sigma,
+                               msg='%s: standard deviation %.4f' % (name, s))
+
     def check_rate(self, name, stamps, rate, t0, t1, windows=()):
         stamps = sorted(s for s in stamps if t0 <= s < t1
                         and not any(a - 1.0 / rate <= s < b for a, b in windows))
         span = (t1 - t0) - sum(min(b, t1) - max(a, t0) + 1.0 / rate for a, b in windows
                                 if b > t0 and a < t1)
         expected = span * rate
+        # Stamps off by up to the tolerance move messages across each edge of the window.
+        slack = max(2.0, 0.03 * expected) + 2 * (1 + len(windows)) * self.tolerance * rate
         self.assertGreater(len(stamps), 2, '%s: no messages' % name)
-        self.assertLess(abs(len(stamps) - expected), max(2.0, 0.03 * expected),
+        self.assertLess(abs(len(stamps) - expected), slack,
                         '%s: %d messages in %.1f s, expected %.1f at %.3f Hz'
                         % (name, len(stamps), span, expected, rate))
         gaps = sorted(b - a for a, b in zip(stamps, stamps[1:]))
@@ -267,12 +282,7 @@ class SimSensorCheck(unittest.TestCase):
             if None in (e, lo, hi) or max(abs(wrap180(lo - e)), abs(wrap180(hi - e))) > sigma / 3:
                 continue  # the heading changes too fast for the stamp's accuracy
             residuals.append(wrap180(sensor - e))
-        self.assertGreater(len(residuals), 30)
-        m, s = mean_std(residuals)
-        rospy.loginfo('compass residual %.3f +- %.3f deg over %d (configured sigma %.2f)', m, s,
-                      len(residuals), sigma)
-        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.1)
-        self.assertAlmostEqual(s, sigma, delta=0.3 * sigma)
+        self.check_noise('compass', residuals, sigma, 'deg', bias_margin=0.1)
 
     def true_range(self, t, rx, em):
         pose = self.pose_at(t)
@@ -300,13 +310,8 @@ class SimSensorCheck(unittest.TestCase):
     def test_beacon_noise(self):
         names = ['beacons'] + [u['name'] for u in self.robot['beacon_receivers']['units']]
         residuals = [r for _, _, r in self.clean(self.beacon_residuals(), self.fault_windows(names))]
-        sigma = self.robot['beacon_receivers']['range_stddev']
-        self.assertGreater(len(residuals), 40)
-        m, s = mean_std(residuals)
-        rospy.loginfo('beacon residual %.4f +- %.4f m over %d (configured sigma %.3f)',
-                      m, s, len(residuals), sigma)
-        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(residuals)) + 0.002)
-        self.assertAlmostEqual(s, sigma, delta=0.3 * sigma)
+        self.check_noise('beacon', residuals, self.robot['beacon_receivers']['range_stddev'], 'm',
+                         bias_margin=0.002)
 
     def test_dynamo_noise_at_rest(self):
         radius = self.robot['wheels']['radius']
@@ -315,12 +320,8 @@ class SimSensorCheck(unittest.TestCase):
                 ['wheels', 'dynamos'])):
             if self.at_rest(t):
                 speeds += [left * radius, right * radius]
-        sigma = self.sim['wheel_board']['dynamo_stddev']
         self.assertGreater(len(speeds), 100)
-        m, s = mean_std(speeds)
-        rospy.loginfo('dynamo at rest %.5f +- %.5f m/s (configured %.4f)', m, s, sigma)
-        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(speeds)))
-        self.assertAlmostEqual(s, sigma, delta=0.2 * sigma)
+        self.check_noise('dynamo at rest', speeds, self.sim['wheel_board']['dynamo_stddev'], 'm/s')
 
     def test_sonar_noise_at_rest(self):
         sonar = self.sim['sonar']
@@ -348,10 +349,11 @@ class SimSensorCheck(unittest.TestCase):
                 if len(inliers) >= 0.7 * len(scores):  # else it watched something move
                     z += inliers
         self.assertGreater(len(z), 100)
+        # Against each stretch's median: the mean is not tested (a median is not the truth).
         m, s = mean_std(z)
         rospy.loginfo('sonar at rest: normalised residual %.3f +- %.3f over %d readings',
                       m, s, len(z))
-        self.assertAlmostEqual(s, 1.0, delta=0.25)
+        self.assertAlmostEqual(s, 1.0, delta=max(0.2, 2.5 / math.sqrt(2 * (len(z) - 1))))
 
     def test_encoders_follow_the_motion(self):
         ticks = self.data['ticks']

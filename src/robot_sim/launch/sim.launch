@@ -9,6 +9,7 @@
        route:=false                 do not drive the world's scripted route
        cameras:=false               do not render camera images
        paused:=true                 start with the clock stopped; call sim/unpause
+       clock_step:=S                simulated seconds per /clock message (0.01)
      It sets /use_sim_time: every node of the launch runs on the simulator's /clock. -->
 <launch>
   <arg name="world" default="lab"/>
@@ -25,6 +26,7 @@
   <arg name="device_dir" default="/tmp/robot_sim"/>
   <arg name="required" default="false"/>
   <arg name="paused" default="false"/>
+  <arg name="clock_step" default="0.01"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -42,5 +44,6 @@
     <param name="cameras" value="$(arg cameras)"/>
     <param name="device_dir" value="$(arg device_dir)"/>
     <param name="paused" value="$(arg paused)"/>
+    <param name="clock_step" value="$(arg clock_step)"/>
   </node>
 </launch>

@@ -97,16 +97,20 @@ WorldDescription loadWorld(const std::string& folder_or_file) {
   w.wall_height = doc.number("wall_height", w.wall_height, 0.1, 100.0);
 
   const YamlReader start = doc.child("start");
+  start.expectKeys({"x", "y", "yaw_deg"});
   w.start = {start.number("x"), start.number("y"),
              degToRad(start.number("yaw_deg", 0.0, -360.0, 360.0))};
 
   const YamlReader mag = doc.childOrEmpty("magnetic");
+  mag.expectKeys({"variation_deg", "disturbances"});
   std::vector<MagneticDisturbance> zones;
-  for (const auto& z : mag.sequence("disturbances"))
+  for (const auto& z : mag.sequence("disturbances")) {
+    z.expectKeys({"name", "x", "y", "radius", "peak_deg"});
     zones.push_back({z.get<std::string>("name", "zone"),
                      {z.number("x"), z.number("y")},
                      z.number("radius", 0.01, 1e4),
                      z.number("peak_deg", -180.0, 180.0)});
+  }
   w.magnetic = MagneticField(mag.number("variation_deg", 0.0, -180.0, 180.0), zones);
 
   for (const auto& o : doc.sequence("moving_obstacles"))

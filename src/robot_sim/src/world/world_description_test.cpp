@@ -59,6 +59,7 @@ TEST(WorldDescription, ReportsTheFileAndKeyOfAProblem) {
   expectError("mode: pingpong", "mode: zigzag", "mode");
   expectError("wall_height: 2.5", "wall_hieght: 2.5", "wall_hieght");
   expectError("speed: 0.5\n", "speed: -0.5\n", "speed");
+  expectError("peak_deg: 12.0", "peak: 12.0", "peak");
   (void)std::system(("rm -rf " + dir).c_str());
 }
 
