@@ -1,0 +1,137 @@
+#pragma once
+// The information contribution a node broadcasts after its own measurement passed internal
+// validation (thesis 3.40-3.41, 3.60): {t, X = H^T R^-1 z, Y = H^T R^-1 H, H}, over the K
+// exchanged states (K = 6 in appendix D variant A, K = 3, the common (x, y, theta), in
+// variant B). For a nonlinear h, z is the linearised pseudo-measurement
+// z - h(x-) + H x- about the sender's prior x-, so that H x - z_pseudo ~ h(x) - z near x-.
+
+#include "fusion_core/state/state_types.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstdint>
+
+namespace fusion_core {
+namespace state {
+
+template <int K>
+struct Contribution {
+  int sender = -1;
+  std::uint32_t slot = 0;  // sender's measurement slot (counts its missing/rejected slots too)
+  double stamp = 0.0;      // measurement time, not send time
+  StateVector<K> X = StateVector<K>::Zero();
+  StateMatrix<K> Y = StateMatrix<K>::Zero();
+  ObservationMatrix<K> H;  // m x K
+};
+
+// X, Y and H from a measurement-space pseudo-measurement z (already linearised and with its
+// angular rows on the branch of H x-) with noise covariance R.
+template <int K, int M>
+void fillContribution(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, M>& R,
+                      const Eigen::Matrix<double, M, K>& H, Contribution<K>& out) {
+  const Eigen::Matrix<double, M, M> R_inv = R.llt().solve(Eigen::Matrix<double, M, M>::Identity());
+  const Eigen::Matrix<double, K, M> Ht_R_inv = H.transpose() * R_inv;
+  out.X = Ht_R_inv * z;
+  out.Y = Ht_R_inv * H;
+  out.H = H;
+}
+
+// Variant B with an observation of non-exchanged states (the compass's theta_c, the
+// odometer's biases): the information increment of the measurement on the marginal of the
+// exchanged block (the form of 3.36-3.37),
+//   Y = (P+_cc)^-1 - (P-_cc)^-1,  X = (P+_cc)^-1 x+_c - (P-_cc)^-1 x-_c,
+// with H = the eigenvectors of Y with non-negligible eigenvalues, so that the receivers'
+// pseudo-inverse (3.50) and tests apply unchanged with dof = rank(Y). x+_c is taken on the
+// 2*pi branch of x-_c. Returns false if there is no information to send.
+template <int K>
+bool fillMarginalContribution(const StateVector<K>& prior_mean, const StateMatrix<K>& prior_cov,
+                              const StateVector<K>& posterior_mean,
+                              const StateMatrix<K>& posterior_cov, unsigned angular_states,
+                              Contribution<K>& out) {
+  StateVector<K> delta = posterior_mean - prior_mean;
+  wrapRows(delta, angular_states);
+  const StateMatrix<K> I = StateMatrix<K>::Identity();
+  const StateMatrix<K> prior_info = prior_cov.llt().solve(I);
+  const StateMatrix<K> posterior_info = posterior_cov.llt().solve(I);
+  StateMatrix<K> Y = posterior_info - prior_info;
+  Y = 0.5 * (Y + Y.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<StateMatrix<K>> eig(Y);
+  const StateVector<K>& lambda = eig.eigenvalues();
+  const double largest = lambda.cwiseAbs().maxCoeff();
+  if (!(largest > 0.0) || !std::isfinite(largest)) {
+    return false;
+  }
+  int rank = 0;
+  ObservationMatrix<K> H(K, K);
+  StateMatrix<K> Y_clean = StateMatrix<K>::Zero();
+  for (int i = K - 1; i >= 0 && rank < kMaxMeasurementDim; --i) {
+    if (lambda(i) > 1e-9 * largest) {
+      H.row(rank) = eig.eigenvectors().col(i).transpose();
+      Y_clean += lambda(i) * eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
+      ++rank;
+    }
+  }
+  H.conservativeResize(rank, K);
+  out.H = H;
+  out.Y = Y_clean;
+  out.X = Y_clean * prior_mean + posterior_info * delta;
+  return true;
+}
+
+// The measurement-space form a receiver reconstructs from {X, Y, H} with the pseudo-inverse
+// of Y of (3.50), Y^- = H^T (H Y H^T)^-1 H:  z = H Y^- X, R = H Y^- H^T, W = R^-1.
+template <int K>
+struct PseudoMeasurement {
+  MeasurementVector z;
+  MeasurementMatrix R;
+  MeasurementMatrix W;
+};
+
+// False when the contribution is malformed (non-finite, wrong shape, H Y H^T singular).
+template <int K>
+bool reconstructPseudoMeasurement(const Contribution<K>& c, PseudoMeasurement<K>& out) {
+  const Eigen::Index m = c.H.rows();
+  if (m < 1 || m > kMaxMeasurementDim || !c.X.allFinite() || !c.Y.allFinite() ||
+      !c.H.allFinite() || !std::isfinite(c.stamp)) {
+    return false;
+  }
+  const MeasurementMatrix A = c.H * c.Y * c.H.transpose();
+  Eigen::LLT<MeasurementMatrix> llt(A);
+  if (llt.info() != Eigen::Success) {
+    return false;
+  }
+  const MeasurementMatrix A_inv = llt.solve(MeasurementMatrix::Identity(m, m));
+  const MeasurementMatrix HHt = c.H * c.H.transpose();
+  out.R = HHt * A_inv * HHt;
+  out.z = HHt * (A_inv * (c.H * c.X));
+  Eigen::LLT<MeasurementMatrix> r_llt(out.R);
+  if (r_llt.info() != Eigen::Success) {
+    return false;
+  }
+  out.W = r_llt.solve(MeasurementMatrix::Identity(m, m));
+  return true;
+}
+
+// Moves the innovation nu = z - H x to the 2*pi branch of the angular states that makes it
+// smallest in the metric S^-1: nu -= 2 pi k H e, with e the angular-state indicator. For a
+// row that observes a heading alone this is wrapping to (-pi, pi].
+template <int K>
+void chooseHeadingBranch(const ObservationMatrix<K>& H, unsigned angular_states,
+                         const Eigen::LLT<MeasurementMatrix>& S, MeasurementVector& nu) {
+  StateVector<K> e = StateVector<K>::Zero();
+  for (int i = 0; i < K; ++i) {
+    if (angular_states & (1u << i)) e(i) = 1.0;
+  }
+  const MeasurementVector b = H * e;
+  if (b.squaredNorm() < 1e-24) {
+    return;
+  }
+  const MeasurementVector Sb = S.solve(b);
+  const double k = std::round(Sb.dot(nu) / (2.0 * M_PI * Sb.dot(b)));
+  nu -= (2.0 * M_PI * k) * b;
+}
+
+}  // namespace state
+}  // namespace fusion_core

@@ -1,0 +1,241 @@
+#include "fusion_core/state/state_fusion_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fusion_core {
+namespace state {
+
+StateFusionConfig StateFusionConfig::thesisDefaults() {
+  StateFusionConfig c;
+  c.compass.measurement_variance = {M_PI / 180.0};
+  c.compass.process_noise = {{"theta", 20.0}};
+  c.beacon.measurement_variance = {0.01, 0.01, 0.01};
+  c.beacon.process_noise = {{"x", 14.0}, {"y", 14.0}, {"theta", 4.0}};
+  c.odometer.measurement_variance = {0.2, 0.2, 0.2};
+  c.odometer.process_noise = {{"theta", 2.0}, {"x_e", 8.0}, {"y_e", 8.0}};
+  c.node.internal_gate = ChiSquareGate(c.internal_confidence);
+  c.node.external_gate = ChiSquareGate(c.external_confidence);
+  return c;
+}
+
+namespace {
+
+YAML::Node child(const YAML::Node& node, const std::string& key) {
+  return node.IsMap() ? node[key] : YAML::Node();
+}
+
+template <typename T>
+T read(const YAML::Node& node, const std::string& key, const T& fallback,
+       const std::string& where) {
+  const YAML::Node value = child(node, key);
+  if (!value) return fallback;
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(where + key + ": wrong type");
+  }
+}
+
+double positive(const YAML::Node& node, const std::string& key, double fallback,
+                const std::string& where) {
+  const double v = read<double>(node, key, fallback, where);
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    throw ConfigError(where + key + " must be positive and finite, got " + std::to_string(v));
+  }
+  return v;
+}
+
+double confidence(const YAML::Node& node, const std::string& key, double fallback,
+                  const std::string& where) {
+  const double v = read<double>(node, key, fallback, where);
+  if (!(v > 0.0 && v <= 1.0)) {
+    throw ConfigError(where + key + " must be in (0, 1], got " + std::to_string(v));
+  }
+  return v;
+}
+
+template <typename E>
+E choice(const YAML::Node& node, const std::string& key, E fallback,
+         const std::map<std::string, E>& options, const std::string& where) {
+  const YAML::Node value = child(node, key);
+  if (!value) return fallback;
+  const std::string s = read<std::string>(node, key, "", where);
+  const auto it = options.find(s);
+  if (it == options.end()) {
+    std::string allowed;
+    for (const auto& o : options) allowed += (allowed.empty() ? "" : ", ") + o.first;
+    throw ConfigError(where + key + ": '" + s + "' is not one of " + allowed);
+  }
+  return it->second;
+}
+
+Eigen::Vector2d point(const YAML::Node& node, const std::string& where) {
+  if (!node.IsSequence() || node.size() != 2) {
+    throw ConfigError(where + ": expected [x, y]");
+  }
+  return Eigen::Vector2d(node[0].as<double>(), node[1].as<double>());
+}
+
+void readSensor(const YAML::Node& node, const std::string& where, std::size_t dim,
+                SensorConfig& sensor) {
+  if (!node) return;
+  if (const YAML::Node r = child(node, "measurement_variance")) {
+    std::vector<double> v;
+    try {
+      v = r.as<std::vector<double>>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(where + "measurement_variance: expected a list of numbers");
+    }
+    if (v.size() != dim) {
+      throw ConfigError(where + "measurement_variance: expected " + std::to_string(dim) +
+                        " values");
+    }
+    for (double x : v) {
+      if (!(x > 0.0) || !std::isfinite(x)) {
+        throw ConfigError(where + "measurement_variance: values must be positive");
+      }
+    }
+    sensor.measurement_variance = v;
+  }
+  if (const YAML::Node q = child(node, "process_noise")) {
+    if (!q.IsMap()) throw ConfigError(where + "process_noise: expected a map state -> Q");
+    static const std::vector<std::string> kStates{"x", "y", "theta", "theta_c", "x_e", "y_e"};
+    sensor.process_noise.clear();
+    for (const auto& entry : q) {
+      const std::string name = entry.first.as<std::string>();
+      if (std::find(kStates.begin(), kStates.end(), name) == kStates.end()) {
+        throw ConfigError(where + "process_noise: unknown state '" + name + "'");
+      }
+      const double v = entry.second.as<double>();
+      if (!(v >= 0.0) || !std::isfinite(v)) {
+        throw ConfigError(where + "process_noise." + name + " must be >= 0");
+      }
+      sensor.process_noise[name] = v;
+    }
+  }
+}
+
+StateFusionConfig fromYaml(const YAML::Node& root) {
+  StateFusionConfig c = StateFusionConfig::thesisDefaults();
+  c.variant = choice<ModelVariant>(root, "model_variant", c.variant,
+                                   {{"shared", ModelVariant::kShared},
+                                    {"per_sensor", ModelVariant::kPerSensor}},
+                                   "");
+  const YAML::Node process = child(root, "process");
+  c.process.compass_time_constant =
+      positive(process, "compass_time_constant", c.process.compass_time_constant, "process.");
+  c.process.compass_discretisation = choice<CompassDiscretisation>(
+      process, "compass_discretisation", c.process.compass_discretisation,
+      {{"euler", CompassDiscretisation::kEuler},
+       {"exact", CompassDiscretisation::kExact},
+       {"literal", CompassDiscretisation::kLiteral}},
+      "process.");
+  c.process.bias_model = choice<BiasModel>(
+      process, "bias_model", c.process.bias_model,
+      {{"random_walk", BiasModel::kRandomWalk}, {"literal", BiasModel::kLiteral}}, "process.");
+  c.process.noise_scaling = choice<NoiseScaling>(
+      process, "noise_scaling", c.process.noise_scaling,
+      {{"dt_squared", NoiseScaling::kDtSquared}, {"dt", NoiseScaling::kDt}}, "process.");
+  c.initial_variance = positive(process, "initial_variance", c.initial_variance, "process.");
+
+  const YAML::Node validation = child(root, "validation");
+  c.internal_confidence =
+      confidence(validation, "internal_confidence", c.internal_confidence, "validation.");
+  c.external_confidence =
+      confidence(validation, "external_confidence", c.external_confidence, "validation.");
+  c.node.external_validation = choice<ExternalValidationMethod>(
+      validation, "external_method", c.node.external_validation,
+      {{"new", ExternalValidationMethod::kNew},
+       {"rao", ExternalValidationMethod::kRao},
+       {"rao_simplified", ExternalValidationMethod::kRaoSimplified},
+       {"none", ExternalValidationMethod::kNone}},
+      "validation.");
+  c.node.accept_untestable =
+      choice<bool>(validation, "rao_untestable", c.node.accept_untestable,
+                   {{"accept", true}, {"reject", false}}, "validation.");
+  c.node.internal_gate = ChiSquareGate(c.internal_confidence);
+  c.node.external_gate = ChiSquareGate(c.external_confidence);
+
+  const YAML::Node timing = child(root, "timing");
+  c.node.epsilon = read<double>(timing, "epsilon", c.node.epsilon, "timing.");
+  if (!(c.node.epsilon >= 0.0)) throw ConfigError("timing.epsilon must be >= 0");
+  c.node.accept_delay = read<double>(timing, "accept_delay", c.node.accept_delay, "timing.");
+  if (!(c.node.accept_delay >= 0.0)) throw ConfigError("timing.accept_delay must be >= 0");
+  c.node.late_reading_stamp = choice<LateReadingStamp>(
+      timing, "late_reading_stamp", c.node.late_reading_stamp,
+      {{"request", LateReadingStamp::kRequest}, {"observation", LateReadingStamp::kObservation}},
+      "timing.");
+  c.listen_window = positive(timing, "listen_window", c.listen_window, "timing.");
+
+  const YAML::Node selection = child(root, "selection");
+  c.selection = choice<SelectionRule>(selection, "rule", c.selection,
+                                      {{"min_det", SelectionRule::kMinDeterminant},
+                                       {"bhattacharyya", SelectionRule::kBhattacharyya}},
+                                      "selection.");
+  c.selection_max_age = positive(selection, "max_age", c.selection_max_age, "selection.");
+
+  c.centralized_noise = choice<CentralizedNoise>(
+      child(root, "centralized"), "process_noise", c.centralized_noise,
+      {{"sum", CentralizedNoise::kSum},
+       {"beacon", CentralizedNoise::kBeacon},
+       {"compass", CentralizedNoise::kCompass},
+       {"odometer", CentralizedNoise::kOdometer}},
+      "centralized.");
+
+  const YAML::Node sensors = child(root, "sensors");
+  readSensor(child(sensors, "compass"), "sensors.compass.", 1, c.compass);
+  readSensor(child(sensors, "odometer"), "sensors.odometer.", 3, c.odometer);
+  const YAML::Node beacon = child(sensors, "beacon");
+  readSensor(beacon, "sensors.beacon.", 3, c.beacon);
+  c.beacon_model = choice<BeaconModel>(beacon, "model", c.beacon_model,
+                                       {{"pose", BeaconModel::kPose},
+                                        {"ranges", BeaconModel::kRanges}},
+                                       "sensors.beacon.");
+  c.beacon_range_variance =
+      positive(beacon, "range_variance", c.beacon_range_variance, "sensors.beacon.");
+  for (const char* key : {"receivers", "emitters"}) {
+    const YAML::Node list = child(beacon, key);
+    if (!list) continue;
+    if (!list.IsSequence() || list.size() != 2) {
+      throw ConfigError(std::string("sensors.beacon.") + key + ": expected two [x, y] points");
+    }
+    auto& target = std::string(key) == "receivers" ? c.beacon_geometry.receivers
+                                                   : c.beacon_geometry.emitters;
+    for (std::size_t i = 0; i < 2; ++i) {
+      target[i] = point(list[i], std::string("sensors.beacon.") + key);
+    }
+  }
+  c.beacon_geometry.height =
+      read<double>(beacon, "emitter_height", c.beacon_geometry.height, "sensors.beacon.");
+  return c;
+}
+
+}  // namespace
+
+StateFusionConfig parseStateFusionConfig(const std::string& yaml_text) {
+  try {
+    return fromYaml(YAML::Load(yaml_text));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(std::string("state fusion config: ") + e.what());
+  }
+}
+
+StateFusionConfig loadStateFusionConfig(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("cannot read " + path + ": " + e.what());
+  }
+  try {
+    return fromYaml(root);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+}  // namespace state
+}  // namespace fusion_core
