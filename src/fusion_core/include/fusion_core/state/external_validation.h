@@ -43,13 +43,14 @@ ExternalTestResult newExternalTest(const Contribution<K>& c, const StateVector<K
   }
   // Y^- = H^T A^-1 H (3.50)
   const StateMatrix<K> Y_pinv = c.H.transpose() * a_llt.solve(c.H);
-  MeasurementVector v = c.H * (Y_pinv * c.X - x);                     // (3.57)
+  const StateVector<K> xa = alignToReference(c, x, angular_states);
+  MeasurementVector v = c.H * (Y_pinv * c.X - xa);                    // (3.57)
   const MeasurementMatrix S = c.H * (Y_pinv + P) * c.H.transpose();  // (3.58)
   Eigen::LLT<MeasurementMatrix> s_llt(S);
   if (s_llt.info() != Eigen::Success) {
     return result;
   }
-  chooseHeadingBranch<K>(c.H, angular_states, s_llt, v);
+  if (!c.reference.allFinite()) chooseHeadingBranch<K>(c.H, angular_states, s_llt, v);
   result.computable = true;
   result.statistic = v.dot(s_llt.solve(v));
   result.dof = static_cast<int>(m);
@@ -74,10 +75,10 @@ ExternalTestResult raoExternalTest(const Contribution<K>& c, const StateVector<K
   const StateMatrix<K> Y_pinv = c.H.transpose() * A_inv * c.H;  // (3.50)
   const StateMatrix<K> HtH = c.H.transpose() * c.H;
   // (3.48) with the heading branch chosen in measurement space.
-  MeasurementVector w = A_inv * (c.H * c.X) - c.H * x;
+  MeasurementVector w = A_inv * (c.H * c.X) - c.H * alignToReference(c, x, angular_states);
   const MeasurementMatrix S_m = A_inv + c.H * P * c.H.transpose();
   Eigen::LLT<MeasurementMatrix> sm_llt(S_m);
-  if (sm_llt.info() == Eigen::Success) {
+  if (sm_llt.info() == Eigen::Success && !c.reference.allFinite()) {
     chooseHeadingBranch<K>(c.H, angular_states, sm_llt, w);
   }
   const StateVector<K> v = c.H.transpose() * w;

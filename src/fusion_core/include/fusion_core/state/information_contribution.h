@@ -9,9 +9,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace fusion_core {
 namespace state {
@@ -24,7 +27,42 @@ struct Contribution {
   StateVector<K> X = StateVector<K>::Zero();
   StateMatrix<K> Y = StateMatrix<K>::Zero();
   ObservationMatrix<K> H;  // m x K
+  // The sender's prior of the exchanged states, about which X was linearised. The receivers
+  // use only its angular entries: they compare headings on its 2*pi branch, which (X, Y, H)
+  // alone do not fix for a nonlinear or mixed row. NaN: unknown (the branch is then chosen
+  // by chooseHeadingBranch). An extension of the thesis's message {t, X, Y, H}.
+  StateVector<K> reference = StateVector<K>::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+
+// Rewrites (Y, H) with H = the eigenvectors of Y with non-negligible eigenvalues (the
+// digest's tip after 3.58): Y = H^T Lambda H, so that H Y H^T = Lambda is invertible and the
+// receivers' pseudo-inverse (3.50) applies with dof = rank(Y). X is kept. Needed when H has
+// more rows than independent directions (4 beacon ranges over 3 states) and for marginal
+// increments. Returns false if Y carries no information.
+template <int K>
+bool factorizeInformation(Contribution<K>& c) {
+  StateMatrix<K> Y = 0.5 * (c.Y + c.Y.transpose());
+  Eigen::SelfAdjointEigenSolver<StateMatrix<K>> eig(Y);
+  const StateVector<K>& lambda = eig.eigenvalues();
+  const double largest = lambda.cwiseAbs().maxCoeff();
+  if (!(largest > 0.0) || !std::isfinite(largest)) {
+    return false;
+  }
+  int rank = 0;
+  ObservationMatrix<K> H(std::min(K, kMaxMeasurementDim), K);
+  StateMatrix<K> Y_clean = StateMatrix<K>::Zero();
+  for (int i = K - 1; i >= 0 && rank < kMaxMeasurementDim; --i) {
+    if (lambda(i) > 1e-9 * largest) {
+      H.row(rank) = eig.eigenvectors().col(i).transpose();
+      Y_clean += lambda(i) * eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
+      ++rank;
+    }
+  }
+  H.conservativeResize(rank, K);
+  c.H = H;
+  c.Y = Y_clean;
+  return true;
+}
 
 // X, Y and H from a measurement-space pseudo-measurement z (already linearised and with its
 // angular rows on the branch of H x-) with noise covariance R.
@@ -36,7 +74,28 @@ void fillContribution(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<
   out.X = Ht_R_inv * z;
   out.Y = Ht_R_inv * H;
   out.H = H;
+  // H must have full row rank for the receivers' (3.50); otherwise send the factorised form.
+  Eigen::FullPivLU<Eigen::Matrix<double, M, K>> lu(H);
+  lu.setThreshold(1e-9);
+  if (lu.rank() < M) {
+    factorizeInformation(out);
+  }
 }
+
+// The receiver's estimate x moved to the 2*pi branch of the contribution's reference in its
+// angular states (unchanged where the reference is unknown).
+template <int K>
+StateVector<K> alignToReference(const Contribution<K>& c, const StateVector<K>& x,
+                                unsigned angular_states) {
+  StateVector<K> aligned = x;
+  for (int i = 0; i < K; ++i) {
+    if ((angular_states & (1u << i)) && std::isfinite(c.reference(i))) {
+      aligned(i) = c.reference(i) + wrapAngle(x(i) - c.reference(i));
+    }
+  }
+  return aligned;
+}
+
 
 // Variant B with an observation of non-exchanged states (the compass's theta_c, the
 // odometer's biases): the information increment of the measurement on the marginal of the
@@ -55,28 +114,12 @@ bool fillMarginalContribution(const StateVector<K>& prior_mean, const StateMatri
   const StateMatrix<K> I = StateMatrix<K>::Identity();
   const StateMatrix<K> prior_info = prior_cov.llt().solve(I);
   const StateMatrix<K> posterior_info = posterior_cov.llt().solve(I);
-  StateMatrix<K> Y = posterior_info - prior_info;
-  Y = 0.5 * (Y + Y.transpose()).eval();
-  Eigen::SelfAdjointEigenSolver<StateMatrix<K>> eig(Y);
-  const StateVector<K>& lambda = eig.eigenvalues();
-  const double largest = lambda.cwiseAbs().maxCoeff();
-  if (!(largest > 0.0) || !std::isfinite(largest)) {
+  out.Y = posterior_info - prior_info;
+  if (!factorizeInformation(out)) {
     return false;
   }
-  int rank = 0;
-  ObservationMatrix<K> H(K, K);
-  StateMatrix<K> Y_clean = StateMatrix<K>::Zero();
-  for (int i = K - 1; i >= 0 && rank < kMaxMeasurementDim; --i) {
-    if (lambda(i) > 1e-9 * largest) {
-      H.row(rank) = eig.eigenvectors().col(i).transpose();
-      Y_clean += lambda(i) * eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose();
-      ++rank;
-    }
-  }
-  H.conservativeResize(rank, K);
-  out.H = H;
-  out.Y = Y_clean;
-  out.X = Y_clean * prior_mean + posterior_info * delta;
+  out.X = out.Y * prior_mean + posterior_info * delta;
+  out.reference = prior_mean;
   return true;
 }
 

@@ -37,6 +37,7 @@ class LocalFilterNode final : public FusionNode<K> {
         process_(process),
         observation_(observation),
         R_(R),
+        R_inv_(R.llt().solve(MeasurementNoise::Identity())),
         x0_(x0),
         P0_(P0),
         x_(x0),
@@ -82,8 +83,7 @@ class LocalFilterNode final : public FusionNode<K> {
     observation_.evaluate(x_, h, H);
     Measurement<M> nu = reading.z.template head<M>() - h;
     wrapRows(nu, Observation::kAngularRows);
-    const Eigen::Matrix<double, N, M> PHt = P_ * H.transpose();
-    const MeasurementNoise S = H * PHt + R_;
+    const MeasurementNoise S = H * P_ * H.transpose() + R_;
     Eigen::LLT<MeasurementNoise> s_llt(S);
     if (s_llt.info() != Eigen::Success) {
       ++this->stats_.invalid;
@@ -97,15 +97,18 @@ class LocalFilterNode final : public FusionNode<K> {
       return ObservationOutcome::kInternalRejected;
     }
 
-    // Local update (3.30-3.32), Joseph form.
+    // Local update in the thesis's information form (3.30-3.32):
+    //   P+^-1 = P-^-1 + H^T R^-1 H,  K = P+ H^T R^-1,  x+ = x- + K nu.
     const Vector prior_mean = x_;
     const Matrix prior_cov = P_;
-    const Eigen::Matrix<double, N, M> gain = s_llt.solve(PHt.transpose()).transpose();
-    x_ += gain * nu;
-    wrapRows(x_, angularStates<Layout>());
-    const Matrix I_KH = Matrix::Identity() - gain * H;
-    P_ = I_KH * P_ * I_KH.transpose() + gain * R_ * gain.transpose();
+    const Matrix I = Matrix::Identity();
+    const Eigen::Matrix<double, N, M> Ht_R_inv = H.transpose() * R_inv_;
+    Matrix info = P_.llt().solve(I);
+    info += Ht_R_inv * H;
+    P_ = info.llt().solve(I);
     P_ = 0.5 * (P_ + P_.transpose()).eval();
+    x_ += P_ * (Ht_R_inv * nu);
+    wrapRows(x_, angularStates<Layout>());
     ++this->stats_.validated;
 
     if (out != nullptr) {
@@ -117,10 +120,12 @@ class LocalFilterNode final : public FusionNode<K> {
       bool filled = true;
       if constexpr (K == N) {
         fillContribution<K, M>(z_pseudo, R_, H, *out);
+        out->reference = prior_mean;
       } else {
         if (H.template rightCols<N - K>().isZero(0.0)) {
           const Jacobian<M, K> Hc = H.template leftCols<K>();
           fillContribution<K, M>(z_pseudo, R_, Hc, *out);
+          out->reference = prior_mean.template head<K>();
         } else {
           filled = fillMarginalContribution<K>(
               prior_mean.template head<K>(), prior_cov.template topLeftCorner<K, K>(),
@@ -265,10 +270,12 @@ class LocalFilterNode final : public FusionNode<K> {
         continue;
       }
       ++counters.validated;
-      MeasurementVector nu = pm.z - c.H * xc;
-      const MeasurementMatrix S = pm.R + c.H * Pc * c.H.transpose();
-      Eigen::LLT<MeasurementMatrix> s_llt(S);
-      chooseHeadingBranch<K>(c.H, exchangedAngular(), s_llt, nu);
+      MeasurementVector nu = pm.z - c.H * alignToReference(c, xc, exchangedAngular());
+      if (!c.reference.allFinite()) {
+        const MeasurementMatrix S = pm.R + c.H * Pc * c.H.transpose();
+        Eigen::LLT<MeasurementMatrix> s_llt(S);
+        chooseHeadingBranch<K>(c.H, exchangedAngular(), s_llt, nu);
+      }
       g += c.H.transpose() * (pm.W * nu);
       Y_sum += c.Y;
       any = true;
@@ -286,6 +293,7 @@ class LocalFilterNode final : public FusionNode<K> {
   ProcessModel<Layout> process_;
   Observation observation_;
   MeasurementNoise R_;
+  MeasurementNoise R_inv_;
   Vector x0_;
   Matrix P0_;
   Vector x_;
