@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace fusion_core {
@@ -78,6 +79,46 @@ TEST(BestEstimateSelector, NothingUsableMeansNoSelection) {
   bad.covariance(1, 1) = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(selector.offer(bad));
   EXPECT_FALSE(selector.best().has_value());
+}
+
+TEST(Bhattacharyya, DistanceOfGaussians) {
+  const Eigen::Matrix3d s = Eigen::Matrix3d::Identity() * 0.04;
+  EXPECT_NEAR(bhattacharyyaDistance(Eigen::Vector3d::Zero(), s, Eigen::Vector3d::Zero(), s), 0.0,
+              1e-12);
+  // Same covariance: Mahalanobis / 8.
+  EXPECT_NEAR(bhattacharyyaDistance(Eigen::Vector3d(0.4, 0, 0), s, Eigen::Vector3d::Zero(), s),
+              0.16 / 0.04 / 8.0, 1e-12);
+  // Same mean, covariances 1 and 4 (1-D each axis): 1/2 ln(2.5 / 2) per axis.
+  EXPECT_NEAR(bhattacharyyaDistance(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(),
+                                    Eigen::Vector3d::Zero(), 4.0 * Eigen::Matrix3d::Identity()),
+              1.5 * std::log(1.25), 1e-12);
+  // Headings across the seam are close.
+  EXPECT_LT(bhattacharyyaDistance(Eigen::Vector3d(0, 0, M_PI - 0.01), s,
+                                  Eigen::Vector3d(0, 0, -M_PI + 0.01), s),
+            0.01);
+}
+
+TEST(SelectBhattacharyya, ResistsAConfidentOutlierThatMinDetWouldPick) {
+  std::vector<PlanarEstimate> v{estimate("compass", 1, 0.02, 1.00),
+                                estimate("beacons", 1, 0.03, 1.02),
+                                estimate("odometry", 1, 0.0001, 3.0)};  // wrong, tiny P
+  EXPECT_EQ(*selectMinDeterminant(v), 2u);
+  EXPECT_NE(*selectBhattacharyya(v), 2u);
+  const auto ref = mixtureReference(v);
+  ASSERT_TRUE(ref.has_value());
+  EXPECT_NEAR(ref->mean.x(), (1.0 + 1.02 + 3.0) / 3.0, 1e-12);
+  BestEstimateSelector selector(1.0, EstimateSelection::kBhattacharyya);
+  for (const auto& e : v) selector.offer(e);
+  EXPECT_NE(selector.best()->node, "odometry");
+}
+
+TEST(SelectBhattacharyya, WithAgreeingNodesPrefersTheMajority) {
+  // Three agreeing nodes: the one nearest the mixture wins even if another is more precise.
+  std::vector<PlanarEstimate> v{estimate("a", 1, 0.05, 0.0), estimate("b", 1, 0.05, 0.02),
+                                estimate("c", 1, 0.01, 0.4)};
+  EXPECT_EQ(*selectMinDeterminant(v), 2u);
+  EXPECT_NE(*selectBhattacharyya(v), 2u);
+  EXPECT_FALSE(selectBhattacharyya({}).has_value());
 }
 
 }  // namespace

@@ -48,21 +48,10 @@ StateFusionConfig acceptEverything(StateFusionConfig config) {
   return config;
 }
 
-// All nodes with the centralized filter's Q (the same model, Q and data).
-StateFusionConfig sharedNoise(StateFusionConfig config) {
-  const StateMatrix<6> W = centralizedProcessNoise(config);
-  const auto names = stateNames<SharedLayout>();
-  for (SensorConfig* s : {&config.compass, &config.beacon, &config.odometer}) {
-    s->process_noise.clear();
-    for (int i = 0; i < 6; ++i) s->process_noise[names[i]] = W(i, i);
-  }
-  return config;
-}
-
 void runSynchronous(const StateFusionConfig& config, int steps, double max_error_allowed) {
   NodeList<6> nodes = makeThesisNodes<6>(config);
-  // Every node has the same W here; the centralized filter gets that W too.
-  ThesisCentralizedFilter central(config, processNoiseMatrix<SharedLayout>(config.compass));
+  ASSERT_TRUE(config.shared_model_uses_central_noise);  // the same Q everywhere
+  ThesisCentralizedFilter central(config);
   std::mt19937 rng(42);
   StateVector<6> truth = StateVector<6>::Zero();
   truth << 1.0, 2.0, 0.3, 0.3, 0.0, 0.0;
@@ -112,21 +101,22 @@ void runSynchronous(const StateFusionConfig& config, int steps, double max_error
 }
 
 TEST(DistributedFilter, EqualsTheCentralizedEkfWhenAllShareModelQAndData) {
-  runSynchronous(acceptEverything(sharedNoise(StateFusionConfig::thesisDefaults())), 200, 1e-9);
+  runSynchronous(acceptEverything(StateFusionConfig::thesisDefaults()), 200, 1e-9);
 }
 
 TEST(DistributedFilter, EqualsTheCentralizedEkfWithNonlinearBeaconRanges) {
   StateFusionConfig config = StateFusionConfig::thesisDefaults();
   config.beacon_model = BeaconModel::kRanges;
-  runSynchronous(acceptEverything(sharedNoise(config)), 200, 1e-9);
+  runSynchronous(acceptEverything(config), 200, 1e-9);
 }
 
 TEST(DistributedFilter, DiffersFromCentralizedWithPerNodeQ) {
   // The check above can fail: with appendix D's per-node Q the nodes are not the centralized
   // filter (digest 5.3 remark 2).
-  NodeList<6> nodes =
-      makeThesisNodes<6>(acceptEverything(StateFusionConfig::thesisDefaults()));
-  ThesisCentralizedFilter central(acceptEverything(StateFusionConfig::thesisDefaults()));
+  StateFusionConfig config = acceptEverything(StateFusionConfig::thesisDefaults());
+  config.shared_model_uses_central_noise = false;
+  NodeList<6> nodes = makeThesisNodes<6>(config);
+  ThesisCentralizedFilter central(config);
   for (auto& n : nodes) n->reset(0.0);
   nodes[0]->advanceTo(1.0);
   central.advanceTo(1.0);

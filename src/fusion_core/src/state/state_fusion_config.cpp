@@ -184,6 +184,9 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
        {"compass", CentralizedNoise::kCompass},
        {"odometer", CentralizedNoise::kOdometer}},
       "centralized.");
+  c.shared_model_uses_central_noise = choice<bool>(
+      child(root, "process"), "shared_model_noise", c.shared_model_uses_central_noise,
+      {{"centralized", true}, {"per_sensor", false}}, "process.");
 
   const YAML::Node sensors = child(root, "sensors");
   readSensor(child(sensors, "compass"), "sensors.compass.", 1, c.compass);

@@ -51,8 +51,11 @@ std::unique_ptr<FusionNode<K>> node(const StateFusionConfig& config, int sensor,
                                     const Observation& observation,
                                     const Eigen::Matrix<double, Observation::M, Observation::M>& R) {
   constexpr int N = Layout::kDim;
-  const ProcessModel<Layout> process(config.process,
-                                     processNoiseMatrix<Layout>(sensorConfig(config, sensor)));
+  StateMatrix<N> W = processNoiseMatrix<Layout>(sensorConfig(config, sensor));
+  if constexpr (N == SharedLayout::kDim) {
+    if (config.shared_model_uses_central_noise) W = centralizedProcessNoise(config);
+  }
+  const ProcessModel<Layout> process(config.process, W);
   return std::make_unique<LocalFilterNode<Layout, Observation, K>>(
       sensor, thesisSensorName(sensor), config.node, process, observation, R,
       StateVector<N>::Zero(), StateMatrix<N>::Identity() * config.initial_variance);

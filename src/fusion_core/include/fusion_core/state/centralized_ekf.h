@@ -97,6 +97,13 @@ class CentralizedEkf {
     }
   }
 
+  // The estimate predicted to t, without changing the filter.
+  void predicted(double t, Vector& x, Matrix& P) const {
+    x = x_;
+    P = P_;
+    predictAcrossControls(process_, controls_, t_, t, x, P);
+  }
+
   const Vector& mean() const { return x_; }
   const Matrix& covariance() const { return P_; }
   double lastUpdate() const { return t_; }

@@ -112,8 +112,9 @@ class FusionNode {
   // (3.30-3.32). If validated, writes the contribution to broadcast into *out.
   virtual ObservationOutcome observe(const SensorReading& reading, ContributionType* out) = 0;
 
-  // The logical sensor had no reading for this slot; the node predicts to `stamp`.
-  virtual void missedSlot(std::uint32_t slot, double stamp) = 0;
+  // The logical sensor had no reading for this slot (counted; the node still assimilates
+  // its peers' data, Ch. 5). Call advanceTo() to predict as well.
+  virtual void missedSlot(std::uint32_t slot) = 0;
 
   // Queues a peer's contribution for the next assimilate(). False if dropped (own id,
   // unknown sender, full queue).

@@ -139,10 +139,9 @@ class LocalFilterNode final : public FusionNode<K> {
     return ObservationOutcome::kValidated;
   }
 
-  void missedSlot(std::uint32_t slot, double stamp) override {
+  void missedSlot(std::uint32_t slot) override {
     this->noteSlot(slot);
     ++this->stats_.missing;
-    advanceTo(stamp);
   }
 
   bool receive(const ContributionType& c) override {

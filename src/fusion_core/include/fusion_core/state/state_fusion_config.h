@@ -42,6 +42,9 @@ struct StateFusionConfig {
   SelectionRule selection = SelectionRule::kMinDeterminant;
   double selection_max_age = 1.0;
   CentralizedNoise centralized_noise = CentralizedNoise::kSum;
+  // Variant A: every node uses the centralized filter's process noise (true, the reading
+  // under which the thesis's "equal to the centralized filter" holds) or its own sensor's.
+  bool shared_model_uses_central_noise = true;
   SensorConfig compass;
   SensorConfig beacon;
   SensorConfig odometer;

@@ -43,6 +43,7 @@ class ThesisCentralizedFilter {
   bool addMeasurement(int sensor, const MeasurementVector& z);
   void commitGroup() { ekf_.commitGroup(); }
   void advanceTo(double t) { ekf_.advanceTo(t); }
+  void predicted(double t, StateVector<6>& x, StateMatrix<6>& P) const { ekf_.predicted(t, x, P); }
   const StateVector<6>& mean() const { return ekf_.mean(); }
   const StateMatrix<6>& covariance() const { return ekf_.covariance(); }
   double lastUpdate() const { return ekf_.lastUpdate(); }

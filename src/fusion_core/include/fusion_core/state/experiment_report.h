@@ -1,0 +1,48 @@
+#pragma once
+// The runs of the thesis's section 3.5.2 and their report: tables 3-1..3-9 (markdown and
+// CSV, with the thesis's numbers beside ours), the per-run series the plots are made from,
+// and a metrics summary.
+
+#include "fusion_core/state/fusion_experiment.h"
+
+#include <string>
+#include <vector>
+
+namespace fusion_core {
+namespace state {
+
+struct ExperimentRun {
+  std::string name;   // file prefix: case1, case2_exp1, ...
+  std::string title;  // heading in the report
+  ScenarioConfig scenario;
+  StateFusionConfig config;
+  ExperimentResult result;
+};
+
+struct ExperimentReport {
+  std::vector<ExperimentRun> runs;
+  std::string tables;   // markdown
+  std::string summary;  // metrics, one line each
+};
+
+// Scenario of each run (from the base scenario): the beacon outage and the beacon node's
+// receive outage start at slot 300 (t = 30.1 s, inside the 180-degree turn) and last 79
+// slots; the compass bias is +20 degrees from t = 20 s.
+ScenarioConfig case1Scenario(const ScenarioConfig& base, const StateFusionConfig& config);
+ScenarioConfig beaconOutageScenario(const ScenarioConfig& base, const StateFusionConfig& config);
+ScenarioConfig receiveOutageScenario(const ScenarioConfig& base, const StateFusionConfig& config);
+ScenarioConfig biasedCompassScenario(const ScenarioConfig& base, const StateFusionConfig& config);
+
+ExperimentReport runThesisExperiments(const StateFusionConfig& config,
+                                      const ScenarioConfig& base);
+
+// Writes tables.md, tables_*.csv, <run>_tracks.csv and summary.txt into `directory`
+// (created if needed). Throws std::runtime_error if it cannot write.
+void writeExperimentReport(const ExperimentReport& report, const std::string& directory);
+
+// The markdown tables of one run (3-1/3-2/3-3 analogues); `thesis` selects the thesis's
+// numbers printed beside them: 0 none, 1 Case 1, 2 Case 2 exp. 1, 3 Case 2 exp. 2.
+std::string experimentTables(const ExperimentResult& result, int thesis);
+
+}  // namespace state
+}  // namespace fusion_core
