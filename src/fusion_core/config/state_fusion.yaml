@@ -26,12 +26,13 @@ process:
   # dt treats Q as a continuous white-noise density instead.
   noise_scaling: dt_squared
   initial_variance: 1000.0         # P(0|0) = 1000 I, x(0|0) = 0 (D.23-D.24)
-  # OPEN: process noise of the nodes in the shared (variant A) model. centralized = every
-  # node uses the centralized filter's (below), the only reading under which the thesis's
-  # "equal to the centralized filter when every datum is validated" (L1876) can hold;
-  # per_sensor = each node its own sensor's Q/G as listed in appendix D. Variant B always
-  # uses per-sensor noise.
-  shared_model_noise: centralized
+  # OPEN: process noise of the nodes in the shared (variant A) model. per_sensor = each node
+  # its own sensor's Q/G as listed in appendix D (the default: it gives the bounded beacon
+  # node of Fig. 3-12, since the compass and odometer nodes add no x, y noise and the beacon
+  # node keeps the odometer bias); centralized = every node uses the centralized filter's Q
+  # (below), the reading under which the thesis's "equal to the centralized filter when
+  # every datum is validated" (L1876) holds exactly. Variant B always uses per-sensor noise.
+  shared_model_noise: per_sensor
 
 validation:
   # OPEN: no gamma, confidence or dof in the thesis. dof = dim z (dim of the contribution's

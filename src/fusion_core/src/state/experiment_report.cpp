@@ -2,6 +2,7 @@
 
 #include "fusion_core/state/thesis_nodes.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -94,6 +95,13 @@ ScenarioConfig biasedCompassScenario(const ScenarioConfig& base,
   return s;
 }
 
+StateFusionConfig biasedCompassConfig(const StateFusionConfig& config, bool one_degree) {
+  StateFusionConfig c = config;
+  if (one_degree) c.compass.measurement_variance = {std::pow(2.0 * M_PI / 180.0, 2)};
+  c.compass_internal_validation = false;
+  return c;
+}
+
 std::string experimentTables(const ExperimentResult& r, int thesis) {
   const ThesisTables* th = thesis >= 1 && thesis <= 3 ? &kThesis[thesis - 1] : nullptr;
   std::ostringstream md;
@@ -156,8 +164,13 @@ ExperimentReport runThesisExperiments(const StateFusionConfig& config,
   add("case2_exp2",
       "Case 2 experiment 2: the beacon node receives nothing, slots 300-378 (tables 3-7, 3-8, 3-9)",
       receiveOutageScenario(base, config), config);
-  add("biased_compass", "Biased compass: +20 deg from t = 20 s (not in the thesis)",
-      biasedCompassScenario(base, config), config);
+  add("biased_compass",
+      "Biased compass: +20 deg from t = 20 s, compass node without internal validation, "
+      "R_c = (2 deg)^2 (not in the thesis)",
+      biasedCompassScenario(base, config), biasedCompassConfig(config));
+  add("biased_compass_literal_rc",
+      "Biased compass as above with the literal R_c = pi/180 rad^2 (sigma 7.6 deg)",
+      biasedCompassScenario(base, config), biasedCompassConfig(config, false));
   StateFusionConfig other = config;
   other.variant =
       config.variant == ModelVariant::kShared ? ModelVariant::kPerSensor : ModelVariant::kShared;

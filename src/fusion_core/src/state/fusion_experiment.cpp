@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <queue>
+#include <limits>
 #include <random>
 
 namespace fusion_core {
@@ -69,8 +70,14 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
   standalone->reset(0.0);
   central.reset(0.0);
 
-  std::mt19937 rng(sc.seed ^ 0x5eed5eedu);
-  std::exponential_distribution<double> delay(1.0 / sc.delay_mean);
+  // The delay of a message depends only on (sender, receiver, slot), so that runs that differ
+  // in one node's faults keep the other pairs' delays (thesis: their tables are unchanged).
+  auto delay = [&](int sender, int receiver, std::uint32_t slot) {
+    std::seed_seq seq{sc.seed, 0x5eedu, static_cast<std::uint32_t>(sender),
+                      static_cast<std::uint32_t>(receiver), slot};
+    std::mt19937 rng(seq);
+    return sc.delay_min + std::exponential_distribution<double>(1.0 / sc.delay_mean)(rng);
+  };
   std::priority_queue<Event, std::vector<Event>, std::greater<Event>> events;
   std::uint64_t sequence = 0;
   auto push = [&](double time, EventType type, int node, int index) {
@@ -128,7 +135,7 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
             messages.push_back(c);
             for (int j = 0; j < kThesisSensors; ++j) {
               if (j == e.node) continue;
-              const double arrival = c.stamp + sc.delay_min + delay(rng);
+              const double arrival = c.stamp + delay(e.node, j, c.slot);
               if (j == kBeaconSensor && arrival >= outage_begin && arrival < outage_end) {
                 ++result.not_delivered[j][e.node];  // Case 2 exp. 2: S2 receives nothing
                 continue;
@@ -168,7 +175,11 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
         nodes[e.node]->assimilate();
         break;
       case EventType::kRecord: {
-        const double t = scenario.slotTime(e.index) + 0.8 * sc.sample_period;
+        // Record at the latest update of this slot (every estimate predicted to it), so that
+        // the covariances are the posteriors and not inflated by a long prediction.
+        double t = central.lastUpdate();
+        for (auto& n : nodes) t = std::max(t, n->lastUpdate());
+        if (!result.t.empty()) t = std::max(t, result.t.back());
         result.t.push_back(t);
         const PlanarPose p = scenario.truth(t);
         result.truth.emplace_back(p.x, p.y, p.theta);
@@ -192,9 +203,9 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
     }
   }
   for (auto& n : nodes) n->assimilate();  // messages still queued at the end
+  for (int i = 0; i < kThesisSensors; ++i) result.slots[i] = static_cast<std::uint32_t>(sc.slots);
   for (int i = 0; i < kThesisSensors; ++i) {
     result.own[i] = nodes[i]->stats();
-    result.slots[i] = static_cast<std::uint32_t>(sc.slots);
     for (int j = 0; j < kThesisSensors; ++j) {
       result.counters[i][j] = nodes[i]->counters(j);
       if (i != j) result.not_delivered[i][j] += result.slots[j] - sent[j];

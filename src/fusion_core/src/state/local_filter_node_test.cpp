@@ -49,9 +49,10 @@ StateFusionConfig acceptEverything(StateFusionConfig config) {
 }
 
 void runSynchronous(const StateFusionConfig& config, int steps, double max_error_allowed) {
-  NodeList<6> nodes = makeThesisNodes<6>(config);
-  ASSERT_TRUE(config.shared_model_uses_central_noise);  // the same Q everywhere
-  ThesisCentralizedFilter central(config);
+  StateFusionConfig shared = config;
+  shared.shared_model_uses_central_noise = true;  // the same Q everywhere
+  NodeList<6> nodes = makeThesisNodes<6>(shared);
+  ThesisCentralizedFilter central(shared);
   std::mt19937 rng(42);
   StateVector<6> truth = StateVector<6>::Zero();
   truth << 1.0, 2.0, 0.3, 0.3, 0.0, 0.0;

@@ -56,8 +56,12 @@ std::unique_ptr<FusionNode<K>> node(const StateFusionConfig& config, int sensor,
     if (config.shared_model_uses_central_noise) W = centralizedProcessNoise(config);
   }
   const ProcessModel<Layout> process(config.process, W);
+  NodeOptions options = config.node;
+  if (sensor == kCompassSensor && !config.compass_internal_validation) {
+    options.internal_gate = ChiSquareGate(1.0);
+  }
   return std::make_unique<LocalFilterNode<Layout, Observation, K>>(
-      sensor, thesisSensorName(sensor), config.node, process, observation, R,
+      sensor, thesisSensorName(sensor), options, process, observation, R,
       StateVector<N>::Zero(), StateMatrix<N>::Identity() * config.initial_variance);
 }
 

@@ -33,6 +33,12 @@ ScenarioConfig beaconOutageScenario(const ScenarioConfig& base, const StateFusio
 ScenarioConfig receiveOutageScenario(const ScenarioConfig& base, const StateFusionConfig& config);
 ScenarioConfig biasedCompassScenario(const ScenarioConfig& base, const StateFusionConfig& config);
 
+// The filter of the biased-compass runs: the compass node skips its own validation (a node
+// that fails to validate, so that only its peers' external validation can stop it), with
+// R_c = (2 deg)^2 ("one or two degrees", digest 10.3.8) unless one_degree is false: with the
+// literal R_c = pi/180 rad^2 (sigma 7.6 deg) a 20-degree bias sits at the 99% gate.
+StateFusionConfig biasedCompassConfig(const StateFusionConfig& config, bool one_degree = true);
+
 ExperimentReport runThesisExperiments(const StateFusionConfig& config,
                                       const ScenarioConfig& base);
 

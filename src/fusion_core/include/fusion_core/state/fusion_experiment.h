@@ -23,7 +23,8 @@ struct Track {
 };
 
 struct ExperimentResult {
-  // Record times (one per slot, after every node's listen window) and the truth there.
+  // Record times (one per slot, after every node's listen window: the latest update of the
+  // slot among the nodes and the centralized filter) and the truth there.
   std::vector<double> t;
   std::vector<Eigen::Vector3d> truth;
   std::array<Track, 3> nodes;

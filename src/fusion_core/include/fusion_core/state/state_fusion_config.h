@@ -43,8 +43,11 @@ struct StateFusionConfig {
   double selection_max_age = 1.0;
   CentralizedNoise centralized_noise = CentralizedNoise::kSum;
   // Variant A: every node uses the centralized filter's process noise (true, the reading
-  // under which the thesis's "equal to the centralized filter" holds) or its own sensor's.
-  bool shared_model_uses_central_noise = true;
+  // under which the thesis's "equal to the centralized filter" holds) or its own sensor's
+  // (false, appendix D as listed).
+  bool shared_model_uses_central_noise = false;
+  // false: the compass node accepts its own readings unvalidated (fault-injection runs only).
+  bool compass_internal_validation = true;
   SensorConfig compass;
   SensorConfig beacon;
   SensorConfig odometer;
