@@ -90,12 +90,12 @@ fs::MeasurementVector reading(int sensor, double t) {
 // Reports allocations per iteration and fails the benchmark if the timed loop allocated.
 class AllocationCheck {
  public:
-  explicit AllocationCheck(benchmark::State& state)
-      : state_(state), start_(g_allocations.load()) {}
+  explicit AllocationCheck(benchmark::State& state) : state_(state), start_(g_allocations.load()) {}
   // Call right after the timed loop.
   void finish() {
-    const double per_iter = static_cast<double>(g_allocations.load() - start_) /
-                            static_cast<double>(std::max<benchmark::IterationCount>(1, state_.iterations()));
+    const double per_iter =
+        static_cast<double>(g_allocations.load() - start_) /
+        static_cast<double>(std::max<benchmark::IterationCount>(1, state_.iterations()));
     state_.counters["allocs_per_iter"] = per_iter;
     if (per_iter > 0.0 && !allowed_) state_.SkipWithError("the update path allocated");
   }
@@ -120,8 +120,8 @@ std::unique_ptr<fs::FusionNode<K>> makeNode(fs::ModelVariant variant, int sensor
 template <int K>
 void BM_LocalUpdate(benchmark::State& state) {
   const int sensor = static_cast<int>(state.range(0));
-  auto node = makeNode<K>(K == 6 ? fs::ModelVariant::kShared : fs::ModelVariant::kPerSensor,
-                          sensor);
+  auto node =
+      makeNode<K>(K == 6 ? fs::ModelVariant::kShared : fs::ModelVariant::kPerSensor, sensor);
   node->reset(0.0);
   node->addControl(0.0, {0.5, 0.0});
   fs::SensorReading r;
@@ -143,8 +143,11 @@ void BM_LocalUpdate(benchmark::State& state) {
     benchmark::DoNotOptimize(c.X.data());
   }
   check.finish();
-  state.SetLabel(std::string(fs::thesisSensorName(sensor)) + (K == 6 ? ", 6-state shared" :
-                 sensor == fs::kCompassSensor ? ", 4-state" : sensor == fs::kOdometerSensor ? ", 5-state" : ", 3-state"));
+  state.SetLabel(std::string(fs::thesisSensorName(sensor)) +
+                 (K == 6                          ? ", 6-state shared"
+                  : sensor == fs::kCompassSensor  ? ", 4-state"
+                  : sensor == fs::kOdometerSensor ? ", 5-state"
+                                                  : ", 3-state"));
 }
 BENCHMARK_TEMPLATE(BM_LocalUpdate, 3)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK_TEMPLATE(BM_LocalUpdate, 6)->Arg(0)->Arg(1)->Arg(2);

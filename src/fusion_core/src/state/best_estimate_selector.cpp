@@ -90,8 +90,8 @@ std::optional<std::size_t> selectBhattacharyya(const std::vector<PlanarEstimate>
   double best_distance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < estimates.size(); ++i) {
     if (!isUsable(estimates[i])) continue;
-    const double d = bhattacharyyaDistance(estimates[i].mean, estimates[i].covariance,
-                                           ref->mean, ref->covariance);
+    const double d = bhattacharyyaDistance(estimates[i].mean, estimates[i].covariance, ref->mean,
+                                           ref->covariance);
     if (d < best_distance) {
       best_distance = d;
       best = i;

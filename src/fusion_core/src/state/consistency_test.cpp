@@ -29,7 +29,8 @@ Consistency monteCarlo(int runs, int steps, double filter_r_scale) {
   params.noise_scaling = NoiseScaling::kDt;
   const ProcessModel<CommonLayout> model(params, W);
   const Eigen::Matrix<double, 1, 1> R_heading(0.02 * 0.02);
-  const Eigen::Matrix3d R_pose = Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.05 * 0.05).asDiagonal();
+  const Eigen::Matrix3d R_pose =
+      Eigen::Vector3d(0.05 * 0.05, 0.05 * 0.05, 0.05 * 0.05).asDiagonal();
   NodeOptions options;
   options.internal_gate = ChiSquareGate(1.0);
   options.external_gate = ChiSquareGate(1.0);

@@ -79,16 +79,14 @@ ScenarioConfig beaconOutageScenario(const ScenarioConfig& base, const StateFusio
   return s;
 }
 
-ScenarioConfig receiveOutageScenario(const ScenarioConfig& base,
-                                     const StateFusionConfig& config) {
+ScenarioConfig receiveOutageScenario(const ScenarioConfig& base, const StateFusionConfig& config) {
   ScenarioConfig s = case1Scenario(base, config);
   s.beacon_receive_outage_start = kOutageStart;
   s.beacon_receive_outage_slots = 79;
   return s;
 }
 
-ScenarioConfig biasedCompassScenario(const ScenarioConfig& base,
-                                     const StateFusionConfig& config) {
+ScenarioConfig biasedCompassScenario(const ScenarioConfig& base, const StateFusionConfig& config) {
   ScenarioConfig s = case1Scenario(base, config);
   s.compass_bias = 20.0 * M_PI / 180.0;
   s.compass_bias_start = 20.0;
@@ -145,8 +143,7 @@ std::string experimentTables(const ExperimentResult& r, int thesis) {
   return md.str();
 }
 
-ExperimentReport runThesisExperiments(const StateFusionConfig& config,
-                                      const ScenarioConfig& base) {
+ExperimentReport runThesisExperiments(const StateFusionConfig& config, const ScenarioConfig& base) {
   ExperimentReport report;
   auto add = [&](const std::string& name, const std::string& title, const ScenarioConfig& s,
                  const StateFusionConfig& c) {
@@ -159,7 +156,8 @@ ExperimentReport runThesisExperiments(const StateFusionConfig& config,
     report.runs.push_back(std::move(run));
   };
   add("case1", "Case 1: no faults (tables 3-1, 3-2, 3-3)", case1Scenario(base, config), config);
-  add("case2_exp1", "Case 2 experiment 1: the beacon loses its signal, slots 300-378 (tables 3-4, 3-5, 3-6)",
+  add("case2_exp1",
+      "Case 2 experiment 1: the beacon loses its signal, slots 300-378 (tables 3-4, 3-5, 3-6)",
       beaconOutageScenario(base, config), config);
   add("case2_exp2",
       "Case 2 experiment 2: the beacon node receives nothing, slots 300-378 (tables 3-7, 3-8, 3-9)",
@@ -197,19 +195,18 @@ ExperimentReport runThesisExperiments(const StateFusionConfig& config,
       md << "| " << label << " | " << fmt("%.3f", pos) << " | " << fmt("%.2f", head) << " | "
          << fmt("%.3f", d.first) << " / " << fmt("%.3f", d.second) << " |\n";
       char line[200];
-      std::snprintf(line, sizeof(line), "%-20s %-9s %9.3f %13.2f %17.3f %17.3f\n",
-                    run.name.c_str(), label.c_str(), pos, head, d.first, d.second);
+      std::snprintf(line, sizeof(line), "%-20s %-9s %9.3f %13.2f %17.3f %17.3f\n", run.name.c_str(),
+                    label.c_str(), pos, head, d.first, d.second);
       summary << line;
     };
     for (int i = 0; i < 3; ++i) row(std::string("S") + std::to_string(i + 1), r.nodes[i]);
     row("central", r.centralized);
     row("selected", r.selected);
     row("alone_S2", r.standalone_beacon);
-    md << "| raw beacon readings | " << fmt("%.3f", rmsValue(r.beacon_position_error))
-       << " | " << fmt("%.2f", rmsValue(r.heading_error[kBeaconSensor]) * 180.0 / M_PI)
-       << " | |\n| raw odometer readings | "
-       << fmt("%.3f", rmsValue(r.odometer_position_error)) << " | "
-       << fmt("%.2f", rmsValue(r.heading_error[kOdometerSensor]) * 180.0 / M_PI)
+    md << "| raw beacon readings | " << fmt("%.3f", rmsValue(r.beacon_position_error)) << " | "
+       << fmt("%.2f", rmsValue(r.heading_error[kBeaconSensor]) * 180.0 / M_PI)
+       << " | |\n| raw odometer readings | " << fmt("%.3f", rmsValue(r.odometer_position_error))
+       << " | " << fmt("%.2f", rmsValue(r.heading_error[kOdometerSensor]) * 180.0 / M_PI)
        << " | |\n| raw compass readings | | "
        << fmt("%.2f", rmsValue(r.heading_error[kCompassSensor]) * 180.0 / M_PI) << " | |\n\n";
   }
@@ -241,8 +238,7 @@ void writeExperimentReport(const ExperimentReport& report, const std::string& di
     csv << "\nsensor,slots,readings,internal_rejected,late,missing\n";
     for (int i = 0; i < 3; ++i) {
       csv << "S" << i + 1 << "," << r.slots[i] << "," << r.own[i].readings << ","
-          << r.own[i].internal_rejected << "," << r.own[i].late << "," << r.own[i].missing
-          << "\n";
+          << r.own[i].internal_rejected << "," << r.own[i].late << "," << r.own[i].missing << "\n";
     }
     writeFile(dir / ("tables_" + run.name + ".csv"), csv.str());
 
@@ -254,8 +250,8 @@ void writeExperimentReport(const ExperimentReport& report, const std::string& di
              << n << "_ptt";
     }
     tracks << ",selected_node\n";
-    const Track* list[] = {&r.nodes[0], &r.nodes[1], &r.nodes[2], &r.centralized, &r.selected,
-                           &r.standalone_beacon};
+    const Track* list[] = {&r.nodes[0],    &r.nodes[1], &r.nodes[2],
+                           &r.centralized, &r.selected, &r.standalone_beacon};
     for (std::size_t k = 0; k < r.t.size(); ++k) {
       tracks << r.t[k] << "," << r.truth[k](0) << "," << r.truth[k](1) << "," << r.truth[k](2);
       for (const Track* tr : list) {

@@ -3,8 +3,8 @@
 #include "fusion_core/state/thesis_nodes.h"
 
 #include <cmath>
-#include <queue>
 #include <limits>
+#include <queue>
 #include <random>
 
 namespace fusion_core {
@@ -18,8 +18,8 @@ struct Event {
   double time;
   EventType type;
   std::uint64_t sequence;
-  int node;      // observing / receiving node
-  int index;     // slot, control index or message index
+  int node;   // observing / receiving node
+  int index;  // slot, control index or message index
   bool operator>(const Event& o) const {
     if (time != o.time) return time > o.time;
     if (type != o.type) return static_cast<int>(type) > static_cast<int>(o.type);
@@ -97,8 +97,7 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
   const double outage_begin = sc.beacon_receive_outage_start >= 0
                                   ? scenario.slotTime(sc.beacon_receive_outage_start)
                                   : std::numeric_limits<double>::infinity();
-  const double outage_end =
-      outage_begin + sc.beacon_receive_outage_slots * sc.sample_period;
+  const double outage_end = outage_begin + sc.beacon_receive_outage_slots * sc.sample_period;
 
   std::vector<Contribution<K>> messages;
   std::array<std::uint32_t, 3> sent{};

@@ -110,7 +110,8 @@ TEST(ThesisExperiments, Case2Exp1StandaloneBeaconDivergesDistributedStaysBounded
   // exchanges are those of Case 1 (claim 11).
   EXPECT_EQ(r.counters[kCompassSensor][kBeaconSensor].notReceived(599),
             79u + r.own[kBeaconSensor].internal_rejected);
-  for (auto [i, j] : {std::pair{kCompassSensor, kOdometerSensor}, {kOdometerSensor, kCompassSensor}}) {
+  for (auto [i, j] :
+       {std::pair{kCompassSensor, kOdometerSensor}, {kOdometerSensor, kCompassSensor}}) {
     EXPECT_NEAR(r.counters[i][j].validated, case1.counters[i][j].validated, 3);
     EXPECT_NEAR(r.counters[i][j].obsolete, case1.counters[i][j].obsolete, 3);
   }

@@ -88,11 +88,11 @@ void runSynchronous(const StateFusionConfig& config, int steps, double max_error
     }
     for (auto& n : nodes) {
       for (int i = 0; i < 6; ++i) {
-        max_mean_error = std::max(max_mean_error,
-                                  std::fabs(wrapAngle(n->stateValue(i) - central.mean()(i))));
+        max_mean_error =
+            std::max(max_mean_error, std::fabs(wrapAngle(n->stateValue(i) - central.mean()(i))));
         for (int j = 0; j < 6; ++j) {
-          max_cov_error = std::max(max_cov_error, std::fabs(n->stateCovariance(i, j) -
-                                                            central.covariance()(i, j)));
+          max_cov_error = std::max(
+              max_cov_error, std::fabs(n->stateCovariance(i, j) - central.covariance()(i, j)));
         }
       }
     }
@@ -193,8 +193,8 @@ TEST(LocalFilterNode, JointAndSequentialFusionAtOneInstantAgree) {
   peer->addControl(0.0, {0.5, 0.1});
   const CommonEstimate unused = node->predictedEstimate(0.5);
   (void)unused;
-  auto* beacon = dynamic_cast<LocalFilterNode<SharedLayout, PoseObservation<SharedLayout>, 6>*>(
-      node.get());
+  auto* beacon =
+      dynamic_cast<LocalFilterNode<SharedLayout, PoseObservation<SharedLayout>, 6>*>(node.get());
   ASSERT_NE(beacon, nullptr);
   node->advanceTo(0.5);
   const StateVector<6> x_prior = beacon->mean();
@@ -250,7 +250,7 @@ TEST(LocalFilterNode, ARejectedMeasurementIsNotUsedNorTransmitted) {
   r.z = Eigen::Vector3d(30.0, 1.0, 0.0);  // far outside the gate
   c.sender = -7;
   EXPECT_EQ(node->observe(r, &c), ObservationOutcome::kInternalRejected);
-  EXPECT_EQ(c.sender, -7);  // nothing written
+  EXPECT_EQ(c.sender, -7);                        // nothing written
   EXPECT_EQ(node->estimate().mean, before.mean);  // the prediction is the estimate
   EXPECT_EQ(node->stats().internal_rejected, 1u);
   r.z = Eigen::Vector2d(1.0, 2.0);
@@ -326,9 +326,9 @@ void expectStandaloneLocalisation(const Observation& obs, double sigma, double t
       ProcessModelParameters{}, (StateMatrix<3>() << 0.5, 0, 0, 0, 0.5, 0, 0, 0, 0.2).finished());
   constexpr int M = Observation::M;
   const Eigen::Matrix<double, M, M> R = Eigen::Matrix<double, M, M>::Identity() * sigma * sigma;
-  LocalFilterNode<CommonLayout, Observation, 3> node(
-      0, "nonlinear", NodeOptions{}, process, obs, R, StateVector<3>(4.5, 4.5, 0.3),
-      StateMatrix<3>::Identity() * 0.5);
+  LocalFilterNode<CommonLayout, Observation, 3> node(0, "nonlinear", NodeOptions{}, process, obs, R,
+                                                     StateVector<3>(4.5, 4.5, 0.3),
+                                                     StateMatrix<3>::Identity() * 0.5);
   node.reset(0.0);
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, sigma);

@@ -7,8 +7,7 @@ namespace state {
 namespace {
 
 template <typename Observation>
-void expectJacobianMatchesNumerical(const Observation& obs,
-                                    const StateVector<Observation::N>& x) {
+void expectJacobianMatchesNumerical(const Observation& obs, const StateVector<Observation::N>& x) {
   constexpr int N = Observation::N;
   constexpr int M = Observation::M;
   Measurement<M> h;

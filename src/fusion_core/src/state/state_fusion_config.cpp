@@ -23,8 +23,10 @@ StateFusionConfig StateFusionConfig::thesisDefaults() {
 
 namespace {
 
+// The value under key, or an undefined node (also when node itself is missing).
 YAML::Node child(const YAML::Node& node, const std::string& key) {
-  return node.IsMap() ? node[key] : YAML::Node();
+  if (!node || !node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return node[key];
 }
 
 template <typename T>
@@ -120,10 +122,9 @@ void readSensor(const YAML::Node& node, const std::string& where, std::size_t di
 
 StateFusionConfig fromYaml(const YAML::Node& root) {
   StateFusionConfig c = StateFusionConfig::thesisDefaults();
-  c.variant = choice<ModelVariant>(root, "model_variant", c.variant,
-                                   {{"shared", ModelVariant::kShared},
-                                    {"per_sensor", ModelVariant::kPerSensor}},
-                                   "");
+  c.variant = choice<ModelVariant>(
+      root, "model_variant", c.variant,
+      {{"shared", ModelVariant::kShared}, {"per_sensor", ModelVariant::kPerSensor}}, "");
   const YAML::Node process = child(root, "process");
   c.process.compass_time_constant =
       positive(process, "compass_time_constant", c.process.compass_time_constant, "process.");
@@ -153,9 +154,8 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
        {"rao_simplified", ExternalValidationMethod::kRaoSimplified},
        {"none", ExternalValidationMethod::kNone}},
       "validation.");
-  c.node.accept_untestable =
-      choice<bool>(validation, "rao_untestable", c.node.accept_untestable,
-                   {{"accept", true}, {"reject", false}}, "validation.");
+  c.node.accept_untestable = choice<bool>(validation, "rao_untestable", c.node.accept_untestable,
+                                          {{"accept", true}, {"reject", false}}, "validation.");
   c.node.internal_gate = ChiSquareGate(c.internal_confidence);
   c.node.external_gate = ChiSquareGate(c.external_confidence);
 
@@ -177,26 +177,25 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
                                       "selection.");
   c.selection_max_age = positive(selection, "max_age", c.selection_max_age, "selection.");
 
-  c.centralized_noise = choice<CentralizedNoise>(
-      child(root, "centralized"), "process_noise", c.centralized_noise,
-      {{"sum", CentralizedNoise::kSum},
-       {"beacon", CentralizedNoise::kBeacon},
-       {"compass", CentralizedNoise::kCompass},
-       {"odometer", CentralizedNoise::kOdometer}},
-      "centralized.");
-  c.shared_model_uses_central_noise = choice<bool>(
-      child(root, "process"), "shared_model_noise", c.shared_model_uses_central_noise,
-      {{"centralized", true}, {"per_sensor", false}}, "process.");
+  c.centralized_noise =
+      choice<CentralizedNoise>(child(root, "centralized"), "process_noise", c.centralized_noise,
+                               {{"sum", CentralizedNoise::kSum},
+                                {"beacon", CentralizedNoise::kBeacon},
+                                {"compass", CentralizedNoise::kCompass},
+                                {"odometer", CentralizedNoise::kOdometer}},
+                               "centralized.");
+  c.shared_model_uses_central_noise =
+      choice<bool>(child(root, "process"), "shared_model_noise", c.shared_model_uses_central_noise,
+                   {{"centralized", true}, {"per_sensor", false}}, "process.");
 
   const YAML::Node sensors = child(root, "sensors");
   readSensor(child(sensors, "compass"), "sensors.compass.", 1, c.compass);
   readSensor(child(sensors, "odometer"), "sensors.odometer.", 3, c.odometer);
   const YAML::Node beacon = child(sensors, "beacon");
   readSensor(beacon, "sensors.beacon.", 3, c.beacon);
-  c.beacon_model = choice<BeaconModel>(beacon, "model", c.beacon_model,
-                                       {{"pose", BeaconModel::kPose},
-                                        {"ranges", BeaconModel::kRanges}},
-                                       "sensors.beacon.");
+  c.beacon_model = choice<BeaconModel>(
+      beacon, "model", c.beacon_model,
+      {{"pose", BeaconModel::kPose}, {"ranges", BeaconModel::kRanges}}, "sensors.beacon.");
   c.beacon_range_variance =
       positive(beacon, "range_variance", c.beacon_range_variance, "sensors.beacon.");
   for (const char* key : {"receivers", "emitters"}) {
@@ -205,8 +204,8 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
     if (!list.IsSequence() || list.size() != 2) {
       throw ConfigError(std::string("sensors.beacon.") + key + ": expected two [x, y] points");
     }
-    auto& target = std::string(key) == "receivers" ? c.beacon_geometry.receivers
-                                                   : c.beacon_geometry.emitters;
+    auto& target =
+        std::string(key) == "receivers" ? c.beacon_geometry.receivers : c.beacon_geometry.emitters;
     for (std::size_t i = 0; i < 2; ++i) {
       target[i] = point(list[i], std::string("sensors.beacon.") + key);
     }

@@ -47,9 +47,9 @@ Eigen::Matrix<double, M, M> noiseMatrix(const std::vector<double>& variances) {
 }
 
 template <typename Layout, typename Observation, int K>
-std::unique_ptr<FusionNode<K>> node(const StateFusionConfig& config, int sensor,
-                                    const Observation& observation,
-                                    const Eigen::Matrix<double, Observation::M, Observation::M>& R) {
+std::unique_ptr<FusionNode<K>> node(
+    const StateFusionConfig& config, int sensor, const Observation& observation,
+    const Eigen::Matrix<double, Observation::M, Observation::M>& R) {
   constexpr int N = Layout::kDim;
   StateMatrix<N> W = processNoiseMatrix<Layout>(sensorConfig(config, sensor));
   if constexpr (N == SharedLayout::kDim) {
@@ -61,8 +61,8 @@ std::unique_ptr<FusionNode<K>> node(const StateFusionConfig& config, int sensor,
     options.internal_gate = ChiSquareGate(1.0);
   }
   return std::make_unique<LocalFilterNode<Layout, Observation, K>>(
-      sensor, thesisSensorName(sensor), options, process, observation, R,
-      StateVector<N>::Zero(), StateMatrix<N>::Identity() * config.initial_variance);
+      sensor, thesisSensorName(sensor), options, process, observation, R, StateVector<N>::Zero(),
+      StateMatrix<N>::Identity() * config.initial_variance);
 }
 
 template <typename Layout, int K, typename CompassLayoutT, typename BeaconLayoutT,
@@ -77,8 +77,7 @@ std::unique_ptr<FusionNode<K>> makeNode(const StateFusionConfig& config, int sen
         BeaconRangeObservation<BeaconLayoutT> ranges;
         ranges.geometry = config.beacon_geometry;
         return node<BeaconLayoutT, BeaconRangeObservation<BeaconLayoutT>, K>(
-            config, sensor, ranges,
-            Eigen::Matrix4d::Identity() * config.beacon_range_variance);
+            config, sensor, ranges, Eigen::Matrix4d::Identity() * config.beacon_range_variance);
       }
       return node<BeaconLayoutT, PoseObservation<BeaconLayoutT>, K>(
           config, sensor, {}, noiseMatrix<3>(config.beacon.measurement_variance));
@@ -141,8 +140,7 @@ ThesisCentralizedFilter::ThesisCentralizedFilter(const StateFusionConfig& config
 }
 
 void ThesisCentralizedFilter::reset(double stamp) {
-  ekf_.reset(stamp, StateVector<6>::Zero(),
-             StateMatrix<6>::Identity() * config_.initial_variance);
+  ekf_.reset(stamp, StateVector<6>::Zero(), StateMatrix<6>::Identity() * config_.initial_variance);
 }
 
 bool ThesisCentralizedFilter::addMeasurement(int sensor, const MeasurementVector& z) {
@@ -161,8 +159,9 @@ bool ThesisCentralizedFilter::addMeasurement(int sensor, const MeasurementVector
       if (config_.beacon_model == BeaconModel::kRanges) {
         BeaconRangeObservation<SharedLayout> ranges;
         ranges.geometry = config_.beacon_geometry;
-        ok = ekf_.addMeasurement(ranges, Eigen::Matrix4d::Identity() * config_.beacon_range_variance,
-                                 Measurement<4>(z.head<4>()));
+        ok =
+            ekf_.addMeasurement(ranges, Eigen::Matrix4d::Identity() * config_.beacon_range_variance,
+                                Measurement<4>(z.head<4>()));
       } else {
         ok = ekf_.addMeasurement(PoseObservation<SharedLayout>(),
                                  noiseMatrix<3>(config_.beacon.measurement_variance),

@@ -15,7 +15,7 @@ namespace {
 // 1 m/s, 8 s straight, a 180-degree left turn at 1 m/s (radius 2 m), straight back at 1 m/s,
 // slow down to 0.5 m/s until the end (about 42 m in 60 s).
 constexpr double kTurnStart = 27.0;
-constexpr double kTurnEnd = 33.3;  // on the control grid
+constexpr double kTurnEnd = 33.3;                         // on the control grid
 const double kTurnRate = M_PI / (kTurnEnd - kTurnStart);  // ~0.499 rad/s: radius ~2 m
 
 double ramp(double t, double t0, double t1, double v0, double v1) {

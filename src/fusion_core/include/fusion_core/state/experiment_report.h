@@ -39,8 +39,7 @@ ScenarioConfig biasedCompassScenario(const ScenarioConfig& base, const StateFusi
 // literal R_c = pi/180 rad^2 (sigma 7.6 deg) a 20-degree bias sits at the 99% gate.
 StateFusionConfig biasedCompassConfig(const StateFusionConfig& config, bool one_degree = true);
 
-ExperimentReport runThesisExperiments(const StateFusionConfig& config,
-                                      const ScenarioConfig& base);
+ExperimentReport runThesisExperiments(const StateFusionConfig& config, const ScenarioConfig& base);
 
 // Writes tables.md, tables_*.csv, <run>_tracks.csv and summary.txt into `directory`
 // (created if needed). Throws std::runtime_error if it cannot write.

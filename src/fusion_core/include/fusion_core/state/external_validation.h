@@ -44,7 +44,7 @@ ExternalTestResult newExternalTest(const Contribution<K>& c, const StateVector<K
   // Y^- = H^T A^-1 H (3.50)
   const StateMatrix<K> Y_pinv = c.H.transpose() * a_llt.solve(c.H);
   const StateVector<K> xa = alignToReference(c, x, angular_states);
-  MeasurementVector v = c.H * (Y_pinv * c.X - xa);                    // (3.57)
+  MeasurementVector v = c.H * (Y_pinv * c.X - xa);                   // (3.57)
   const MeasurementMatrix S = c.H * (Y_pinv + P) * c.H.transpose();  // (3.58)
   Eigen::LLT<MeasurementMatrix> s_llt(S);
   if (s_llt.info() != Eigen::Success) {

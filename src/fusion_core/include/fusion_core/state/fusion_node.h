@@ -30,7 +30,7 @@ struct NodeOptions {
   double epsilon = 0.01;          // s, assimilation interval (3.61-3.63)
   double accept_delay = 0.02;     // s, t_accept (tacepta) for late physical readings
   LateReadingStamp late_reading_stamp = LateReadingStamp::kRequest;
-  bool assimilate_peers = true;   // false: standalone node (own sensor only)
+  bool assimilate_peers = true;  // false: standalone node (own sensor only)
 };
 
 // A reading of the node's own sensor. stamp: when the physical sensor observed;

@@ -96,7 +96,6 @@ StateVector<K> alignToReference(const Contribution<K>& c, const StateVector<K>& 
   return aligned;
 }
 
-
 // Variant B with an observation of non-exchanged states (the compass's theta_c, the
 // odometer's biases): the information increment of the measurement on the marginal of the
 // exchanged block (the form of 3.36-3.37),
@@ -136,8 +135,8 @@ struct PseudoMeasurement {
 template <int K>
 bool reconstructPseudoMeasurement(const Contribution<K>& c, PseudoMeasurement<K>& out) {
   const Eigen::Index m = c.H.rows();
-  if (m < 1 || m > kMaxMeasurementDim || !c.X.allFinite() || !c.Y.allFinite() ||
-      !c.H.allFinite() || !std::isfinite(c.stamp)) {
+  if (m < 1 || m > kMaxMeasurementDim || !c.X.allFinite() || !c.Y.allFinite() || !c.H.allFinite() ||
+      !std::isfinite(c.stamp)) {
     return false;
   }
   const MeasurementMatrix A = c.H * c.Y * c.H.transpose();

@@ -16,7 +16,7 @@
 namespace fusion_core {
 namespace state {
 
-enum class ModelVariant { kShared, kPerSensor };     // appendix D variant A / variant B
+enum class ModelVariant { kShared, kPerSensor };  // appendix D variant A / variant B
 enum class SelectionRule { kMinDeterminant, kBhattacharyya };
 enum class BeaconModel { kPose, kRanges };
 enum class CentralizedNoise { kSum, kBeacon, kCompass, kOdometer };
@@ -27,8 +27,8 @@ class ConfigError : public std::runtime_error {
 };
 
 struct SensorConfig {
-  std::vector<double> measurement_variance;          // diagonal of R
-  std::map<std::string, double> process_noise;        // state name -> Q entry (G = dt I_sel)
+  std::vector<double> measurement_variance;     // diagonal of R
+  std::map<std::string, double> process_noise;  // state name -> Q entry (G = dt I_sel)
 };
 
 struct StateFusionConfig {

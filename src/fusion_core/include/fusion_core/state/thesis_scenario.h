@@ -20,10 +20,10 @@ namespace state {
 
 struct ScenarioConfig {
   std::uint32_t seed = 1998;
-  int slots = 599;               // measurements per sensor (L1898)
-  double first_slot = 0.1;       // s, time of slot 0
-  double sample_period = 0.1;    // s, every sensor (Ch. 5: the same rate); OPEN
-  double control_period = 0.05;  // s, shorter than the sample period (Fig. 3-4); OPEN
+  int slots = 599;                 // measurements per sensor (L1898)
+  double first_slot = 0.1;         // s, time of slot 0
+  double sample_period = 0.1;      // s, every sensor (Ch. 5: the same rate); OPEN
+  double control_period = 0.05;    // s, shorter than the sample period (Fig. 3-4); OPEN
   double sampling_jitter = 0.004;  // s, each request is U(0, jitter) after its slot time
   double reading_latency = 0.004;  // s, a physical reading is U(0, latency) older than its request
   double delay_min = 0.002;        // s, communication delay = min + Exp(mean); OPEN
