@@ -174,6 +174,32 @@ TEST(ThesisExperiments, PerSensorVariantRunsTheSameExperiments) {
   }
 }
 
+TEST(ThesisExperiments, RaosTestIsSelectableAndCannotTestTheCompass) {
+  for (auto method : {ExternalValidationMethod::kRao, ExternalValidationMethod::kRaoSimplified}) {
+    StateFusionConfig config = defaults();
+    config.node.external_validation = method;
+    const ExperimentResult r = run(config, case1Scenario(ScenarioConfig{}, config));
+    expectAccountingIdentity(r);
+    for (int i : {kBeaconSensor, kOdometerSensor}) {
+      // Every compass contribution is untestable with Rao's n x n S (rank 1 < 6) ...
+      const PeerCounters& c = r.counters[i][kCompassSensor];
+      EXPECT_EQ(c.untestable, c.validated + c.rejected);
+      EXPECT_GT(c.untestable, 500u);
+    }
+    // ... and in the shared 6-state model every sensor is (rank 3 < 6); in the per-sensor
+    // model the beacon pose has full rank 3 over (x, y, theta) and is tested.
+    EXPECT_GT(r.counters[kCompassSensor][kBeaconSensor].untestable, 500u);
+    StateFusionConfig per_sensor = config;
+    per_sensor.variant = ModelVariant::kPerSensor;
+    const ExperimentResult b = run(per_sensor, case1Scenario(ScenarioConfig{}, per_sensor));
+    EXPECT_EQ(b.counters[kCompassSensor][kBeaconSensor].untestable, 0u);
+    EXPECT_GT(b.counters[kCompassSensor][kBeaconSensor].validated, 500u);
+    config.node.accept_untestable = false;
+    const ExperimentResult strict = run(config, case1Scenario(ScenarioConfig{}, config));
+    EXPECT_EQ(strict.counters[kBeaconSensor][kCompassSensor].validated, 0u);
+  }
+}
+
 TEST(ThesisExperiments, SameSeedSameResult) {
   const StateFusionConfig config = defaults();
   const ExperimentResult a = run(config, case1Scenario(ScenarioConfig{}, config));

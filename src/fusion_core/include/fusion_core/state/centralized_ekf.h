@@ -35,12 +35,7 @@ class CentralizedEkf {
 
   // Starts a group of measurements taken at `stamp` (predicts to it; the group's prior).
   void beginGroup(double stamp) {
-    if (open_) commitGroup();
-    if (stamp > t_) {
-      predictAcrossControls(process_, controls_, t_, stamp, x_, P_);
-      t_ = stamp;
-      controls_.discardBefore(t_);
-    }
+    advanceTo(stamp);
     Y_sum_.setZero();
     g_.setZero();
     open_ = true;

@@ -32,17 +32,11 @@ template <int K>
 ExternalTestResult newExternalTest(const Contribution<K>& c, const StateVector<K>& x,
                                    const StateMatrix<K>& P, unsigned angular_states) {
   ExternalTestResult result;
-  const Eigen::Index m = c.H.rows();
-  if (m < 1) {
+  MeasurementMatrix A_inv;
+  if (!innerInformationInverse(c, A_inv)) {
     return result;
   }
-  const MeasurementMatrix A = c.H * c.Y * c.H.transpose();
-  Eigen::LLT<MeasurementMatrix> a_llt(A);
-  if (a_llt.info() != Eigen::Success) {
-    return result;
-  }
-  // Y^- = H^T A^-1 H (3.50)
-  const StateMatrix<K> Y_pinv = c.H.transpose() * a_llt.solve(c.H);
+  const StateMatrix<K> Y_pinv = c.H.transpose() * A_inv * c.H;  // Y^- (3.50)
   const StateVector<K> xa = alignToReference(c, x, angular_states);
   MeasurementVector v = c.H * (Y_pinv * c.X - xa);                   // (3.57)
   const MeasurementMatrix S = c.H * (Y_pinv + P) * c.H.transpose();  // (3.58)
@@ -53,7 +47,7 @@ ExternalTestResult newExternalTest(const Contribution<K>& c, const StateVector<K
   if (!c.reference.allFinite()) chooseHeadingBranch<K>(c.H, angular_states, s_llt, v);
   result.computable = true;
   result.statistic = v.dot(s_llt.solve(v));
-  result.dof = static_cast<int>(m);
+  result.dof = static_cast<int>(c.H.rows());
   return result;
 }
 
@@ -62,16 +56,10 @@ ExternalTestResult raoExternalTest(const Contribution<K>& c, const StateVector<K
                                    const StateMatrix<K>& P, unsigned angular_states,
                                    bool simplified) {
   ExternalTestResult result;
-  const Eigen::Index m = c.H.rows();
-  if (m < 1) {
+  MeasurementMatrix A_inv;
+  if (!innerInformationInverse(c, A_inv)) {
     return result;
   }
-  const MeasurementMatrix A = c.H * c.Y * c.H.transpose();
-  Eigen::LLT<MeasurementMatrix> a_llt(A);
-  if (a_llt.info() != Eigen::Success) {
-    return result;
-  }
-  const MeasurementMatrix A_inv = a_llt.solve(MeasurementMatrix::Identity(m, m));
   const StateMatrix<K> Y_pinv = c.H.transpose() * A_inv * c.H;  // (3.50)
   const StateMatrix<K> HtH = c.H.transpose() * c.H;
   // (3.48) with the heading branch chosen in measurement space.

@@ -131,20 +131,31 @@ struct PseudoMeasurement {
   MeasurementMatrix W;
 };
 
+// (H Y H^T)^-1, the inner inverse of the pseudo-inverse (3.50). False for an empty H or a
+// non-positive-definite H Y H^T.
+template <int K>
+bool innerInformationInverse(const Contribution<K>& c, MeasurementMatrix& A_inv) {
+  const Eigen::Index m = c.H.rows();
+  if (m < 1 || m > kMaxMeasurementDim) {
+    return false;
+  }
+  Eigen::LLT<MeasurementMatrix> llt(c.H * c.Y * c.H.transpose());
+  if (llt.info() != Eigen::Success) {
+    return false;
+  }
+  A_inv = llt.solve(MeasurementMatrix::Identity(m, m));
+  return true;
+}
+
 // False when the contribution is malformed (non-finite, wrong shape, H Y H^T singular).
 template <int K>
 bool reconstructPseudoMeasurement(const Contribution<K>& c, PseudoMeasurement<K>& out) {
   const Eigen::Index m = c.H.rows();
-  if (m < 1 || m > kMaxMeasurementDim || !c.X.allFinite() || !c.Y.allFinite() || !c.H.allFinite() ||
-      !std::isfinite(c.stamp)) {
+  MeasurementMatrix A_inv;
+  if (!c.X.allFinite() || !c.Y.allFinite() || !c.H.allFinite() || !std::isfinite(c.stamp) ||
+      !innerInformationInverse(c, A_inv)) {
     return false;
   }
-  const MeasurementMatrix A = c.H * c.Y * c.H.transpose();
-  Eigen::LLT<MeasurementMatrix> llt(A);
-  if (llt.info() != Eigen::Success) {
-    return false;
-  }
-  const MeasurementMatrix A_inv = llt.solve(MeasurementMatrix::Identity(m, m));
   const MeasurementMatrix HHt = c.H * c.H.transpose();
   out.R = HHt * A_inv * HHt;
   out.z = HHt * (A_inv * (c.H * c.X));
