@@ -27,7 +27,14 @@ std::atomic<std::size_t> g_allocations{0};
 }  // namespace
 
 // Eigen allocates dynamic matrices with malloc, not operator new: count both. glibc's
-// __libc_* entry points do the work.
+// __libc_* entry points do the work. Under AddressSanitizer (which owns malloc) only
+// operator new is counted.
+#if defined(__SANITIZE_ADDRESS__)
+#define FUSION_COUNT_MALLOC 0
+#else
+#define FUSION_COUNT_MALLOC 1
+#endif
+#if FUSION_COUNT_MALLOC
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -55,9 +62,11 @@ void* aligned_alloc(std::size_t alignment, std::size_t size) {
   return __libc_memalign(alignment, size);
 }
 }
+#endif
 
 void* operator new(std::size_t size) {
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;  // counted by malloc
+  if (!FUSION_COUNT_MALLOC) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;  // malloc counts the others
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
