@@ -298,6 +298,24 @@ TEST(LocalFilterNode, AsynchronousRulesObsoleteWithinEpsilonAndLater) {
   EXPECT_EQ(node->observe(r, nullptr), ObservationOutcome::kObsolete);
 }
 
+TEST(LocalFilterNode, ALongSilenceLosesNoControlInput) {
+  // 500 control changes (more than the schedule holds) with no reading: the prediction
+  // still follows all of them.
+  StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  auto node = makePerSensorNode(config, kBeaconSensor);
+  node->reset(0.0);
+  PlanarPose truth;
+  for (int i = 0; i < 500; ++i) {
+    const Control u{1.0, i % 2 == 0 ? 0.5 : -0.3};
+    node->addControl(0.05 * i, u);
+    truth = stepUnicycle(truth, u, 0.05);
+  }
+  const CommonEstimate e = node->predictedEstimate(25.0);
+  EXPECT_NEAR(e.mean(0), truth.x, 1e-9);
+  EXPECT_NEAR(e.mean(1), truth.y, 1e-9);
+  EXPECT_NEAR(e.mean(2), truth.theta, 1e-9);
+}
+
 TEST(LocalFilterNode, AcceptanceDelayForLatePhysicalReadings) {
   StateFusionConfig config = StateFusionConfig::thesisDefaults();
   config.node.accept_delay = 0.02;

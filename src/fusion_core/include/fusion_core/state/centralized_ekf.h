@@ -31,7 +31,10 @@ class CentralizedEkf {
     open_ = false;
   }
 
-  bool addControl(double stamp, const Control& u) { return controls_.add(stamp, u); }
+  bool addControl(double stamp, const Control& u) {
+    if (controls_.full()) advanceTo(controls_.stamp(1));  // keep every control needed
+    return controls_.add(stamp, u);
+  }
 
   // Starts a group of measurements taken at `stamp` (predicts to it; the group's prior).
   void beginGroup(double stamp) {

@@ -50,7 +50,14 @@ class LocalFilterNode final : public FusionNode<K> {
     queue_size_ = 0;
   }
 
-  bool addControl(double stamp, const Control& u) override { return controls_.add(stamp, u); }
+  bool addControl(double stamp, const Control& u) override {
+    // A node that has not updated for a long time (its sensor silent, no peers) would
+    // overflow the schedule: predict past the oldest control first, so that none is lost.
+    if (controls_.full()) {
+      predictTo(controls_.stamp(1));
+    }
+    return controls_.add(stamp, u);
+  }
 
   ObservationOutcome observe(const SensorReading& reading, ContributionType* out) override {
     this->noteSlot(reading.slot);

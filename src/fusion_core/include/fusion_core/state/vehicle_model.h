@@ -51,6 +51,9 @@ class ControlSchedule {
   void discardBefore(double t);
 
   std::size_t size() const { return size_; }
+  bool full() const { return size_ == kCapacity; }
+  // Stamp of the i-th kept entry (in time order), i < size().
+  double stamp(std::size_t i) const { return entries_[i].stamp; }
 
  private:
   struct Entry {
