@@ -116,8 +116,14 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
         const ScenarioReading& r = scenario.reading(e.node, e.index);
         FusionNode<K>& node = *nodes[e.node];
         if (!r.present) {
+          // A silent sensor's node still runs its cycle: it predicts to the slot (as a
+          // nodelet on its timer does) and assimilates its peers at the window's end.
           node.missedSlot(e.index);
-          if (e.node == kBeaconSensor) standalone->missedSlot(e.index);
+          node.advanceTo(r.request);
+          if (e.node == kBeaconSensor) {
+            standalone->missedSlot(e.index);
+            standalone->advanceTo(r.request);
+          }
           break;
         }
         SensorReading reading;

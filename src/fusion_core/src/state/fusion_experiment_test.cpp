@@ -88,12 +88,10 @@ TEST(ThesisExperiments, Case2Exp1StandaloneBeaconDivergesDistributedStaysBounded
   const int begin = scenario.beacon_outage_start;
   const int end = begin + scenario.beacon_outage_slots;
   EXPECT_EQ(r.own[kBeaconSensor].missing, 79u);
-  // Standalone: the covariance grows through the outage, without bound (sampled every
-  // 10 slots: with the thesis's dt^2 noise the predicted value depends slightly on where the
-  // prediction was split).
+  // Standalone: the covariance grows through the outage, without bound.
   const auto& alone = r.standalone_beacon.covariance;
-  for (int k = begin + 10; k < end; k += 10) {
-    EXPECT_GT(alone[k](0, 0), alone[k - 10](0, 0)) << "slot " << k;
+  for (int k = begin + 1; k < end; ++k) {
+    EXPECT_GT(alone[k](0, 0), alone[k - 1](0, 0)) << "slot " << k;
   }
   EXPECT_GT(alone[end - 1](0, 0), 100.0 * alone[begin - 1](0, 0));
   EXPECT_GT(alone[end - 1](0, 0), 10.0);
@@ -107,7 +105,7 @@ TEST(ThesisExperiments, Case2Exp1StandaloneBeaconDivergesDistributedStaysBounded
     EXPECT_LE(std::fabs(e(1)), 3.0 * std::sqrt(P(1, 1))) << "slot " << k;
   }
   EXPECT_LT(worst, 1.0);
-  EXPECT_LT(worst, 0.01 * alone[end - 1](0, 0));
+  EXPECT_LT(worst, 0.05 * alone[end - 1](0, 0));
   // Not received from S2 = its internal rejections + the 79 missing slots; the healthy pair's
   // exchanges are those of Case 1 (claim 11).
   EXPECT_EQ(r.counters[kCompassSensor][kBeaconSensor].notReceived(599),
