@@ -69,9 +69,9 @@ if(benchmark_FOUND)
   file(GLOB ROBOT_SIM_BENCHMARKS CONFIGURE_DEPENDS benchmark/*.cpp)
   foreach(_bench ${ROBOT_SIM_BENCHMARKS})
     get_filename_component(_name ${_bench} NAME_WE)
-    add_executable(robot_sim_${_name} ${_bench})
-    target_link_libraries(robot_sim_${_name} robot_sim_core benchmark::benchmark)
-    target_compile_definitions(robot_sim_${_name} PRIVATE
+    add_executable(robot_sim_bench_${_name} ${_bench})
+    target_link_libraries(robot_sim_bench_${_name} robot_sim_core benchmark::benchmark)
+    target_compile_definitions(robot_sim_bench_${_name} PRIVATE
       ROBOT_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
       ROBOT_DESCRIPTION_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../robot_driver/config/robot.yaml")
   endforeach()

@@ -1,7 +1,8 @@
 // How fast the simulator runs: a minute of the lab mission (with and without the cameras),
 // and its costliest models, the sonar cone walk and the camera rendering. The real-time
 // factor a run can reach is about 60 s divided by the minute's time (the node and the
-// driver take their share on top). Run: devel/lib/robot_sim/robot_sim_simulator_benchmark
+// driver take their share on top).
+// Run: devel/lib/robot_sim/robot_sim_bench_simulator, or scripts/bench.sh simulator.
 #include <benchmark/benchmark.h>
 
 #include "robot_sim/sim/simulator.h"
