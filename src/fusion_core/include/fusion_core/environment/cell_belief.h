@@ -6,6 +6,7 @@
 // This is the hot path of the maps: header-only, no allocation.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace fusion_core::environment {
@@ -38,13 +39,59 @@ struct CellMessage {
 // = normalised accumulated lambda clamped to [0.05, 0.95]; infinity disables it (Elfes mode).
 constexpr float kDefaultEvidenceBound = 2.944439f;
 
+// True when `reading` can be accumulated: both components finite and positive.
+inline bool isUsable(const Likelihood& reading) {
+  return std::isfinite(reading.occupied) && std::isfinite(reading.free) && reading.occupied > 0.0 &&
+         reading.free > 0.0;
+}
+
+// Double-precision form of accumulate() (same rule, no rounding to float): for reference
+// computations and tests. A NaN bound is treated as "no bound".
+inline double accumulateLogRatio(double log_ratio, const Likelihood& reading, double bound) {
+  if (!isUsable(reading)) return log_ratio;
+  const double sum = log_ratio + (std::log(reading.occupied) - std::log(reading.free));
+  if (!(bound >= 0.0)) return sum;  // NaN bound
+  return std::clamp(sum, -bound, bound);
+}
+
 // Accumulated evidence += ln(lambda(+)/lambda(-)), clamped to [-bound, bound] (A.21).
 // Non-finite or non-positive likelihood components leave the evidence unchanged (caller counts it).
-float accumulate(float log_ratio, const Likelihood& reading, float bound = kDefaultEvidenceBound);
+inline float accumulate(float log_ratio, const Likelihood& reading,
+                        float bound = kDefaultEvidenceBound) {
+  return static_cast<float>(accumulateLogRatio(log_ratio, reading, bound));
+}
 
-CellMessage message(float log_ratio, const Reliability& reliability);
+// Double-precision form of message(). Both components of the normalised Lambda are computed
+// directly (p = 1/(1+e^-l), 1-p = 1/(1+e^l)) so a large |l| keeps its precision; l = +-inf gives
+// Lambda = (1, 0) / (0, 1).
+inline CellMessage messageFromLogRatio(double log_ratio, const Reliability& reliability) {
+  const double p = 1.0 / (1.0 + std::exp(-log_ratio));
+  const double q = 1.0 / (1.0 + std::exp(log_ratio));
+  const double hit = reliability.hit;
+  const double false_alarm = reliability.false_alarm;
+  return {hit * p + (1.0 - hit) * q, false_alarm * p + (1.0 - false_alarm) * q};
+}
+
+inline CellMessage message(float log_ratio, const Reliability& reliability) {
+  return messageFromLogRatio(log_ratio, reliability);
+}
 
 // P(occupied) = alpha * prior(occ) * prod_k lambda_k(occ), over `count` sensor children.
-double belief(double prior_occupied, const CellMessage* messages, int count);
+// Each message is normalised before it is multiplied in, so many sensors cannot underflow. If the
+// product vanishes for both states (certain, contradictory messages through identity CPTs) or the
+// prior is not a probability, the prior is returned unchanged (documented no-op).
+inline double belief(double prior_occupied, const CellMessage* messages, int count) {
+  double occupied = prior_occupied;
+  double free = 1.0 - prior_occupied;
+  for (int k = 0; k < count; ++k) {
+    const double sum = messages[k].occupied + messages[k].free;
+    if (!(sum > 0.0) || !std::isfinite(sum)) continue;  // a malformed message carries nothing
+    occupied *= messages[k].occupied / sum;
+    free *= messages[k].free / sum;
+  }
+  const double total = occupied + free;
+  if (!(total > 0.0) || !std::isfinite(total)) return prior_occupied;
+  return occupied / total;
+}
 
 }  // namespace fusion_core::environment
