@@ -62,7 +62,7 @@ void validateAxis(const std::vector<double>& axis, const std::string& name) {
 
 void validateFieldOfView(double fov) {
   requireRange(
-      fov > 0.0 && fov <= 2.0 * kPi + 1e-6,
+      fov > 0.0 && fov <= kFullCircle + 1e-9,
       "sensor model: field_of_view must be in (0, 360] deg, got " + str(fov / kDegree) + " deg");
 }
 

@@ -14,6 +14,9 @@ namespace fusion_core::environment {
 // Reliability that carries no information (both rows equal): the cell keeps its belief.
 constexpr Reliability kUninformative{0.5f, 0.5f};
 
+// A field of view covering every direction (2 pi rad).
+constexpr double kFullCircle = 6.283185307179586;
+
 class SensorModel {
  public:
   // Throws std::invalid_argument unless both readings are usable (finite, positive components) and
@@ -54,7 +57,7 @@ struct DecayingReliability {
   double half_range = 3.0;         // m, range at which the gap to 0.5 halves
   double exponent = 2.0;           // steepness of the decay with range
   double angular_sigma = 0.2182;   // rad, angle at which the gap falls to e^-1/2 of the axis value
-  double field_of_view = 6.2832;   // rad, full aperture; outside: uninformative
+  double field_of_view = kFullCircle;  // rad, full aperture; outside: uninformative
 
   // Throws std::invalid_argument with the offending parameter named.
   void validate() const;
@@ -103,7 +106,7 @@ struct ReliabilityTable {
   std::vector<double> angles;                    // strictly increasing, >= 0
   std::vector<std::vector<double>> hit;          // [range][angle], in [0, 1]
   std::vector<std::vector<double>> false_alarm;  // [range][angle], in [0, 1], < hit
-  double field_of_view = 6.2832;                 // rad, full aperture; outside: uninformative
+  double field_of_view = kFullCircle;            // rad, full aperture; outside: uninformative
 };
 
 class TabulatedSensorModel : public SensorModel {
