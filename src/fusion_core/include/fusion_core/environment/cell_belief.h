@@ -27,6 +27,9 @@ struct Reliability {
   float false_alarm = 0.5f;  // P(+ | free), 1 - specificity
 };
 
+// Reliability that carries no information (both rows equal): the cell keeps its belief.
+constexpr Reliability kUninformative{0.5f, 0.5f};
+
 // The lambda message from a sensor child to the cell node (A.14/4.14): lambda(x) = sum_s M(s|x)
 // Lambda(s), with Lambda normalised to (p, 1-p), p = 1/(1+exp(-log_ratio)).
 struct CellMessage {

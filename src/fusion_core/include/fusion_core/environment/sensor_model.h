@@ -11,9 +11,6 @@
 
 namespace fusion_core::environment {
 
-// Reliability that carries no information (both rows equal): the cell keeps its belief.
-constexpr Reliability kUninformative{0.5f, 0.5f};
-
 // A field of view covering every direction (2 pi rad).
 constexpr double kFullCircle = 6.283185307179586;
 
