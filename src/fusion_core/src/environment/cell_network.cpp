@@ -57,16 +57,18 @@ bool CellNetwork::observe(int id, const Likelihood& reading, const Reliability& 
   Sensor& s = sensor(id);
   if (!isUsable(reading)) return false;
   // A.21 on the normalised vector: Lambda <- Lambda * lambda_ext, renormalised.
-  double occupied = s.occupied * reading.occupied;
-  double free = (1.0 - s.occupied) * reading.free;
-  double p = occupied / (occupied + free);
-  if (!std::isfinite(p)) return false;
-  // Bound: |ln p/(1-p)| <= bound  <=>  p in [1/(1+e^bound), 1/(1+e^-bound)].
-  if (std::isfinite(bound_)) {
-    const double high = 1.0 / (1.0 + std::exp(-bound_));
-    p = std::clamp(p, 1.0 - high, high);
+  const double occupied = s.occupied * reading.occupied;
+  const double free = s.free * reading.free;
+  const double total = occupied + free;
+  if (!(total > 0.0) || !std::isfinite(total)) return false;
+  s.occupied = occupied / total;
+  s.free = free / total;
+  // Bound: |ln Lambda(+)/Lambda(-)| <= bound  <=>  Lambda(+) in [1/(1+e^b), 1/(1+e^-b)].
+  if (std::isfinite(bound_) && std::abs(std::log(s.occupied) - std::log(s.free)) > bound_) {
+    const double sign = s.occupied > s.free ? 1.0 : -1.0;
+    s.occupied = 1.0 / (1.0 + std::exp(-sign * bound_));
+    s.free = 1.0 / (1.0 + std::exp(sign * bound_));
   }
-  s.occupied = p;
   s.reliability = reliability;
   dirty_ = true;
   return true;
@@ -84,7 +86,9 @@ void CellNetwork::forgetPrior(const ForgettingMatrix& m) {
 
 void CellNetwork::forgetSensor(int id, const ForgettingMatrix& m) {
   Sensor& s = sensor(id);
-  s.occupied = m.stay * s.occupied + (1.0 - m.stay) * (1.0 - s.occupied);
+  const double occupied = m.stay * s.occupied + (1.0 - m.stay) * s.free;
+  s.free = (1.0 - m.stay) * s.occupied + m.stay * s.free;
+  s.occupied = occupied;
   dirty_ = true;
 }
 
@@ -106,7 +110,7 @@ void CellNetwork::sync() const {
     const double false_alarm = s.reliability.false_alarm;
     // Rows = cell state (occupied, free), columns = reading (+, -) (4.18 as corrected).
     net_.setCpt(s.node, {hit, 1.0 - hit, false_alarm, 1.0 - false_alarm});
-    net_.setEvidence(s.node, {s.occupied, 1.0 - s.occupied});
+    net_.setEvidence(s.node, {s.occupied, s.free});
   }
   net_.propagate();
   dirty_ = false;
@@ -120,8 +124,8 @@ double CellNetwork::belief() const {
 double CellNetwork::accumulated(int id) const { return sensor(id).occupied; }
 
 double CellNetwork::logRatio(int id) const {
-  const double p = sensor(id).occupied;
-  return std::log(p) - std::log1p(-p);
+  const Sensor& s = sensor(id);
+  return std::log(s.occupied) - std::log(s.free);
 }
 
 std::array<double, 2> CellNetwork::piMessage(int id) const {

@@ -65,6 +65,7 @@ class CellNetwork {
     std::string name;
     int node = -1;
     double occupied = 0.5;  // normalised Lambda(+)
+    double free = 0.5;      // normalised Lambda(-), kept apart: 1 - occupied loses precision
     Reliability reliability = {0.5f, 0.5f};
   };
   Sensor& sensor(int id);
