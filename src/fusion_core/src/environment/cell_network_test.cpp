@@ -127,6 +127,18 @@ TEST(CellNetwork, SensorsAreAddedAndRemovedAtRunTime) {
   EXPECT_THROW(both.observe(v1, {0.7, 0.2}, {0.9f, 0.1f}), std::invalid_argument);
 }
 
+// Claim 5 on the cell network: a constant reading (1, 1) or (0.4, 0.4) changes nothing.
+TEST(CellNetwork, NeutralReadingsChangeNothing) {
+  CellNetwork net(0.3);
+  const int s = net.addSensor("sonar");
+  const Reliability r{0.9f, 0.1f};
+  net.observe(s, {0.7, 0.2}, r);
+  const double before = net.belief();
+  net.observe(s, {1.0, 1.0}, r);
+  net.observe(s, {0.4, 0.4}, r);
+  EXPECT_NEAR(net.belief(), before, 1e-15);
+}
+
 TEST(CellNetwork, BadInput) {
   EXPECT_THROW(CellNetwork(1.5), std::invalid_argument);
   EXPECT_THROW(CellNetwork(std::nan("")), std::invalid_argument);

@@ -100,7 +100,8 @@ Reliability DecayingReliability::at(double range_m, double off_axis_rad) const {
   if (!(range_m >= 0.0) || std::isnan(off_axis_rad) ||
       !insideFieldOfView(field_of_view, off_axis_rad))
     return kUninformative;
-  const double g = 1.0 / (1.0 + std::pow(range_m / half_range, exponent));
+  const double x = range_m / half_range;
+  const double g = 1.0 / (1.0 + (exponent == 2.0 ? x * x : std::pow(x, exponent)));
   const double a = std::exp(-0.5 * off_axis_rad * off_axis_rad / (angular_sigma * angular_sigma));
   const double w = g * a;
   return {static_cast<float>(0.5 + (hit_near - 0.5) * w),

@@ -49,11 +49,11 @@ inline bool isUsable(const Likelihood& reading) {
 }
 
 // Double-precision form of accumulate() (same rule, no rounding to float): for reference
-// computations and tests. A NaN bound is treated as "no bound".
+// computations and tests. A NaN or negative bound is treated as "no bound".
 inline double accumulateLogRatio(double log_ratio, const Likelihood& reading, double bound) {
   if (!isUsable(reading)) return log_ratio;
   const double sum = log_ratio + (std::log(reading.occupied) - std::log(reading.free));
-  if (!(bound >= 0.0)) return sum;  // NaN bound
+  if (!(bound >= 0.0)) return sum;  // NaN or negative bound
   return std::clamp(sum, -bound, bound);
 }
 
