@@ -1,0 +1,88 @@
+// The sensor node's local map (thesis 4.5.1 "sensor node", Ch. 5 nodoBayes): one per environment
+// sensor (the whole sonar ring counts as one sensor). Per cell it keeps the sensor child node of
+// the cell's Bayesian network (cell_belief.h): the accumulated evidence ln(Lambda(+)/Lambda(-)) as
+// a float (NaN = never observed) and the reliability (CPT) at the cell's last observation,
+// quantised to 2 bytes — 6 bytes per cell. It assimilates evidence (A.21), applies the sensor's
+// own forgetting factor for the elapsed time (4.25, sensor-information forgetting, 4.6.1.2) and
+// reports the changed cells as a MapPatch of lambda-message log ratios for the global map.
+#pragma once
+
+#include "fusion_core/environment/cell_belief.h"
+#include "fusion_core/environment/dense_grid.h"
+#include "fusion_core/environment/map_patch.h"
+#include "fusion_core/environment/reliability_table.h"
+#include "fusion_core/environment/scan_evidence.h"
+#include "fusion_core/environment/sonar_evidence.h"
+
+#include <cstddef>
+#include <limits>
+
+namespace fusion_core::environment {
+
+struct LocalMapParams {
+  float evidence_bound = kDefaultEvidenceBound;  // |accumulated log ratio| clamp (cell_belief.h)
+  // tau0 of the sensor-information forgetting (s); <= 0 or inf disables it (M_x = I).
+  double forgetting_time_constant = 0.0;
+  int growth_chunk_cells = 64;  // storage grows in 64 x 64 cell chunks (6.4 m at 10 cm)
+
+  void validate(const std::string& where = "") const;  // throws std::invalid_argument
+};
+
+class LocalMap {
+ public:
+  static constexpr float kNeverObserved = std::numeric_limits<float>::quiet_NaN();
+
+  LocalMap(const GridGeometry& geometry, const LocalMapParams& params);
+
+  const GridGeometry& geometry() const { return geometry_; }
+  const LocalMapParams& params() const { return params_; }
+
+  // One cell: evidence += reading_log_ratio (clamped to the bound); records the reliability.
+  void assimilate(CellIndex cell, float reading_log_ratio, QuantizedReliability reliability);
+  // One cell from a likelihood (cell_belief.h accumulate()); invalid likelihoods are ignored
+  // and return false.
+  bool assimilate(CellIndex cell, const Likelihood& reading, const Reliability& reliability);
+  void assimilate(const CellEvidence& e) { assimilate(e.cell, e.log_ratio, e.reliability); }
+
+  // A whole sonar reading / vision scan; the evidence builder counts rejections.
+  ReadingStatus assimilate(SonarEvidence& evidence, const RangeReading& reading);
+  ScanOutcome assimilate(VisionScanEvidence& evidence, const RangeScan& scan);
+
+  // Sensor-information forgetting over `elapsed` seconds: the normalised accumulated lambda of
+  // every observed cell moves toward (0.5, 0.5) by M_x = [[a, 1-a], [1-a, a]], a = exp(-elapsed /
+  // tau0) (thesis 4.25). No-op when forgetting is disabled or elapsed <= 0. Marks cells changed.
+  void forget(double elapsed_seconds);
+
+  bool observed(CellIndex cell) const { return !std::isnan(evidence(cell)); }
+  // Accumulated log ratio; kNeverObserved (NaN) for cells never observed.
+  float evidence(CellIndex cell) const { return evidence_.get(cell); }
+  Reliability reliability(CellIndex cell) const { return reliability_.get(cell).value(); }
+  // ln(lambda(occ)/lambda(free)) of the cell's lambda message (A.14); NaN if never observed.
+  float messageLogRatio(CellIndex cell) const;
+
+  // Bounding box of the cells changed since the last takeChanges() / of all observed cells.
+  const CellBox& changedBox() const { return changed_; }
+  const CellBox& observedBox() const { return observed_; }
+  // The lambda messages over changedBox() (NaN where never observed); clears the changed box.
+  // The overload reuses the patch's buffer (no allocation once it is large enough).
+  MapPatch takeChanges();
+  void takeChanges(MapPatch& patch);
+
+  const CellBox& bounds() const { return evidence_.bounds(); }
+  std::size_t memoryBytes() const { return evidence_.memoryBytes() + reliability_.memoryBytes(); }
+
+  // Reserves storage for a box (e.g. the expected workspace) so that no reading allocates.
+  void reserve(const CellBox& box);
+
+ private:
+  void growFor(const CellBox& box);
+
+  GridGeometry geometry_;
+  LocalMapParams params_;
+  DenseGrid<float> evidence_;
+  DenseGrid<QuantizedReliability> reliability_;
+  CellBox changed_;
+  CellBox observed_;
+};
+
+}  // namespace fusion_core::environment

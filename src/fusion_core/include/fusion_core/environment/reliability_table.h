@@ -1,0 +1,70 @@
+// A sensor model's reliability (the CPT of thesis 4.18/4.21, P(+|occ) and P(+|free)) tabulated
+// over (distance, off-axis angle) once per sensor, so that assimilating a reading costs one table
+// look-up per cell instead of a model evaluation. Entries are quantised to one byte each, the form
+// the local maps store per cell ("reliability at its last observation", 2 bytes per cell).
+// Any model works: pass a callable, e.g. [&](double r, double a) { return model.reliability(r, a);
+// } with issue 6a's SensorModel.
+#pragma once
+
+#include "fusion_core/environment/cell_belief.h"
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace fusion_core::environment {
+
+// A Reliability in two bytes: value = byte / 255.
+struct QuantizedReliability {
+  std::uint8_t hit = 128;
+  std::uint8_t false_alarm = 128;
+
+  static std::uint8_t quantize(float p) {
+    const float clamped = p < 0.0f ? 0.0f : (p > 1.0f ? 1.0f : p);
+    return static_cast<std::uint8_t>(std::lround(clamped * 255.0f));
+  }
+  static QuantizedReliability from(const Reliability& r) {
+    return {quantize(r.hit), quantize(r.false_alarm)};
+  }
+  Reliability value() const { return {hit / 255.0f, false_alarm / 255.0f}; }
+  friend bool operator==(QuantizedReliability a, QuantizedReliability b) {
+    return a.hit == b.hit && a.false_alarm == b.false_alarm;
+  }
+};
+
+class ReliabilityTable {
+ public:
+  using Model = std::function<Reliability(double range, double off_axis_angle)>;
+
+  // The same reliability everywhere. Default: identity CPT (hit 1, false alarm 0), i.e. the
+  // sensor's likelihoods reach the cell unweighted, as in Elfes' grid (thesis 4.4.1).
+  explicit ReliabilityTable(Reliability constant = Reliability{1.0f, 0.0f});
+
+  // Samples model at bin centres over [0, max_range] x [0, max_angle] (|angle|: models are
+  // symmetric about the axis). Look-ups beyond the table clamp to its edge. Throws
+  // std::invalid_argument for non-positive/non-finite extents or steps, or a model value outside
+  // [0, 1]. Defaults: 1 cm range bins, 0.5 degree angle bins.
+  ReliabilityTable(const Model& model, double max_range, double max_angle, double range_step = 0.01,
+                   double angle_step = 0.5 * M_PI / 180.0);
+
+  QuantizedReliability at(float range, float off_axis_angle) const {
+    int r = static_cast<int>(range * inverse_range_step_);
+    int a = static_cast<int>(std::fabs(off_axis_angle) * inverse_angle_step_);
+    r = r < 0 ? 0 : (r >= range_bins_ ? range_bins_ - 1 : r);
+    a = a >= angle_bins_ ? angle_bins_ - 1 : a;
+    return entries_[static_cast<std::size_t>(r) * angle_bins_ + a];
+  }
+
+  int rangeBins() const { return range_bins_; }
+  int angleBins() const { return angle_bins_; }
+
+ private:
+  int range_bins_ = 1;
+  int angle_bins_ = 1;
+  float inverse_range_step_ = 0.0f;
+  float inverse_angle_step_ = 0.0f;
+  std::vector<QuantizedReliability> entries_;
+};
+
+}  // namespace fusion_core::environment
