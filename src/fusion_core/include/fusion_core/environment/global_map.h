@@ -120,6 +120,7 @@ class GlobalMap {
   std::vector<std::unique_ptr<Sensor>> sensors_;
   CellBox changed_;
   CellBox known_;
+  CellBox prior_box_;  // cells that have had a prior
   bool resized_ = false;
 };
 

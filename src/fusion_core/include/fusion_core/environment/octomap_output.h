@@ -40,7 +40,7 @@ std::unique_ptr<octomap::OcTree> buildOcTree(const GlobalMap& map, const Octomap
 std::unique_ptr<octomap::OcTree> buildOcTree(const GlobalMap& map, const OctomapParams& params,
                                              const CellBox& box);
 
-OctomapPayload binaryPayload(octomap::OcTree& tree);  // writeBinaryData prunes: tree is modified
+OctomapPayload binaryPayload(const octomap::OcTree& tree);
 // Writes a .bt (OcTree::writeBinary); false if the file cannot be written.
 bool writeBinaryTree(octomap::OcTree& tree, const std::string& path);
 

@@ -1,0 +1,207 @@
+#include "fusion_core/environment/environment_map_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace fusion_core::environment {
+
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+// Reads one section; every key must be known (a typo is an error, not a silent default).
+class Section {
+ public:
+  Section(const YAML::Node& root, const std::string& name, std::set<std::string> keys)
+      : node_(root[name]), name_(name), keys_(std::move(keys)) {
+    if (!node_) return;
+    if (!node_.IsMap()) fail("", "must be a map");
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!keys_.count(key)) fail(key, "unknown key");
+    }
+  }
+
+  template <typename T>
+  T get(const std::string& key, const T& fallback) const {
+    if (!node_ || !node_[key]) return fallback;
+    try {
+      return node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(key, "wrong type");
+    }
+    return fallback;
+  }
+  bool isNull(const std::string& key) const { return node_ && node_[key] && node_[key].IsNull(); }
+  bool has(const std::string& key) const { return node_ && node_[key]; }
+
+  double positive(const std::string& key, double fallback) const {
+    const double v = get<double>(key, fallback);
+    if (!(v > 0.0) || !std::isfinite(v)) fail(key, "must be positive and finite");
+    return v;
+  }
+  double nonNegative(const std::string& key, double fallback) const {
+    const double v = get<double>(key, fallback);
+    if (!(v >= 0.0) || !std::isfinite(v)) fail(key, "must be >= 0 and finite");
+    return v;
+  }
+  double probability(const std::string& key, double fallback) const {
+    const double v = get<double>(key, fallback);
+    if (!(v > 0.0 && v < 1.0)) fail(key, "must be in (0, 1)");
+    return v;
+  }
+  Likelihood likelihood(const std::string& key, const Likelihood& fallback) const {
+    const auto v = get<std::vector<double>>(key, {fallback.occupied, fallback.free});
+    if (v.size() != 2 || !(v[0] > 0.0) || !(v[1] > 0.0) || !std::isfinite(v[0]) ||
+        !std::isfinite(v[1])) {
+      fail(key, "must be [lambda_occupied, lambda_free], both positive");
+    }
+    return {v[0], v[1]};
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& why) const {
+    throw EnvironmentConfigError("environment_map: " + name_ + (key.empty() ? "" : "." + key) +
+                                 ": " + why);
+  }
+
+ private:
+  YAML::Node node_;
+  std::string name_;
+  std::set<std::string> keys_;
+};
+
+SensorKindConfig readSensor(const YAML::Node& root, const std::string& name,
+                            const SensorKindConfig& d) {
+  const Section s(
+      root, name,
+      {"field_of_view", "min_range", "max_range", "occupied_likelihood", "free_likelihood",
+       "arc_thickness", "no_echo_is_free", "evidence_bound", "forgetting_time_constant"});
+  SensorKindConfig c = d;
+  const double fov_deg = s.positive("field_of_view", d.field_of_view / kDegree);
+  if (fov_deg > 360.0) s.fail("field_of_view", "must be <= 360 deg");
+  c.field_of_view = fov_deg * kDegree;
+  c.min_range = s.nonNegative("min_range", d.min_range);
+  c.max_range = s.positive("max_range", d.max_range);
+  if (!(c.max_range > c.min_range)) s.fail("max_range", "must be > min_range");
+  c.evidence.occupied = s.likelihood("occupied_likelihood", d.evidence.occupied);
+  c.evidence.free = s.likelihood("free_likelihood", d.evidence.free);
+  c.evidence.arc_thickness = s.nonNegative("arc_thickness", d.evidence.arc_thickness);
+  c.evidence.no_echo_is_free = s.get<bool>("no_echo_is_free", d.evidence.no_echo_is_free);
+  c.local_map.evidence_bound =
+      static_cast<float>(s.positive("evidence_bound", d.local_map.evidence_bound));
+  c.local_map.forgetting_time_constant =
+      s.nonNegative("forgetting_time_constant", d.local_map.forgetting_time_constant);
+  return c;
+}
+
+}  // namespace
+
+EnvironmentMapConfig EnvironmentMapConfig::thesisDefaults() {
+  EnvironmentMapConfig c;
+  c.sonar.local_map.forgetting_time_constant = 10.0;
+  c.vision.field_of_view = 45.0 * kDegree;
+  c.vision.max_range = 10.0;
+  c.vision.evidence.no_echo_is_free = false;
+  c.vision.local_map.forgetting_time_constant = 20.0;
+  return c;
+}
+
+GlobalMapParams EnvironmentMapConfig::globalParams() const {
+  GlobalMapParams p = global;
+  p.growth_chunk_cells = grid.growth_chunk_cells;
+  return p;
+}
+
+LocalMapParams EnvironmentMapConfig::localParams(const SensorKindConfig& kind) const {
+  LocalMapParams p = kind.local_map;
+  p.growth_chunk_cells = grid.growth_chunk_cells;
+  return p;
+}
+
+EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw EnvironmentConfigError(std::string("environment_map: YAML error: ") + e.what());
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw EnvironmentConfigError("environment_map: top level must be a map");
+  const std::set<std::string> sections{"grid", "fusion", "sonar", "vision", "prior_map", "octomap"};
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (!sections.count(key))
+      throw EnvironmentConfigError("environment_map: unknown section " + key);
+  }
+  EnvironmentMapConfig c = EnvironmentMapConfig::thesisDefaults();
+
+  const Section grid(root, "grid", {"resolution", "origin", "growth_chunk_cells"});
+  c.grid.resolution = grid.positive("resolution", c.grid.resolution);
+  const auto origin = grid.get<std::vector<double>>("origin", {c.grid.origin_x, c.grid.origin_y});
+  if (origin.size() != 2 || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) {
+    grid.fail("origin", "must be [x, y], finite");
+  }
+  c.grid.origin_x = origin[0];
+  c.grid.origin_y = origin[1];
+  c.grid.growth_chunk_cells = grid.get<int>("growth_chunk_cells", c.grid.growth_chunk_cells);
+  if (c.grid.growth_chunk_cells < 1 || c.grid.growth_chunk_cells > 4096) {
+    grid.fail("growth_chunk_cells", "must be in [1, 4096]");
+  }
+
+  const Section fusion(root, "fusion",
+                       {"default_prior", "occupied_threshold", "free_threshold",
+                        "prior_forgetting_time_constant", "export_mode"});
+  c.global.default_prior = fusion.probability("default_prior", c.global.default_prior);
+  c.global.occupied_threshold =
+      fusion.probability("occupied_threshold", c.global.occupied_threshold);
+  c.global.free_threshold = fusion.probability("free_threshold", c.global.free_threshold);
+  if (!(c.global.free_threshold < c.global.occupied_threshold)) {
+    fusion.fail("free_threshold", "must be below occupied_threshold");
+  }
+  c.global.prior_forgetting_time_constant =
+      fusion.nonNegative("prior_forgetting_time_constant", 0.0);
+  const std::string mode = fusion.get<std::string>("export_mode", "probability");
+  if (mode == "probability") {
+    c.global.export_mode = OccupancyExportMode::kProbability;
+  } else if (mode == "trinary") {
+    c.global.export_mode = OccupancyExportMode::kTrinary;
+  } else {
+    fusion.fail("export_mode", "must be probability or trinary, got " + mode);
+  }
+  c.global.growth_chunk_cells = c.grid.growth_chunk_cells;
+
+  c.sonar = readSensor(root, "sonar", c.sonar);
+  c.vision = readSensor(root, "vision", c.vision);
+  c.sonar.local_map.growth_chunk_cells = c.grid.growth_chunk_cells;
+  c.vision.local_map.growth_chunk_cells = c.grid.growth_chunk_cells;
+
+  const Section prior(root, "prior_map", {"occupied", "free", "unknown"});
+  c.prior_map.occupied = prior.probability("occupied", c.prior_map.occupied);
+  c.prior_map.free = prior.probability("free", c.prior_map.free);
+  if (prior.has("unknown") && !prior.isNull("unknown")) {
+    c.prior_map.unknown = prior.probability("unknown", 0.5);
+  }
+
+  const Section octo(root, "octomap", {"z", "include_free"});
+  c.octomap.z = octo.get<double>("z", c.octomap.z);
+  if (!std::isfinite(c.octomap.z)) octo.fail("z", "must be finite");
+  c.octomap.include_free = octo.get<bool>("include_free", c.octomap.include_free);
+  return c;
+}
+
+EnvironmentMapConfig loadEnvironmentMapConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw EnvironmentConfigError("environment_map: cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parseEnvironmentMapConfig(text.str());
+  } catch (const EnvironmentConfigError& e) {
+    throw EnvironmentConfigError(path + ": " + e.what());
+  }
+}
+
+}  // namespace fusion_core::environment
