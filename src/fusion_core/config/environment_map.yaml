@@ -14,54 +14,40 @@ grid:
   # larger chunks copy less often, smaller waste less memory at the edges.
   growth_chunk_cells: 64
 
-fusion:
-  # Prior P(occ) of cells with no a-priori map (principle of indifference, thesis 4.2.2).
-  default_prior: 0.5
-  # A cell is occupied when its belief >= this (thesis 4.7.2 / Ch. 6: 0.64, experimental).
-  occupied_threshold: 0.64
-  # OPEN: the thesis defines no free threshold; symmetric to the occupied one.
+# The per-cell network's parameters are NOT here: sensor models, reading likelihoods
+# (positive/negative_reading), forgetting factors, the evidence bound, the default prior and the
+# occupied threshold (0.64) are in config/environment_models.yaml (environment_models.h).
+
+map:
+  # OPEN: the thesis defines only the occupied threshold (0.64); free is symmetric to it.
+  # Used by the trinary export and the map_server PGM writer.
   free_threshold: 0.36
-  # tau0 (s) of the prior forgetting, M_x of (4.25) applied for the elapsed time. 0 = off.
-  # OPEN: the thesis's examples switch it on and off; off keeps an a-priori map.
-  prior_forgetting_time_constant: 0.0
   # int8 export for nav_msgs/OccupancyGrid: probability (round(100 * belief), -1 unknown) or
-  # trinary (100 >= occupied_threshold, 0 <= free_threshold, -1 otherwise).
+  # trinary (100 >= occupied_threshold, 0 <= free_threshold, -1 otherwise). Unknown = a cell
+  # no sensor has observed and without a-priori map.
   export_mode: probability
 
-# Environment sensors. Each kind: how a range becomes per-cell likelihoods (range_evidence.h)
-# and its local map. The reliability (CPT) per distance/angle is the sensor model's
-# (sensor_model.h), not set here.
+# Evidence geometry per kind of reading (range_evidence.h). A sonar reading (sensor_msgs/Range)
+# is a cone; a vision "range scan" (depth row / LaserScan) a fan of beams. Along a beam with
+# measured range r: free for distance < r - arc/2, occupied within r +- arc/2, unobserved
+# beyond. Readings carry their own aperture and limits; these are the defaults.
 sonar:
-  field_of_view: 25.0       # deg, full cone aperture (thesis-era sonar; brief: 25 deg cone)
+  field_of_view: 25.0       # deg, full cone aperture (brief; thesis-era Polaroid sonar)
   min_range: 0.30           # m (App. C: 30 cm to 5 m)
   max_range: 5.0            # m
-  # Likelihood (lambda(+s), lambda(-s)) of the echo arc (thesis 4.5.3 affirmative reading).
-  occupied_likelihood: [0.7, 0.2]
-  # OPEN: likelihood of the free space before the echo; the thesis's negative reading (4.5.3).
-  free_likelihood: [0.2, 0.7]
   # OPEN: radial thickness (m) of the echo arc; one cell.
   arc_thickness: 0.10
-  # OPEN: a reading without echo (+inf or max_range) clears its cone up to max_range; false =
-  # ignore it (Polaroid sonars also report max range on specular surfaces).
+  # OPEN: a reading without echo (+inf or exactly max_range) clears its cone up to max_range;
+  # false = ignore it (a sonar also reports max range on specular surfaces). NaN, negative,
+  # < min_range or > max_range readings are rejected and counted.
   no_echo_is_free: true
-  # |ln Lambda(+)/Lambda(-)| bound of the accumulated evidence; ln 19 = [0.05, 0.95]
-  # (digest 7.4: matches the reaction times of Figs 4-28/4-29).
-  evidence_bound: 2.944439
-  # tau0 (s) of this sensor's information forgetting (4.25, 4.6.1.2). OPEN: Table 6-2's
-  # "T update/forget = 10 s" for the ultrasonic ring, read as tau0. 0 = off.
-  forgetting_time_constant: 10.0
 
 vision:
   field_of_view: 45.0       # deg, per camera (thesis 4.7.3)
   min_range: 0.30           # m. OPEN: not in the thesis
   max_range: 10.0           # m. OPEN: vision is the better sensor beyond ~5 m (Fig 4-12)
-  occupied_likelihood: [0.7, 0.2]
-  free_likelihood: [0.2, 0.7]
   arc_thickness: 0.10
   no_echo_is_free: false    # OPEN: no depth at a pixel is no evidence for a camera
-  evidence_bound: 2.944439
-  # OPEN: Table 6-2's 20 s of the (vision-like) ultrasonic turrets.
-  forgetting_time_constant: 20.0
 
 # A-priori map (map_server YAML + PGM) read into the priors (thesis 10.1: a map as a-priori
 # information; Fig 4-25 uses a prior of 0.8 for occupied cells).

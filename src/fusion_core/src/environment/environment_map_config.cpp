@@ -63,8 +63,7 @@ class Section {
     return {v[0], v[1]};
   }
   [[noreturn]] void fail(const std::string& key, const std::string& why) const {
-    throw EnvironmentConfigError("environment_map: " + name_ + (key.empty() ? "" : "." + key) +
-                                 ": " + why);
+    throw MapConfigError("environment_map: " + name_ + (key.empty() ? "" : "." + key) + ": " + why);
   }
 
  private:
@@ -73,27 +72,19 @@ class Section {
   std::set<std::string> keys_;
 };
 
-SensorKindConfig readSensor(const YAML::Node& root, const std::string& name,
-                            const SensorKindConfig& d) {
-  const Section s(
-      root, name,
-      {"field_of_view", "min_range", "max_range", "occupied_likelihood", "free_likelihood",
-       "arc_thickness", "no_echo_is_free", "evidence_bound", "forgetting_time_constant"});
-  SensorKindConfig c = d;
+EvidenceGeometryConfig readGeometry(const YAML::Node& root, const std::string& name,
+                                    const EvidenceGeometryConfig& d) {
+  const Section s(root, name,
+                  {"field_of_view", "min_range", "max_range", "arc_thickness", "no_echo_is_free"});
+  EvidenceGeometryConfig c = d;
   const double fov_deg = s.positive("field_of_view", d.field_of_view / kDegree);
   if (fov_deg > 360.0) s.fail("field_of_view", "must be <= 360 deg");
   c.field_of_view = fov_deg * kDegree;
   c.min_range = s.nonNegative("min_range", d.min_range);
   c.max_range = s.positive("max_range", d.max_range);
   if (!(c.max_range > c.min_range)) s.fail("max_range", "must be > min_range");
-  c.evidence.occupied = s.likelihood("occupied_likelihood", d.evidence.occupied);
-  c.evidence.free = s.likelihood("free_likelihood", d.evidence.free);
-  c.evidence.arc_thickness = s.nonNegative("arc_thickness", d.evidence.arc_thickness);
-  c.evidence.no_echo_is_free = s.get<bool>("no_echo_is_free", d.evidence.no_echo_is_free);
-  c.local_map.evidence_bound =
-      static_cast<float>(s.positive("evidence_bound", d.local_map.evidence_bound));
-  c.local_map.forgetting_time_constant =
-      s.nonNegative("forgetting_time_constant", d.local_map.forgetting_time_constant);
+  c.arc_thickness = s.nonNegative("arc_thickness", d.arc_thickness);
+  c.no_echo_is_free = s.get<bool>("no_echo_is_free", d.no_echo_is_free);
   return c;
 }
 
@@ -101,24 +92,64 @@ SensorKindConfig readSensor(const YAML::Node& root, const std::string& name,
 
 EnvironmentMapConfig EnvironmentMapConfig::thesisDefaults() {
   EnvironmentMapConfig c;
-  c.sonar.local_map.forgetting_time_constant = 10.0;
   c.vision.field_of_view = 45.0 * kDegree;
   c.vision.max_range = 10.0;
-  c.vision.evidence.no_echo_is_free = false;
-  c.vision.local_map.forgetting_time_constant = 20.0;
+  c.vision.no_echo_is_free = false;
   return c;
 }
 
-GlobalMapParams EnvironmentMapConfig::globalParams() const {
-  GlobalMapParams p = global;
+GlobalMapParams EnvironmentMapConfig::globalParams(const EnvironmentModels& models) const {
+  GlobalMapParams p;
+  p.default_prior = models.prior_occupied;
+  p.occupied_threshold = models.occupied_threshold;
+  p.free_threshold = free_threshold;
+  p.prior_forgetting = models.prior_forgetting;
+  p.growth_chunk_cells = grid.growth_chunk_cells;
+  p.export_mode = export_mode;
+  return p;
+}
+
+LocalMapParams EnvironmentMapConfig::localParams(const EnvironmentModels& models,
+                                                 const SensorSettings& sensor) const {
+  LocalMapParams p;
+  p.evidence_bound = models.evidence_bound;
+  p.forgetting = sensor.forgetting;
   p.growth_chunk_cells = grid.growth_chunk_cells;
   return p;
 }
 
-LocalMapParams EnvironmentMapConfig::localParams(const SensorKindConfig& kind) const {
-  LocalMapParams p = kind.local_map;
-  p.growth_chunk_cells = grid.growth_chunk_cells;
+RangeEvidenceParams EnvironmentMapConfig::evidenceParams(const EvidenceGeometryConfig& kind,
+                                                         const SensorSettings& sensor) const {
+  RangeEvidenceParams p;
+  p.occupied = sensor.model->positiveReading();
+  p.free = sensor.model->negativeReading();
+  p.arc_thickness = kind.arc_thickness;
+  p.no_echo_is_free = kind.no_echo_is_free;
   return p;
+}
+
+SonarEvidence EnvironmentMapConfig::sonarEvidence(const SensorSettings& sensor) const {
+  return SonarEvidence(
+      evidenceParams(sonar, sensor),
+      ReliabilityLookup::fromModel(*sensor.model, sonar.max_range + sonar.arc_thickness,
+                                   0.5 * sonar.field_of_view));
+}
+
+VisionScanEvidence EnvironmentMapConfig::visionEvidence(const SensorSettings& sensor) const {
+  return VisionScanEvidence(
+      evidenceParams(vision, sensor),
+      ReliabilityLookup::fromModel(*sensor.model, vision.max_range + vision.arc_thickness,
+                                   0.5 * vision.field_of_view));
+}
+
+RangeReading EnvironmentMapConfig::sonarReading(double range, const SensorPose& pose) const {
+  RangeReading r;
+  r.range = range;
+  r.field_of_view = sonar.field_of_view;
+  r.min_range = sonar.min_range;
+  r.max_range = sonar.max_range;
+  r.pose = pose;
+  return r;
 }
 
 EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
@@ -126,15 +157,14 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw EnvironmentConfigError(std::string("environment_map: YAML error: ") + e.what());
+    throw MapConfigError(std::string("environment_map: YAML error: ") + e.what());
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw EnvironmentConfigError("environment_map: top level must be a map");
-  const std::set<std::string> sections{"grid", "fusion", "sonar", "vision", "prior_map", "octomap"};
+  if (!root.IsMap()) throw MapConfigError("environment_map: top level must be a map");
+  const std::set<std::string> sections{"grid", "map", "sonar", "vision", "prior_map", "octomap"};
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
-    if (!sections.count(key))
-      throw EnvironmentConfigError("environment_map: unknown section " + key);
+    if (!sections.count(key)) throw MapConfigError("environment_map: unknown section " + key);
   }
   EnvironmentMapConfig c = EnvironmentMapConfig::thesisDefaults();
 
@@ -151,32 +181,19 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
     grid.fail("growth_chunk_cells", "must be in [1, 4096]");
   }
 
-  const Section fusion(root, "fusion",
-                       {"default_prior", "occupied_threshold", "free_threshold",
-                        "prior_forgetting_time_constant", "export_mode"});
-  c.global.default_prior = fusion.probability("default_prior", c.global.default_prior);
-  c.global.occupied_threshold =
-      fusion.probability("occupied_threshold", c.global.occupied_threshold);
-  c.global.free_threshold = fusion.probability("free_threshold", c.global.free_threshold);
-  if (!(c.global.free_threshold < c.global.occupied_threshold)) {
-    fusion.fail("free_threshold", "must be below occupied_threshold");
-  }
-  c.global.prior_forgetting_time_constant =
-      fusion.nonNegative("prior_forgetting_time_constant", 0.0);
-  const std::string mode = fusion.get<std::string>("export_mode", "probability");
+  const Section map(root, "map", {"free_threshold", "export_mode"});
+  c.free_threshold = map.probability("free_threshold", c.free_threshold);
+  const std::string mode = map.get<std::string>("export_mode", "probability");
   if (mode == "probability") {
-    c.global.export_mode = OccupancyExportMode::kProbability;
+    c.export_mode = OccupancyExportMode::kProbability;
   } else if (mode == "trinary") {
-    c.global.export_mode = OccupancyExportMode::kTrinary;
+    c.export_mode = OccupancyExportMode::kTrinary;
   } else {
-    fusion.fail("export_mode", "must be probability or trinary, got " + mode);
+    map.fail("export_mode", "must be probability or trinary, got " + mode);
   }
-  c.global.growth_chunk_cells = c.grid.growth_chunk_cells;
 
-  c.sonar = readSensor(root, "sonar", c.sonar);
-  c.vision = readSensor(root, "vision", c.vision);
-  c.sonar.local_map.growth_chunk_cells = c.grid.growth_chunk_cells;
-  c.vision.local_map.growth_chunk_cells = c.grid.growth_chunk_cells;
+  c.sonar = readGeometry(root, "sonar", c.sonar);
+  c.vision = readGeometry(root, "vision", c.vision);
 
   const Section prior(root, "prior_map", {"occupied", "free", "unknown"});
   c.prior_map.occupied = prior.probability("occupied", c.prior_map.occupied);
@@ -194,13 +211,13 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
 
 EnvironmentMapConfig loadEnvironmentMapConfig(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw EnvironmentConfigError("environment_map: cannot read " + path);
+  if (!in) throw MapConfigError("environment_map: cannot read " + path);
   std::stringstream text;
   text << in.rdbuf();
   try {
     return parseEnvironmentMapConfig(text.str());
-  } catch (const EnvironmentConfigError& e) {
-    throw EnvironmentConfigError(path + ": " + e.what());
+  } catch (const MapConfigError& e) {
+    throw MapConfigError(path + ": " + e.what());
   }
 }
 

@@ -29,8 +29,10 @@ void GlobalMapParams::validate(const std::string& where) const {
   if (!(free_threshold < occupied_threshold)) {
     throw std::invalid_argument(where + "free_threshold must be below occupied_threshold");
   }
-  if (std::isnan(prior_forgetting_time_constant)) {
-    throw std::invalid_argument(where + "prior_forgetting_time_constant must not be NaN");
+  if (!(prior_forgetting.time_constant > 0.0) || !(prior_forgetting.period > 0.0) ||
+      !std::isfinite(prior_forgetting.period)) {
+    throw std::invalid_argument(where +
+                                "prior_forgetting needs time_constant > 0 and a finite period > 0");
   }
   if (growth_chunk_cells <= 0 || growth_chunk_cells > 4096) {
     throw std::invalid_argument(where + "growth_chunk_cells must be in [1, 4096]");
@@ -208,16 +210,16 @@ std::size_t GlobalMap::setPrior(const OccupancyRaster& apriori,
 }
 
 void GlobalMap::forgetPrior(double elapsed_seconds) {
-  const double tau = params_.prior_forgetting_time_constant;
-  if (!(tau > 0.0) || !std::isfinite(tau) || !(elapsed_seconds > 0.0) || prior_box_.empty()) {
+  if (!params_.prior_forgetting.enabled() || !(elapsed_seconds > 0.0) || prior_box_.empty()) {
     return;
   }
-  // pi <- M_x pi: p - 1/2 shrinks by c = 2 exp(-t/tau0) - 1 (4.25), i.e. tanh(l'/2) = c tanh(l/2).
-  const float c = static_cast<float>(2.0 * std::exp(-elapsed_seconds / tau) - 1.0);
+  const ForgettingMatrix m = params_.prior_forgetting.perPeriod().repeated(
+      elapsed_seconds / params_.prior_forgetting.period);
+  // pi <- M_x pi on P(occ); the prior is stored as its logit, for which this is the same map as
+  // the evidence's: tanh(l'/2) = (2s - 1) tanh(l/2).
   for (WindowIterator it(prior_box_); !it.isPastEnd(); ++it) {
     float& l = prior_logit_[*it];
-    if (std::isnan(l)) continue;
-    l = 2.0f * std::atanh(c * std::tanh(0.5f * l));
+    if (!std::isnan(l)) l = forgetEvidence(l, m);
   }
   changed_.include(prior_box_);
 }

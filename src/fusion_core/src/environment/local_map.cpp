@@ -29,8 +29,10 @@ inline float messageFor(float evidence, QuantizedReliability r) {
 
 void LocalMapParams::validate(const std::string& where) const {
   if (!(evidence_bound > 0.0f)) throw std::invalid_argument(where + "evidence_bound must be > 0");
-  if (std::isnan(forgetting_time_constant)) {
-    throw std::invalid_argument(where + "forgetting_time_constant must not be NaN");
+  if (!(forgetting.time_constant > 0.0) || !(forgetting.period > 0.0) ||
+      !std::isfinite(forgetting.period)) {
+    throw std::invalid_argument(where +
+                                "forgetting needs time_constant > 0 and a finite period > 0");
   }
   if (growth_chunk_cells <= 0 || growth_chunk_cells > 4096) {
     throw std::invalid_argument(where + "growth_chunk_cells must be in [1, 4096]");
@@ -66,11 +68,13 @@ void LocalMap::assimilate(CellIndex cell, float reading_log_ratio,
 
 bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
                           const Reliability& reliability) {
-  if (!(reading.occupied > 0.0) || !(reading.free > 0.0) || !std::isfinite(reading.occupied) ||
-      !std::isfinite(reading.free)) {
-    return false;
-  }
-  assimilate(cell, logRatio(reading), QuantizedReliability::from(reliability));
+  if (!isUsable(reading)) return false;
+  if (!evidence_.contains(cell)) growFor(CellBox::of(cell, cell));
+  float& e = evidence_[cell];
+  e = accumulate(std::isnan(e) ? 0.0f : e, reading, params_.evidence_bound);
+  reliability_[cell] = QuantizedReliability::from(reliability);
+  changed_.include(cell);
+  observed_.include(cell);
   return true;
 }
 
@@ -83,17 +87,12 @@ ScanOutcome LocalMap::assimilate(VisionScanEvidence& evidence, const RangeScan& 
 }
 
 void LocalMap::forget(double elapsed_seconds) {
-  const double tau = params_.forgetting_time_constant;
-  if (!(tau > 0.0) || !std::isfinite(tau) || !(elapsed_seconds > 0.0) || observed_.empty()) {
-    return;
-  }
-  // M_x = [[a, 1-a], [1-a, a]] on the normalised (p, 1-p): p - 1/2 shrinks by c = 2a - 1, i.e.
-  // tanh(l'/2) = c tanh(l/2).
-  const float c = static_cast<float>(2.0 * std::exp(-elapsed_seconds / tau) - 1.0);
+  if (!params_.forgetting.enabled() || !(elapsed_seconds > 0.0) || observed_.empty()) return;
+  const ForgettingMatrix m =
+      params_.forgetting.perPeriod().repeated(elapsed_seconds / params_.forgetting.period);
   for (WindowIterator it(observed_); !it.isPastEnd(); ++it) {
     float& e = evidence_[*it];
-    if (std::isnan(e)) continue;
-    e = 2.0f * std::atanh(c * std::tanh(0.5f * e));
+    if (!std::isnan(e)) e = forgetEvidence(e, m);
   }
   changed_.include(observed_);
 }

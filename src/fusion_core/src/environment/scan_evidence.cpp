@@ -5,7 +5,7 @@
 namespace fusion_core::environment {
 
 VisionScanEvidence::VisionScanEvidence(const RangeEvidenceParams& params,
-                                       ReliabilityTable reliability)
+                                       ReliabilityLookup reliability)
     : params_(params), reliability_(std::move(reliability)) {
   params_.validate("vision evidence: ");
   occupied_log_ratio_ = logRatio(params_.occupied);

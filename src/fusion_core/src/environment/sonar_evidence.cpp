@@ -4,7 +4,7 @@
 
 namespace fusion_core::environment {
 
-SonarEvidence::SonarEvidence(const RangeEvidenceParams& params, ReliabilityTable reliability)
+SonarEvidence::SonarEvidence(const RangeEvidenceParams& params, ReliabilityLookup reliability)
     : params_(params), reliability_(std::move(reliability)) {
   params_.validate("sonar evidence: ");
   occupied_log_ratio_ = logRatio(params_.occupied);

@@ -9,8 +9,9 @@
 
 #include "fusion_core/environment/cell_belief.h"
 #include "fusion_core/environment/dense_grid.h"
+#include "fusion_core/environment/forgetting.h"
 #include "fusion_core/environment/map_patch.h"
-#include "fusion_core/environment/reliability_table.h"
+#include "fusion_core/environment/reliability_lookup.h"
 #include "fusion_core/environment/scan_evidence.h"
 #include "fusion_core/environment/sonar_evidence.h"
 
@@ -21,8 +22,8 @@ namespace fusion_core::environment {
 
 struct LocalMapParams {
   float evidence_bound = kDefaultEvidenceBound;  // |accumulated log ratio| clamp (cell_belief.h)
-  // tau0 of the sensor-information forgetting (s); <= 0 or inf disables it (M_x = I).
-  double forgetting_time_constant = 0.0;
+  // Forgetting of this sensor's information (forgetting.h; time constant inf = off, M_x = I).
+  ForgettingFactor forgetting;
   int growth_chunk_cells = 64;  // storage grows in 64 x 64 cell chunks (6.4 m at 10 cm)
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
@@ -49,8 +50,9 @@ class LocalMap {
   ScanOutcome assimilate(VisionScanEvidence& evidence, const RangeScan& scan);
 
   // Sensor-information forgetting over `elapsed` seconds: the normalised accumulated lambda of
-  // every observed cell moves toward (0.5, 0.5) by M_x = [[a, 1-a], [1-a, a]], a = exp(-elapsed /
-  // tau0) (thesis 4.25). No-op when forgetting is disabled or elapsed <= 0. Marks cells changed.
+  // every observed cell moves toward (0.5, 0.5) by M_x^n, n = elapsed / period, M_x of (4.25) for
+  // one period (ForgettingMatrix::repeated: the result does not depend on how often this is
+  // called). No-op when forgetting is disabled or elapsed <= 0. Marks the observed cells changed.
   void forget(double elapsed_seconds);
 
   bool observed(CellIndex cell) const { return !std::isnan(evidence(cell)); }

@@ -1,7 +1,7 @@
 // What the sonar and vision evidence builders share: how a range along a bearing becomes per-cell
 // evidence (thesis 4.4.2-4.4.3 split of the sensor model: the sensor's estimate -> likelihood
-// lambda_ext; its confidence -> the CPT, here a ReliabilityTable), the validation of ranges and the
-// counts of rejected readings.
+// lambda_ext; its confidence -> the CPT, here a ReliabilityLookup), the validation of ranges and
+// the counts of rejected readings.
 //
 // Geometry along one bearing with measured range r and arc thickness t:
 //   distance < r - t/2          free space     (free likelihood, e.g. (0.2, 0.7))
@@ -14,7 +14,7 @@
 
 #include "fusion_core/environment/cell_belief.h"
 #include "fusion_core/environment/grid_geometry.h"
-#include "fusion_core/environment/reliability_table.h"
+#include "fusion_core/environment/reliability_lookup.h"
 
 #include <cmath>
 #include <cstdint>

@@ -23,7 +23,7 @@ struct RangeReading {
 class SonarEvidence {
  public:
   // Throws std::invalid_argument if params are invalid.
-  SonarEvidence(const RangeEvidenceParams& params, ReliabilityTable reliability);
+  SonarEvidence(const RangeEvidenceParams& params, ReliabilityLookup reliability);
 
   // Calls visit(const CellEvidence&) once per cell the reading observes; counts the reading.
   // Returns the reading's status; rejected readings visit nothing.
@@ -36,13 +36,13 @@ class SonarEvidence {
                                   ReadingStatus* status = nullptr);
 
   const RangeEvidenceParams& params() const { return params_; }
-  const ReliabilityTable& reliability() const { return reliability_; }
+  const ReliabilityLookup& reliability() const { return reliability_; }
   const EvidenceCounters& counters() const { return counters_; }
   void resetCounters() { counters_ = {}; }
 
  private:
   RangeEvidenceParams params_;
-  ReliabilityTable reliability_;
+  ReliabilityLookup reliability_;
   float occupied_log_ratio_;
   float free_log_ratio_;
   EvidenceCounters counters_;

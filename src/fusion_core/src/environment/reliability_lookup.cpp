@@ -1,4 +1,4 @@
-#include "fusion_core/environment/reliability_table.h"
+#include "fusion_core/environment/reliability_lookup.h"
 
 #include <stdexcept>
 #include <string>
@@ -8,7 +8,7 @@ namespace fusion_core::environment {
 namespace {
 void checkProbability(float p, const char* what, double range, double angle) {
   if (!(p >= 0.0f && p <= 1.0f)) {
-    throw std::invalid_argument(std::string("ReliabilityTable: sensor model ") + what + " = " +
+    throw std::invalid_argument(std::string("ReliabilityLookup: sensor model ") + what + " = " +
                                 std::to_string(p) + " outside [0, 1] at range " +
                                 std::to_string(range) + " m, angle " + std::to_string(angle) +
                                 " rad");
@@ -16,17 +16,17 @@ void checkProbability(float p, const char* what, double range, double angle) {
 }
 }  // namespace
 
-ReliabilityTable::ReliabilityTable(Reliability constant) {
+ReliabilityLookup::ReliabilityLookup(Reliability constant) {
   checkProbability(constant.hit, "hit", 0.0, 0.0);
   checkProbability(constant.false_alarm, "false_alarm", 0.0, 0.0);
   entries_.assign(1, QuantizedReliability::from(constant));
 }
 
-ReliabilityTable::ReliabilityTable(const Model& model, double max_range, double max_angle,
-                                   double range_step, double angle_step) {
+ReliabilityLookup::ReliabilityLookup(const Model& model, double max_range, double max_angle,
+                                     double range_step, double angle_step) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string("ReliabilityTable: ") + name +
+      throw std::invalid_argument(std::string("ReliabilityLookup: ") + name +
                                   " must be positive and finite");
     }
   };
@@ -34,11 +34,11 @@ ReliabilityTable::ReliabilityTable(const Model& model, double max_range, double 
   positive(max_angle, "max_angle");
   positive(range_step, "range_step");
   positive(angle_step, "angle_step");
-  if (!model) throw std::invalid_argument("ReliabilityTable: no sensor model");
+  if (!model) throw std::invalid_argument("ReliabilityLookup: no sensor model");
   range_bins_ = static_cast<int>(std::ceil(max_range / range_step)) + 1;
   angle_bins_ = static_cast<int>(std::ceil(max_angle / angle_step)) + 1;
   if (static_cast<double>(range_bins_) * angle_bins_ > 1.0e7) {
-    throw std::invalid_argument("ReliabilityTable: more than 1e7 bins; use coarser steps");
+    throw std::invalid_argument("ReliabilityLookup: more than 1e7 bins; use coarser steps");
   }
   inverse_range_step_ = static_cast<float>(1.0 / range_step);
   inverse_angle_step_ = static_cast<float>(1.0 / angle_step);

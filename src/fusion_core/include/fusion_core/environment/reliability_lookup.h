@@ -7,6 +7,7 @@
 #pragma once
 
 #include "fusion_core/environment/cell_belief.h"
+#include "fusion_core/environment/sensor_model.h"
 
 #include <cmath>
 #include <cstdint>
@@ -33,20 +34,28 @@ struct QuantizedReliability {
   }
 };
 
-class ReliabilityTable {
+class ReliabilityLookup {
  public:
   using Model = std::function<Reliability(double range, double off_axis_angle)>;
 
   // The same reliability everywhere. Default: identity CPT (hit 1, false alarm 0), i.e. the
   // sensor's likelihoods reach the cell unweighted, as in Elfes' grid (thesis 4.4.1).
-  explicit ReliabilityTable(Reliability constant = Reliability{1.0f, 0.0f});
+  explicit ReliabilityLookup(Reliability constant = Reliability{1.0f, 0.0f});
 
   // Samples model at bin centres over [0, max_range] x [0, max_angle] (|angle|: models are
   // symmetric about the axis). Look-ups beyond the table clamp to its edge. Throws
   // std::invalid_argument for non-positive/non-finite extents or steps, or a model value outside
   // [0, 1]. Defaults: 1 cm range bins, 0.5 degree angle bins.
-  ReliabilityTable(const Model& model, double max_range, double max_angle, double range_step = 0.01,
-                   double angle_step = 0.5 * M_PI / 180.0);
+  ReliabilityLookup(const Model& model, double max_range, double max_angle,
+                    double range_step = 0.01, double angle_step = 0.5 * M_PI / 180.0);
+
+  // The SensorModel's reliability() over the same extents.
+  static ReliabilityLookup fromModel(const SensorModel& model, double max_range, double max_angle,
+                                     double range_step = 0.01,
+                                     double angle_step = 0.5 * M_PI / 180.0) {
+    return ReliabilityLookup([&model](double r, double a) { return model.reliability(r, a); },
+                             max_range, max_angle, range_step, angle_step);
+  }
 
   QuantizedReliability at(float range, float off_axis_angle) const {
     int r = static_cast<int>(range * inverse_range_step_);
