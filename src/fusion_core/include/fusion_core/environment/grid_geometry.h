@@ -59,6 +59,7 @@ struct CellBox {
   friend bool operator==(const CellBox& a, const CellBox& b) {
     return (a.empty() && b.empty()) || (a.min == b.min && a.max == b.max);
   }
+  friend bool operator!=(const CellBox& a, const CellBox& b) { return !(a == b); }
 };
 
 // A sensor's pose in the map frame (m, rad; yaw counter-clockwise from the map x axis).
