@@ -273,7 +273,11 @@ std::int8_t GlobalMap::occupancyValue(std::size_t offset) const {
     if (b <= params_.free_threshold) return 0;
     return OccupancyRaster::kUnknown;
   }
-  return static_cast<std::int8_t>(std::clamp(std::lround(100.0 * b), 0L, 100L));
+  // Percent rounded toward 50: a whole-percent threshold (64, 36) then classifies the value
+  // exactly as the belief (b >= 0.64 <=> value >= 64), so a map_saver PGM and the OctoMap agree.
+  const double percent = 100.0 * b;
+  const double rounded = b >= 0.5 ? std::floor(percent + 1e-5) : std::ceil(percent - 1e-5);
+  return static_cast<std::int8_t>(std::clamp(rounded, 0.0, 100.0));
 }
 
 OccupancyRaster GlobalMap::exportOccupancy() const { return exportOccupancy(bounds_); }

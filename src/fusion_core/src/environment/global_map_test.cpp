@@ -127,7 +127,7 @@ TEST(GlobalMap, ExportsOccupancyPercentAndUnknown) {
   ASSERT_EQ(out.width, 5);
   EXPECT_EQ(out.at(0, 0), 95);
   EXPECT_EQ(out.at(1, 0), 5);
-  EXPECT_EQ(out.at(2, 0), 55);
+  EXPECT_EQ(out.at(2, 0), 54);  // percent rounded toward 50
   EXPECT_EQ(out.at(3, 0), 80);
   EXPECT_EQ(out.at(4, 0), OccupancyRaster::kUnknown);  // never observed, no prior
   params.export_mode = OccupancyExportMode::kTrinary;

@@ -21,7 +21,7 @@
 namespace fusion_core::environment {
 
 enum class OccupancyExportMode {
-  kProbability,  // round(100 * belief)
+  kProbability,  // 100 * belief in percent, rounded toward 50 (see occupancyValue)
   kTrinary,      // 100 if belief >= occupied_threshold, 0 if <= free_threshold, else -1
 };
 
