@@ -48,8 +48,16 @@ LocalMap::LocalMap(const GridGeometry& geometry, const LocalMapParams& params)
 }
 
 void LocalMap::growFor(const CellBox& box) {
-  evidence_.growToInclude(box);
+  const CellBox before = evidence_.bounds();
+  if (!evidence_.growToInclude(box)) return;
   reliability_.growToInclude(box);
+  // Re-index the changed spans to the new rows.
+  std::vector<RowSpan> spans(static_cast<std::size_t>(evidence_.bounds().height()));
+  if (!before.empty()) {
+    std::copy(spans_.begin(), spans_.end(),
+              spans.begin() + (before.min.y - evidence_.bounds().min.y));
+  }
+  spans_.swap(spans);
 }
 
 void LocalMap::reserve(const CellBox& box) { growFor(box); }
@@ -57,13 +65,7 @@ void LocalMap::reserve(const CellBox& box) { growFor(box); }
 void LocalMap::assimilate(CellIndex cell, float reading_log_ratio,
                           QuantizedReliability reliability) {
   if (!evidence_.contains(cell)) growFor(CellBox::of(cell, cell));
-  const std::size_t i = evidence_.offset(cell);
-  float& e = evidence_.values()[i];
-  const float previous = std::isnan(e) ? 0.0f : e;
-  e = std::clamp(previous + reading_log_ratio, -params_.evidence_bound, params_.evidence_bound);
-  reliability_.values()[i] = reliability;
-  changed_.include(cell);
-  observed_.include(cell);
+  accumulateStored(cell, reading_log_ratio, reliability);
 }
 
 bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
@@ -73,8 +75,7 @@ bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
   float& e = evidence_[cell];
   e = accumulate(std::isnan(e) ? 0.0f : e, reading, params_.evidence_bound);
   reliability_[cell] = QuantizedReliability::from(reliability);
-  changed_.include(cell);
-  observed_.include(cell);
+  markChanged(cell);
   return true;
 }
 
@@ -87,14 +88,20 @@ ScanOutcome LocalMap::assimilate(VisionScanEvidence& evidence, const RangeScan& 
 }
 
 void LocalMap::forget(double elapsed_seconds) {
-  if (!params_.forgetting.enabled() || !(elapsed_seconds > 0.0) || observed_.empty()) return;
+  const CellBox observed = observedBox();
+  if (!params_.forgetting.enabled() || !(elapsed_seconds > 0.0) || observed.empty()) return;
   const ForgettingMatrix m =
       params_.forgetting.perPeriod().repeated(elapsed_seconds / params_.forgetting.period);
-  for (WindowIterator it(observed_); !it.isPastEnd(); ++it) {
+  for (WindowIterator it(observed); !it.isPastEnd(); ++it) {
     float& e = evidence_[*it];
     if (!std::isnan(e)) e = forgetEvidence(e, m);
   }
-  changed_.include(observed_);
+  markChanged(observed.min);
+  markChanged(observed.max);
+  for (std::int32_t y = observed.min.y; y <= observed.max.y; ++y) {
+    markChanged({observed.min.x, y});
+    markChanged({observed.max.x, y});
+  }
 }
 
 float LocalMap::messageLogRatio(CellIndex cell) const {
@@ -111,19 +118,27 @@ MapPatch LocalMap::takeChanges() {
 
 void LocalMap::takeChanges(MapPatch& patch) {
   patch.box = changed_;
-  patch.message_log_ratio.resize(static_cast<std::size_t>(changed_.cellCount()));
-  if (!changed_.empty()) {
-    const std::size_t width = static_cast<std::size_t>(changed_.width());
-    for (std::int32_t y = changed_.min.y; y <= changed_.max.y; ++y) {
-      const std::size_t first = evidence_.offset({changed_.min.x, y});
-      const float* e = evidence_.values().data() + first;
-      const QuantizedReliability* r = reliability_.values().data() + first;
-      float* out = patch.message_log_ratio.data() + (y - changed_.min.y) * width;
-      for (std::size_t x = 0; x < width; ++x) {
-        out[x] = std::isnan(e[x]) ? MapPatch::kNoMessage : messageFor(e[x], r[x]);
-      }
+  patch.message_log_ratio.assign(static_cast<std::size_t>(changed_.cellCount()),
+                                 MapPatch::kNoMessage);
+  if (changed_.empty()) return;
+  const std::size_t width = static_cast<std::size_t>(changed_.width());
+  const std::int32_t first_row = evidence_.bounds().min.y;
+  for (std::int32_t y = changed_.min.y; y <= changed_.max.y; ++y) {
+    RowSpan& span = spans_[static_cast<std::size_t>(y - first_row)];
+    if (span.min > span.max) continue;
+    const std::size_t first = evidence_.offset({span.min, y});
+    const float* e = evidence_.values().data() + first;
+    const QuantizedReliability* r = reliability_.values().data() + first;
+    float* out = patch.message_log_ratio.data() +
+                 static_cast<std::size_t>(y - changed_.min.y) * width +
+                 static_cast<std::size_t>(span.min - changed_.min.x);
+    const std::size_t count = static_cast<std::size_t>(span.max - span.min + 1);
+    for (std::size_t x = 0; x < count; ++x) {
+      if (!std::isnan(e[x])) out[x] = messageFor(e[x], r[x]);
     }
+    span = RowSpan{};
   }
+  observed_.include(changed_);
   changed_ = CellBox{};
 }
 

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace fusion_core::environment {
 
@@ -64,8 +65,14 @@ class LocalMap {
 
   // Bounding box of the cells changed since the last takeChanges() / of all observed cells.
   const CellBox& changedBox() const { return changed_; }
-  const CellBox& observedBox() const { return observed_; }
-  // The lambda messages over changedBox() (NaN where never observed); clears the changed box.
+  CellBox observedBox() const {
+    CellBox box = observed_;
+    box.include(changed_);
+    return box;
+  }
+  // The lambda messages over changedBox(): cells changed since the last call carry their message,
+  // the others NaN (no message: the global map keeps what it has). Clears the changes. Only the
+  // changed span of each row is computed, so a sweep of distant cones costs what it changed.
   // The overload reuses the patch's buffer (no allocation once it is large enough).
   MapPatch takeChanges();
   void takeChanges(MapPatch& patch);
@@ -78,13 +85,35 @@ class LocalMap {
 
  private:
   void growFor(const CellBox& box);
+  void markChanged(CellIndex cell) {
+    changed_.include(cell);
+    RowSpan& span = spans_[static_cast<std::size_t>(cell.y - evidence_.bounds().min.y)];
+    span.min = cell.x < span.min ? cell.x : span.min;
+    span.max = cell.x > span.max ? cell.x : span.max;
+  }
+  // Accumulates one cell already inside the storage (the hot path of a reading).
+  void accumulateStored(CellIndex cell, float log_ratio, QuantizedReliability reliability) {
+    const std::size_t i = evidence_.offset(cell);
+    float& e = evidence_.values()[i];
+    const float sum = (e == e ? e : 0.0f) + log_ratio;  // NaN (never observed) starts at 0
+    const float bound = params_.evidence_bound;
+    e = sum > bound ? bound : (sum < -bound ? -bound : sum);
+    reliability_.values()[i] = reliability;
+    markChanged(cell);
+  }
+
+  struct RowSpan {
+    std::int32_t min = std::numeric_limits<std::int32_t>::max();
+    std::int32_t max = std::numeric_limits<std::int32_t>::min();
+  };
 
   GridGeometry geometry_;
   LocalMapParams params_;
   DenseGrid<float> evidence_;
   DenseGrid<QuantizedReliability> reliability_;
   CellBox changed_;
-  CellBox observed_;
+  CellBox observed_;            // observed cells, not counting those still in changed_
+  std::vector<RowSpan> spans_;  // per stored row: x range of the changed cells
 };
 
 }  // namespace fusion_core::environment

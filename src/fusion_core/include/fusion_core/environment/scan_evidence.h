@@ -40,7 +40,14 @@ class VisionScanEvidence {
 
   // Calls visit(const CellEvidence&) once per observed cell.
   template <typename Visit>
-  ScanOutcome forEachCell(const GridGeometry& geometry, const RangeScan& scan, Visit&& visit);
+  ScanOutcome forEachCell(const GridGeometry& geometry, const RangeScan& scan, Visit&& visit) {
+    return forEachCell(
+        geometry, scan, [](const CellBox&) {}, visit);
+  }
+  // The same, calling footprint(const CellBox&) first with a box holding every visited cell.
+  template <typename Footprint, typename Visit>
+  ScanOutcome forEachCell(const GridGeometry& geometry, const RangeScan& scan,
+                          Footprint&& footprint, Visit&& visit);
 
   std::vector<CellEvidence> cells(const GridGeometry& geometry, const RangeScan& scan,
                                   ScanOutcome* outcome = nullptr);
@@ -67,9 +74,9 @@ class VisionScanEvidence {
   std::vector<Beam> beams_;
 };
 
-template <typename Visit>
+template <typename Footprint, typename Visit>
 ScanOutcome VisionScanEvidence::forEachCell(const GridGeometry& geometry, const RangeScan& scan,
-                                            Visit&& visit) {
+                                            Footprint&& footprint, Visit&& visit) {
   ScanOutcome outcome;
   double reach = 0.0;
   if (!prepare(scan, outcome, reach)) return outcome;
@@ -84,7 +91,9 @@ ScanOutcome VisionScanEvidence::forEachCell(const GridGeometry& geometry, const 
   const int last = static_cast<int>(scan.count) - 1;
   CellEvidence e;
   std::uint64_t produced = 0;
-  for (ConeIterator it(geometry, apex, half_span, reach); !it.isPastEnd(); ++it) {
+  ConeIterator it(geometry, apex, half_span, reach);
+  footprint(it.boundingBox());
+  for (; !it.isPastEnd(); ++it) {
     const ConeCell& c = *it;
     int beam = static_cast<int>(std::lround((c.off_axis_angle + first_offset) * inverse_increment));
     beam = beam < 0 ? 0 : (beam > last ? last : beam);

@@ -29,7 +29,15 @@ class SonarEvidence {
   // Returns the reading's status; rejected readings visit nothing.
   template <typename Visit>
   ReadingStatus forEachCell(const GridGeometry& geometry, const RangeReading& reading,
-                            Visit&& visit);
+                            Visit&& visit) {
+    return forEachCell(
+        geometry, reading, [](const CellBox&) {}, visit);
+  }
+  // The same, calling footprint(const CellBox&) first with a box holding every cell to be visited
+  // (lets a map grow its storage once per reading).
+  template <typename Footprint, typename Visit>
+  ReadingStatus forEachCell(const GridGeometry& geometry, const RangeReading& reading,
+                            Footprint&& footprint, Visit&& visit);
 
   // Convenience for tests and tools (allocates).
   std::vector<CellEvidence> cells(const GridGeometry& geometry, const RangeReading& reading,
@@ -48,9 +56,9 @@ class SonarEvidence {
   EvidenceCounters counters_;
 };
 
-template <typename Visit>
+template <typename Footprint, typename Visit>
 ReadingStatus SonarEvidence::forEachCell(const GridGeometry& geometry, const RangeReading& reading,
-                                         Visit&& visit) {
+                                         Footprint&& footprint, Visit&& visit) {
   ReadingStatus status = ReadingStatus::kRejectedBadGeometry;
   const bool geometry_ok = reading.pose.finite() && reading.field_of_view > 0.0 &&
                            reading.field_of_view <= 2.0 * M_PI && reading.min_range >= 0.0 &&
@@ -69,8 +77,9 @@ ReadingStatus SonarEvidence::forEachCell(const GridGeometry& geometry, const Ran
   const float reach = static_cast<float>(echo ? reading.range + half_thickness : reading.max_range);
   CellEvidence e;
   std::uint64_t produced = 0;
-  for (ConeIterator it(geometry, reading.pose, 0.5 * reading.field_of_view, reach); !it.isPastEnd();
-       ++it) {
+  ConeIterator it(geometry, reading.pose, 0.5 * reading.field_of_view, reach);
+  footprint(it.boundingBox());
+  for (; !it.isPastEnd(); ++it) {
     const ConeCell& c = *it;
     const bool free = echo ? c.distance < free_end : c.distance <= free_end;
     e.cell = c.index;
