@@ -156,7 +156,7 @@ struct Belt {
 void beltSweep(benchmark::State& state, bool fused, bool max_range) {
   Belt belt(max_range);
   const std::size_t sensors = belt.mounts.size();
-  std::size_t sweep = 0, cells = 0;
+  std::size_t sweep = 0, cells = 0, patch_cells = 0, messages = 0;
   auto run = [&] {
     const std::size_t first = (sweep++ % 64) * sensors;
     for (std::size_t i = 0; i < sensors; ++i)
@@ -164,17 +164,24 @@ void beltSweep(benchmark::State& state, bool fused, bool max_range) {
     if (fused) {
       belt.local.takeChanges(belt.patch);
       belt.global.applyPatch("sonar_ring", belt.patch);
+      patch_cells += belt.patch.message_log_ratio.size();
+      for (float m : belt.patch.message_log_ratio) messages += !std::isnan(m);
     }
   };
   for (int i = 0; i < 128; ++i) run();  // warm-up: buffers at their final size
   const std::uint64_t cells_before = belt.evidence.counters().cells;
   const std::size_t allocations = g_allocations.load();
+  patch_cells = messages = 0;
   for (auto _ : state) run();
   cells = belt.evidence.counters().cells - cells_before;
   const double iterations = static_cast<double>(state.iterations());
   state.counters["allocs_per_sweep"] = (g_allocations.load() - allocations) / iterations;
   state.counters["cells_per_sweep"] = cells / iterations;
   state.counters["sensors"] = static_cast<double>(sensors);
+  if (fused) {
+    state.counters["patch_cells"] = patch_cells / iterations;
+    state.counters["messages"] = messages / iterations;
+  }
 }
 
 void BM_BeltSweep(benchmark::State& state) { beltSweep(state, false, false); }

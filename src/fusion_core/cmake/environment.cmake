@@ -8,3 +8,9 @@ list(APPEND FUSION_CORE_EXTRA_INCLUDE_DIRS ${OCTOMAP_INCLUDE_DIRS})
 add_compile_definitions(
   FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_models.yaml"
   FUSION_CORE_ENVIRONMENT_MAP_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml")
+# The local map's message loop is written to vectorise (bit operations, no selects); GCC's -O2
+# cost model does not vectorise it unless asked.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/environment/local_map.cpp
+                              PROPERTIES COMPILE_OPTIONS "-ftree-vectorize")
+endif()

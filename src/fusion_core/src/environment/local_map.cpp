@@ -4,25 +4,74 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace fusion_core::environment {
 
 namespace {
 
+// The message is computed for every changed cell of a patch: branch-free float approximations
+// of exp and ln (relative error < 2e-7 and < 1e-6) keep that loop vectorisable; glibc's expf and
+// logf were a third of a fused sonar sweep.
+
+// e^x for |x| <= 87: x log2(e) = n + f, |f| <= 1/2, 2^f by its degree-6 Taylor polynomial.
+FUSION_CORE_HOT float fastExp(float x) {
+  const float y = x * 1.44269504f;
+  // Round to nearest by the 1.5 * 2^23 trick: x86-64's baseline (SSE2) has no roundss, and
+  // std::nearbyint would be a library call.
+  const float n = (y + 12582912.0f) - 12582912.0f;
+  const float f = (y - n) * 0.69314718f;  // e^f = 2^(y - n)
+  const float p =
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (0.16666667f +
+                                   f * (0.041666668f + f * (0.008333334f + f * 0.0013888889f)))));
+  const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return p * scale;
+}
+
+// ln x for a positive normal float: x = m 2^e, m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh(z),
+// z = (m-1)/(m+1) <= 0.172, four series terms.
+FUSION_CORE_HOT float fastLog(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  // Shift the mantissa range to [sqrt(1/2), sqrt(2)) by biasing with the bits of sqrt(1/2).
+  const std::uint32_t shifted = bits - 0x3f3504f3u;
+  const std::int32_t exponent = static_cast<std::int32_t>(shifted) >> 23;
+  const std::uint32_t mantissa = (shifted & 0x007fffffu) + 0x3f3504f3u;
+  float m;
+  std::memcpy(&m, &mantissa, sizeof m);
+  const float z = (m - 1.0f) / (m + 1.0f);
+  const float z2 = z * z;
+  const float series = z * (2.0f + z2 * (0.66666667f + z2 * (0.4f + z2 * 0.28571429f)));
+  return series + static_cast<float>(exponent) * 0.69314718f;
+}
+
 // ln(lambda(occ)/lambda(free)) of the lambda message (A.14) for accumulated evidence l and CPT
 // (hit, false alarm): lambda(x) = P(+|x) p + P(-|x) (1-p), p = sigma(l). Written with
-// q = e^l so that p and 1-p need no division: lambda(x) ~ P(+|x) q + P(-|x).
-inline float messageFor(float evidence, QuantizedReliability r) {
-  const float q = std::exp(evidence);
-  const float hit = r.hit * (1.0f / 255.0f);
-  const float false_alarm = r.false_alarm * (1.0f / 255.0f);
-  const float occupied = hit * q + (1.0f - hit);
-  const float free = false_alarm * q + (1.0f - false_alarm);
-  constexpr float kLimit = 40.0f;  // a certain CPT with saturated evidence: keep it finite
-  if (!(occupied > 0.0f)) return free > 0.0f ? -kLimit : 0.0f;
-  if (!(free > 0.0f)) return kLimit;
-  return std::clamp(std::log(occupied / free), -kLimit, kLimit);
+// q = e^l so that p and 1-p need no division: lambda(x) ~ P(+|x) q + P(-|x). The evidence is
+// bounded by kMaxEvidence, so both are positive normal floats for any CPT in [0, 1]. NaN (never
+// observed) gives NaN. Bit operations instead of selects keep the loop vectorisable.
+FUSION_CORE_HOT float messageFor(float evidence, QuantizedReliability r) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &evidence, sizeof bits);
+  const std::uint32_t never = 0u - static_cast<std::uint32_t>((bits & 0x7fffffffu) > 0x7f800000u);
+  const std::uint32_t finite_bits = bits & ~never;  // NaN -> 0
+  float l;
+  std::memcpy(&l, &finite_bits, sizeof l);
+  const float q = fastExp(l);
+  const float hit = static_cast<float>(r.hit) * (1.0f / 255.0f);
+  const float false_alarm = static_cast<float>(r.false_alarm) * (1.0f / 255.0f);
+  const float m = fastLog((hit * q + (1.0f - hit)) / (false_alarm * q + (1.0f - false_alarm)));
+  std::uint32_t m_bits;
+  std::memcpy(&m_bits, &m, sizeof m_bits);
+  m_bits |= never & 0x7fc00000u;  // quiet NaN
+  float out;
+  std::memcpy(&out, &m_bits, sizeof out);
+  return out;
 }
 
 }  // namespace
@@ -45,6 +94,9 @@ LocalMap::LocalMap(const GridGeometry& geometry, const LocalMapParams& params)
       evidence_(params.growth_chunk_cells, kNeverObserved),
       reliability_(params.growth_chunk_cells, QuantizedReliability{}) {
   params_.validate("local map: ");
+  // An unbounded (Elfes) store is bounded at a log ratio of 40 (P = 1 - 4e-18): the message
+  // arithmetic stays finite in float.
+  params_.evidence_bound = std::min(params_.evidence_bound, kMaxEvidence);
 }
 
 void LocalMap::growFor(const CellBox& box) {
@@ -133,9 +185,7 @@ void LocalMap::takeChanges(MapPatch& patch) {
                  static_cast<std::size_t>(y - changed_.min.y) * width +
                  static_cast<std::size_t>(span.min - changed_.min.x);
     const std::size_t count = static_cast<std::size_t>(span.max - span.min + 1);
-    for (std::size_t x = 0; x < count; ++x) {
-      if (!std::isnan(e[x])) out[x] = messageFor(e[x], r[x]);
-    }
+    for (std::size_t x = 0; x < count; ++x) out[x] = messageFor(e[x], r[x]);
     span = RowSpan{};
   }
   observed_.include(changed_);

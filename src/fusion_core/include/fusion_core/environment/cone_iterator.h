@@ -31,7 +31,7 @@ class ConeIterator {
   bool isPastEnd() const { return done_; }
   const ConeCell& operator*() const { return current_; }
   const ConeCell* operator->() const { return &current_; }
-  ConeIterator& operator++() {
+  FUSION_CORE_HOT ConeIterator& operator++() {
     // Inside a row's span every cell is in the cone when the span is exact (convex cones);
     // otherwise each candidate is tested.
     while (++x_ <= x_end_) {
@@ -52,8 +52,8 @@ class ConeIterator {
                            double max_range);
 
   // The membership test the iterator applies (exposed for tests and brute-force checks).
-  static bool inside(double dx, double dy, double axis_x, double axis_y, double cos_half_angle,
-                     double max_range_sq) {
+  FUSION_CORE_HOT static bool inside(double dx, double dy, double axis_x, double axis_y,
+                                     double cos_half_angle, double max_range_sq) {
     const double d2 = dx * dx + dy * dy;
     if (d2 > max_range_sq) return false;
     if (d2 == 0.0) return true;
@@ -66,7 +66,7 @@ class ConeIterator {
   // atan(a) for |a| <= 1 in float, |error| < 1.2e-5 rad (minimax polynomial, Estrin form: few
   // dependent steps, no branches). A sensor model needs the angle to a fraction of a degree, and
   // std::atan2 would be the most expensive step of a cone walk.
-  static float atanUnit(float a) {
+  FUSION_CORE_HOT static float atanUnit(float a) {
     const float s = a * a;
     const float s2 = s * s;
     return a * ((0.99986633f - 0.33030476f * s) + s2 * (0.18015920f - 0.08515620f * s) +
@@ -82,7 +82,7 @@ class ConeIterator {
   }
 
  private:
-  void emit(double dx) {
+  FUSION_CORE_HOT void emit(double dx) {
     current_.index = {x_, row_};
     const float fx = static_cast<float>(dx), fy = static_cast<float>(dy_);
     current_.distance = std::sqrt(fx * fx + fy * fy);

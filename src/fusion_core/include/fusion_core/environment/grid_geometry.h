@@ -10,6 +10,14 @@
 #include <cstdint>
 #include <limits>
 
+// The per-cell steps of the map hot paths (cone walk, evidence, accumulation) must be inlined
+// into the walk; GCC otherwise keeps some of them as calls.
+#if defined(__GNUC__)
+#define FUSION_CORE_HOT inline __attribute__((always_inline))
+#else
+#define FUSION_CORE_HOT inline
+#endif
+
 namespace fusion_core::environment {
 
 struct CellIndex {

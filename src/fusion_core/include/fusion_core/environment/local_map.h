@@ -33,6 +33,8 @@ struct LocalMapParams {
 class LocalMap {
  public:
   static constexpr float kNeverObserved = std::numeric_limits<float>::quiet_NaN();
+  // Largest accumulated |log ratio| stored, whatever the configured bound (inf = Elfes mode).
+  static constexpr float kMaxEvidence = 40.0f;
 
   LocalMap(const GridGeometry& geometry, const LocalMapParams& params);
 
@@ -85,14 +87,15 @@ class LocalMap {
 
  private:
   void growFor(const CellBox& box);
-  void markChanged(CellIndex cell) {
+  FUSION_CORE_HOT void markChanged(CellIndex cell) {
     changed_.include(cell);
     RowSpan& span = spans_[static_cast<std::size_t>(cell.y - evidence_.bounds().min.y)];
     span.min = cell.x < span.min ? cell.x : span.min;
     span.max = cell.x > span.max ? cell.x : span.max;
   }
   // Accumulates one cell already inside the storage (the hot path of a reading).
-  void accumulateStored(CellIndex cell, float log_ratio, QuantizedReliability reliability) {
+  FUSION_CORE_HOT void accumulateStored(CellIndex cell, float log_ratio,
+                                        QuantizedReliability reliability) {
     const std::size_t i = evidence_.offset(cell);
     float& e = evidence_.values()[i];
     const float sum = (e == e ? e : 0.0f) + log_ratio;  // NaN (never observed) starts at 0

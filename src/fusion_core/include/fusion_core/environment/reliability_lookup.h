@@ -7,6 +7,7 @@
 #pragma once
 
 #include "fusion_core/environment/cell_belief.h"
+#include "fusion_core/environment/grid_geometry.h"
 #include "fusion_core/environment/sensor_model.h"
 
 #include <cmath>
@@ -57,7 +58,7 @@ class ReliabilityLookup {
                              max_range, max_angle, range_step, angle_step);
   }
 
-  QuantizedReliability at(float range, float off_axis_angle) const {
+  FUSION_CORE_HOT QuantizedReliability at(float range, float off_axis_angle) const {
     int r = static_cast<int>(range * inverse_range_step_);
     int a = static_cast<int>(std::fabs(off_axis_angle) * inverse_angle_step_);
     r = r < 0 ? 0 : (r >= range_bins_ ? range_bins_ - 1 : r);
