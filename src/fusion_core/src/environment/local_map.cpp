@@ -131,12 +131,19 @@ bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
   return true;
 }
 
+// Storage grows once per reading (footprint), then each cell is a direct accumulation.
 ReadingStatus LocalMap::assimilate(SonarEvidence& evidence, const RangeReading& reading) {
-  return evidence.forEachCell(geometry_, reading, [this](const CellEvidence& e) { assimilate(e); });
+  return evidence.forEachCell(
+      geometry_, reading, [this](const CellBox& box) { growFor(box); },
+      [this](const CellEvidence& e)
+          FUSION_CORE_HOT_LAMBDA { accumulateStored(e.cell, e.log_ratio, e.reliability); });
 }
 
 ScanOutcome LocalMap::assimilate(VisionScanEvidence& evidence, const RangeScan& scan) {
-  return evidence.forEachCell(geometry_, scan, [this](const CellEvidence& e) { assimilate(e); });
+  return evidence.forEachCell(
+      geometry_, scan, [this](const CellBox& box) { growFor(box); },
+      [this](const CellEvidence& e)
+          FUSION_CORE_HOT_LAMBDA { accumulateStored(e.cell, e.log_ratio, e.reliability); });
 }
 
 void LocalMap::forget(double elapsed_seconds) {

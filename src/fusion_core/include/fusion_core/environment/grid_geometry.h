@@ -14,8 +14,10 @@
 // into the walk; GCC otherwise keeps some of them as calls.
 #if defined(__GNUC__)
 #define FUSION_CORE_HOT inline __attribute__((always_inline))
+#define FUSION_CORE_HOT_LAMBDA __attribute__((always_inline))
 #else
 #define FUSION_CORE_HOT inline
+#define FUSION_CORE_HOT_LAMBDA
 #endif
 
 namespace fusion_core::environment {
