@@ -1,13 +1,18 @@
 #include "fusion_core/environment/global_map.h"
 
 #include "fusion_core/environment/local_map.h"
+#include "fusion_core/environment/map_server_io.h"
 #include "fusion_core/environment/sensor_model.h"
 #include "fusion_core/environment/window_iterator.h"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <string>
 
 namespace fusion_core::environment {
 namespace {
@@ -235,6 +240,28 @@ TEST_F(MovedObstacle, NotReobservedItFadesThroughForgetting) {
   EXPECT_GT(seconds, 1);
   forget(120.0);
   EXPECT_NEAR(global_.belief(obstacle_), 0.5, 1e-3);  // back to the prior: total ignorance
+}
+
+TEST(GlobalMap, PriorFromAMapServerFile) {
+  char dir[] = "/tmp/fusion_prior_XXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string base = dir;
+  // 4 x 2 pixels of 0.1 m at (-0.2, 0.0), top row first: occupied, free, unknown, occupied.
+  std::ofstream(base + "/lab.pgm", std::ios::binary)
+      << "P2\n4 2\n255\n0 254 205 0\n254 254 254 254\n";
+  std::ofstream(base + "/lab.yaml") << "image: lab.pgm\nresolution: 0.1\norigin: [-0.2, 0.0, 0.0]\n"
+                                       "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  GlobalMap global(kGeometry, GlobalMapParams{});
+  EXPECT_EQ(global.setPrior(readMapServerMap(base + "/lab.yaml"), PriorProbabilities{}), 7u);
+  std::system(("rm -rf " + base).c_str());
+  EXPECT_NEAR(global.prior({-2, 1}), 0.8, 1e-6);  // top-left pixel: image row 0 = map row 1
+  EXPECT_NEAR(global.prior({-1, 1}), 0.2, 1e-6);
+  EXPECT_FALSE(global.hasPrior({0, 1}));
+  EXPECT_NEAR(global.prior({1, 1}), 0.8, 1e-6);
+  EXPECT_NEAR(global.prior({0, 0}), 0.2, 1e-6);
+  const OccupancyRaster out = global.exportOccupancy(CellBox::of({-2, 0}, {1, 1}));
+  EXPECT_EQ(out.at(0, 1), 80);
+  EXPECT_EQ(out.at(2, 1), OccupancyRaster::kUnknown);
 }
 
 TEST(GlobalMap, RejectsBadParameters) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace fusion_core::environment {
 namespace {
@@ -134,6 +135,65 @@ TEST(LocalMap, AssimilatesASonarReading) {
   reading.range = NAN;
   EXPECT_EQ(map.assimilate(evidence, reading), ReadingStatus::kRejectedNaN);
   EXPECT_EQ(evidence.counters().rejected(), 1u);
+}
+
+TEST(LocalMap, ChangesSurviveGrowthInEveryDirection) {
+  const GridGeometry g(0.1);
+  LocalMapParams p;
+  p.growth_chunk_cells = 4;
+  LocalMap map(g, p);
+  const QuantizedReliability r = QuantizedReliability::from({0.9f, 0.1f});
+  map.assimilate({1, 1}, 1.0f, r);
+  map.assimilate({-30, -41}, -1.0f, r);  // grows down and left: rows re-indexed
+  map.assimilate({25, 60}, 0.5f, r);     // grows up and right
+  const MapPatch patch = map.takeChanges();
+  ASSERT_TRUE(patch.consistent());
+  EXPECT_EQ(patch.box, CellBox::of({-30, -41}, {25, 60}));
+  int messages = 0;
+  for (float m : patch.message_log_ratio) messages += !std::isnan(m);
+  EXPECT_EQ(messages, 3);
+  EXPECT_FLOAT_EQ(patch.at({1, 1}), map.messageLogRatio({1, 1}));
+  EXPECT_FLOAT_EQ(patch.at({-30, -41}), map.messageLogRatio({-30, -41}));
+  EXPECT_FLOAT_EQ(patch.at({25, 60}), map.messageLogRatio({25, 60}));
+  // A later change reports only itself.
+  map.assimilate({1, 1}, 1.0f, r);
+  const MapPatch next = map.takeChanges();
+  EXPECT_EQ(next.box, CellBox::of({1, 1}, {1, 1}));
+}
+
+TEST(LocalMap, UnboundedElfesEvidenceStaysFinite) {
+  const GridGeometry g(0.1);
+  LocalMapParams p;
+  p.evidence_bound = INFINITY;  // Elfes mode
+  LocalMap map(g, p);
+  for (int i = 0; i < 100; ++i) {
+    map.assimilate({0, 0}, Likelihood{0.9, 0.1}, Reliability{1.0f, 0.0f});
+  }
+  EXPECT_FLOAT_EQ(map.evidence({0, 0}), LocalMap::kMaxEvidence);
+  // Identity CPT: the message is the evidence itself.
+  EXPECT_NEAR(map.messageLogRatio({0, 0}), LocalMap::kMaxEvidence, 1e-3);
+  map.assimilate({1, 0}, Likelihood{0.9, 0.1}, Reliability{1.0f, 0.0f});
+  EXPECT_NEAR(map.messageLogRatio({1, 0}), std::log(9.0), 1e-5);
+}
+
+TEST(LocalMap, AssimilatesAVisionScanOncePerCell) {
+  const GridGeometry g(0.1);
+  LocalMap map(g, LocalMapParams{});
+  VisionScanEvidence evidence(RangeEvidenceParams{},
+                              ReliabilityLookup::fromModel(VisionModel(), 10.1, 0.4));
+  std::vector<float> ranges(320, 3.0f);
+  RangeScan scan;
+  scan.pose = {0.05, 0.05, 0.0};
+  scan.angle_increment = (45.0 * M_PI / 180.0) / ranges.size();
+  scan.angle_min = -22.5 * M_PI / 180.0 + 0.5 * scan.angle_increment;
+  scan.ranges = ranges.data();
+  scan.count = ranges.size();
+  const ScanOutcome outcome = map.assimilate(evidence, scan);
+  EXPECT_EQ(outcome.beams_used, 320u);
+  // 320 beams, yet a free cell near the camera got exactly one free reading.
+  EXPECT_NEAR(map.evidence(g.cellOf(0.55, 0.05)), std::log(0.2 / 0.7), 1e-6);
+  EXPECT_NEAR(map.evidence(g.cellOf(3.05, 0.05)), std::log(0.7 / 0.2), 1e-6);
+  EXPECT_FALSE(map.observed(g.cellOf(3.55, 0.05)));
 }
 
 TEST(LocalMap, RejectsBadParameters) {
