@@ -306,9 +306,8 @@ void GlobalMap::exportOccupancy(const CellBox& requested, OccupancyRaster& out) 
   out.origin_y = geometry_.cornerY(box.min.y);
   out.data.resize(static_cast<std::size_t>(box.cellCount()));
   std::size_t i = 0;
-  for (std::int32_t y = box.min.y; y <= box.max.y; ++y) {
-    std::size_t offset = prior_logit_.offset({box.min.x, y});
-    for (std::int32_t x = box.min.x; x <= box.max.x; ++x) out.data[i++] = occupancyValue(offset++);
+  for (WindowIterator it(box); !it.isPastEnd(); ++it) {
+    out.data[i++] = occupancyValue(prior_logit_.offset(*it));
   }
 }
 

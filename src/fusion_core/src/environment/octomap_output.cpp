@@ -1,5 +1,7 @@
 #include "fusion_core/environment/octomap_output.h"
 
+#include "fusion_core/environment/window_iterator.h"
+
 #include <octomap/OcTree.h>
 
 #include <cmath>
@@ -25,16 +27,14 @@ std::unique_ptr<octomap::OcTree> buildOcTree(const GlobalMap& map, const Octomap
   const CellBox cells = box.intersection(map.knownBox());
   if (cells.empty()) return tree;
   const double threshold = map.params().occupied_threshold;
-  for (std::int32_t y = cells.min.y; y <= cells.max.y; ++y) {
-    for (std::int32_t x = cells.min.x; x <= cells.max.x; ++x) {
-      const CellIndex c{x, y};
-      if (!map.known(c)) continue;
-      const double b = map.belief(c);
-      if (!params.include_free && b < threshold) continue;
-      octomap::OcTreeKey key;
-      if (!tree->coordToKeyChecked(g.centerX(x), g.centerY(y), params.z, key)) continue;
-      tree->setNodeValue(key, static_cast<float>(std::log(b / (1.0 - b))), /*lazy_eval=*/true);
-    }
+  for (WindowIterator it(cells); !it.isPastEnd(); ++it) {
+    const CellIndex c = *it;
+    if (!map.known(c)) continue;
+    const double b = map.belief(c);
+    if (!params.include_free && b < threshold) continue;
+    octomap::OcTreeKey key;
+    if (!tree->coordToKeyChecked(g.centerX(c.x), g.centerY(c.y), params.z, key)) continue;
+    tree->setNodeValue(key, static_cast<float>(std::log(b / (1.0 - b))), /*lazy_eval=*/true);
   }
   tree->updateInnerOccupancy();
   return tree;

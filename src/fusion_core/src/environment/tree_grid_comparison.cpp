@@ -1,5 +1,7 @@
 #include "fusion_core/environment/tree_grid_comparison.h"
 
+#include "fusion_core/environment/window_iterator.h"
+
 #include <octomap/OcTree.h>
 
 #include <cmath>
@@ -9,18 +11,20 @@ namespace fusion_core::environment {
 TreeGridComparison compareTreeWithGrid(const octomap::OcTree& tree, const OccupancyRaster& grid,
                                        double z) {
   TreeGridComparison result;
-  for (int row = 0; row < grid.height; ++row) {
-    for (int column = 0; column < grid.width; ++column) {
-      if (grid.at(column, row) != 100) continue;
-      ++result.grid_occupied;
-      const double x = grid.origin_x + (column + 0.5) * grid.resolution;
-      const double y = grid.origin_y + (row + 0.5) * grid.resolution;
-      const octomap::OcTreeNode* node = tree.search(x, y, z);
-      if (!node) {
-        ++result.grid_missing;
-      } else if (!tree.isNodeOccupied(node)) {
-        ++result.grid_not_occupied;
-      }
+  const CellBox raster = grid.width > 0 && grid.height > 0
+                             ? CellBox::of({0, 0}, {grid.width - 1, grid.height - 1})
+                             : CellBox{};
+  for (WindowIterator it(raster); !it.isPastEnd(); ++it) {
+    const CellIndex c = *it;  // column, row of the raster
+    if (grid.at(c.x, c.y) != 100) continue;
+    ++result.grid_occupied;
+    const double x = grid.origin_x + (c.x + 0.5) * grid.resolution;
+    const double y = grid.origin_y + (c.y + 0.5) * grid.resolution;
+    const octomap::OcTreeNode* node = tree.search(x, y, z);
+    if (!node) {
+      ++result.grid_missing;
+    } else if (!tree.isNodeOccupied(node)) {
+      ++result.grid_not_occupied;
     }
   }
   const double inv = 1.0 / grid.resolution;
@@ -32,14 +36,12 @@ TreeGridComparison compareTreeWithGrid(const octomap::OcTree& tree, const Occupa
     const int c1 = static_cast<int>(std::floor((it.getX() + half - grid.origin_x) * inv - 0.5));
     const int r0 = static_cast<int>(std::ceil((it.getY() - half - grid.origin_y) * inv - 0.5));
     const int r1 = static_cast<int>(std::floor((it.getY() + half - grid.origin_y) * inv - 0.5));
-    for (int row = r0; row <= r1; ++row) {
-      for (int column = c0; column <= c1; ++column) {
-        ++result.tree_occupied;
-        if (column < 0 || row < 0 || column >= grid.width || row >= grid.height) {
-          ++result.tree_outside;
-        } else if (grid.at(column, row) != 100) {
-          ++result.tree_not_occupied;
-        }
+    for (WindowIterator cell(CellBox::of({c0, r0}, {c1, r1})); !cell.isPastEnd(); ++cell) {
+      ++result.tree_occupied;
+      if (!raster.contains(*cell)) {
+        ++result.tree_outside;
+      } else if (grid.at((*cell).x, (*cell).y) != 100) {
+        ++result.tree_not_occupied;
       }
     }
   }
