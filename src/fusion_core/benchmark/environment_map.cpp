@@ -1,7 +1,8 @@
 // Cost of the environment maps (thesis chapter 4) on one core:
 //   CellUpdate       cells per second of LocalMap::assimilate on a fixed set of cells, and in
 //                    the same run OctoMap's OcTree::updateNode on the same cells (map_cells_per_s,
-//                    octomap_cells_per_s, ratio). Target: ratio >= 5.
+//                    octomap_cells_per_s, ratio; *_lazy: updateNode with lazy_eval and one
+//                    updateInnerOccupancy). Target: ratio >= 5.
 //   BeltSweep        one sweep of the thesis's 12-sonar belt (7 front, 2 per side, 1 rear; 25 deg
 //                    cones; 10 cm cells; ranges to 5 m) into the ring's local map; *Fused adds the
 //                    patch to the global map. Target: <= 0.25 ms per sweep, no allocation.
@@ -75,7 +76,7 @@ void BM_CellUpdate(benchmark::State& state) {
     map.assimilate(kGeometry.cellOf(p.x, p.y), kUpdate, reliability);
     tree.updateNode(p.x, p.y, 0.05, kUpdate);
   }
-  double map_seconds = 0.0, octomap_seconds = 0.0;
+  double map_seconds = 0.0, octomap_seconds = 0.0, lazy_seconds = 0.0;
   float sign = -1.0f;
   for (auto _ : state) {
     sign = -sign;  // alternate so that neither saturates into a no-op
@@ -88,13 +89,21 @@ void BM_CellUpdate(benchmark::State& state) {
     for (const Point& p : points) tree.updateNode(p.x, p.y, 0.05, sign * kUpdate);
     benchmark::ClobberMemory();
     const auto t2 = std::chrono::steady_clock::now();
+    // OctoMap's fastest mode: leaves only, inner nodes updated once at the end.
+    for (const Point& p : points) tree.updateNode(p.x, p.y, 0.05, -sign * kUpdate, true);
+    tree.updateInnerOccupancy();
+    benchmark::ClobberMemory();
+    const auto t3 = std::chrono::steady_clock::now();
     map_seconds += std::chrono::duration<double>(t1 - t0).count();
     octomap_seconds += std::chrono::duration<double>(t2 - t1).count();
+    lazy_seconds += std::chrono::duration<double>(t3 - t2).count();
   }
   const double updates = static_cast<double>(points.size()) * state.iterations();
   state.counters["map_cells_per_s"] = updates / map_seconds;
   state.counters["octomap_cells_per_s"] = updates / octomap_seconds;
   state.counters["ratio"] = octomap_seconds / map_seconds;
+  state.counters["octomap_lazy_cells_per_s"] = updates / lazy_seconds;
+  state.counters["ratio_lazy"] = lazy_seconds / map_seconds;
 }
 BENCHMARK(BM_CellUpdate)->Arg(100000)->Unit(benchmark::kMillisecond);
 
