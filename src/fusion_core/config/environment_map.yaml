@@ -13,6 +13,9 @@ grid:
   # OPEN: the stored rectangle grows in square chunks of this many cells (64 = 6.4 m at 10 cm);
   # larger chunks copy less often, smaller waste less memory at the edges.
   growth_chunk_cells: 64
+  # OPEN: m from the origin on each axis that the maps may cover; a reading reaching beyond
+  # (e.g. from a bad transform) is rejected and counted instead of growing the storage.
+  max_extent: 1000.0
 
 # The per-cell network's parameters are NOT here: sensor models, reading likelihoods
 # (positive/negative_reading), forgetting factors, the evidence bound, the default prior and the

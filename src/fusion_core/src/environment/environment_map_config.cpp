@@ -105,6 +105,7 @@ GlobalMapParams EnvironmentMapConfig::globalParams(const EnvironmentModels& mode
   p.free_threshold = free_threshold;
   p.prior_forgetting = models.prior_forgetting;
   p.growth_chunk_cells = grid.growth_chunk_cells;
+  p.max_extent_cells = grid.maxExtentCells();
   p.export_mode = export_mode;
   return p;
 }
@@ -115,6 +116,7 @@ LocalMapParams EnvironmentMapConfig::localParams(const EnvironmentModels& models
   p.evidence_bound = models.evidence_bound;
   p.forgetting = sensor.forgetting;
   p.growth_chunk_cells = grid.growth_chunk_cells;
+  p.max_extent_cells = grid.maxExtentCells();
   return p;
 }
 
@@ -168,7 +170,7 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
   }
   EnvironmentMapConfig c = EnvironmentMapConfig::thesisDefaults();
 
-  const Section grid(root, "grid", {"resolution", "origin", "growth_chunk_cells"});
+  const Section grid(root, "grid", {"resolution", "origin", "growth_chunk_cells", "max_extent"});
   c.grid.resolution = grid.positive("resolution", c.grid.resolution);
   const auto origin = grid.get<std::vector<double>>("origin", {c.grid.origin_x, c.grid.origin_y});
   if (origin.size() != 2 || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) {
@@ -180,6 +182,8 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
   if (c.grid.growth_chunk_cells < 1 || c.grid.growth_chunk_cells > 4096) {
     grid.fail("growth_chunk_cells", "must be in [1, 4096]");
   }
+  c.grid.max_extent = grid.positive("max_extent", c.grid.max_extent);
+  if (c.grid.max_extent / c.grid.resolution > 1.0e9) grid.fail("max_extent", "more than 1e9 cells");
 
   const Section map(root, "map", {"free_threshold", "export_mode"});
   c.free_threshold = map.probability("free_threshold", c.free_threshold);

@@ -12,6 +12,7 @@ TEST(EnvironmentMapConfig, VersionedFileHasTheThesisDefaults) {
   const EnvironmentMapConfig c = loadEnvironmentMapConfig(defaultEnvironmentMapConfigPath());
   EXPECT_DOUBLE_EQ(c.grid.resolution, 0.10);
   EXPECT_EQ(c.grid.growth_chunk_cells, 64);
+  EXPECT_EQ(c.grid.maxExtentCells(), 10000);
   EXPECT_NEAR(c.sonar.field_of_view, 25.0 * M_PI / 180.0, 1e-12);
   EXPECT_DOUBLE_EQ(c.sonar.min_range, 0.30);
   EXPECT_DOUBLE_EQ(c.sonar.max_range, 5.0);
@@ -53,6 +54,7 @@ TEST(EnvironmentMapConfig, ReportsTheOffendingKey) {
   expectError("grid: {resolution: abc}", "grid.resolution");
   expectError("grid: {origin: [1]}", "grid.origin");
   expectError("grid: {growth_chunk_cells: 0}", "grid.growth_chunk_cells");
+  expectError("grid: {max_extent: -5}", "grid.max_extent");
   expectError("grid: {resolutoin: 0.1}", "unknown key");
   expectError("sonar: {min_range: 2, max_range: 1}", "sonar.max_range");
   expectError("vision: {field_of_view: 400}", "vision.field_of_view");

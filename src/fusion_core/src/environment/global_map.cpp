@@ -37,6 +37,9 @@ void GlobalMapParams::validate(const std::string& where) const {
   if (growth_chunk_cells <= 0 || growth_chunk_cells > 4096) {
     throw std::invalid_argument(where + "growth_chunk_cells must be in [1, 4096]");
   }
+  if (max_extent_cells <= 0 || max_extent_cells > 1000000000) {
+    throw std::invalid_argument(where + "max_extent_cells must be in [1, 1e9]");
+  }
 }
 
 void PriorProbabilities::validate(const std::string& where) const {
@@ -49,6 +52,7 @@ GlobalMap::GlobalMap(const GridGeometry& geometry, const GlobalMapParams& params
     : geometry_(geometry), params_(params), prior_logit_(params.growth_chunk_cells, kNone) {
   params_.validate("global map: ");
   default_prior_logit_ = logit(params_.default_prior);
+  limit_ = extentBox(params_.max_extent_cells);
 }
 
 GlobalMap::Sensor* GlobalMap::findSensor(const std::string& name) {
@@ -111,6 +115,7 @@ bool GlobalMap::applyPatch(const std::string& sensor_name, const MapPatch& patch
   Sensor* sensor = findSensor(sensor_name);
   if (!sensor || !patch.consistent()) return false;
   if (patch.empty()) return true;
+  if (!limit_.contains(patch.box.min) || !limit_.contains(patch.box.max)) return false;
   growFor(patch.box);
   const std::size_t width = static_cast<std::size_t>(patch.box.width());
   CellBox touched;
@@ -139,7 +144,7 @@ bool GlobalMap::applyPatch(const std::string& sensor_name, const MapPatch& patch
 bool GlobalMap::setMessage(const std::string& sensor_name, CellIndex cell,
                            float message_log_ratio) {
   Sensor* sensor = findSensor(sensor_name);
-  if (!sensor || !std::isfinite(message_log_ratio)) return false;
+  if (!sensor || !std::isfinite(message_log_ratio) || !limit_.contains(cell)) return false;
   growFor(CellBox::of(cell, cell));
   sensor->message[cell] = message_log_ratio;
   sensor->observed.include(cell);
@@ -150,6 +155,7 @@ bool GlobalMap::setMessage(const std::string& sensor_name, CellIndex cell,
 
 void GlobalMap::setPrior(CellIndex cell, double p_occupied) {
   checkOpenProbability(p_occupied, "prior");
+  if (!limit_.contains(cell)) throw std::invalid_argument("prior: cell outside the map's extent");
   growFor(CellBox::of(cell, cell));
   prior_logit_[cell] = logit(p_occupied);
   prior_box_.include(cell);
@@ -175,7 +181,9 @@ std::size_t GlobalMap::setPrior(const OccupancyRaster& apriori,
   const double max_x = apriori.origin_x + apriori.width * apriori.resolution;
   const double max_y = apriori.origin_y + apriori.height * apriori.resolution;
   // Cells whose centre lies on the raster.
-  const CellBox box = geometry_.boxOf(apriori.origin_x, apriori.origin_y, max_x, max_y);
+  const CellBox box =
+      geometry_.boxOf(apriori.origin_x, apriori.origin_y, max_x, max_y).intersection(limit_);
+  if (box.empty()) return 0;
   growFor(box);
   const float occupied = logit(probabilities.occupied);
   const float free = logit(probabilities.free);

@@ -264,6 +264,21 @@ TEST(GlobalMap, PriorFromAMapServerFile) {
   EXPECT_EQ(out.at(2, 1), OccupancyRaster::kUnknown);
 }
 
+TEST(GlobalMap, RefusesCellsBeyondItsExtent) {
+  GlobalMapParams params;
+  params.max_extent_cells = 100;
+  GlobalMap global(kGeometry, params);
+  global.addSensor("s");
+  EXPECT_FALSE(global.setMessage("s", {101, 0}, 1.0f));
+  EXPECT_TRUE(global.setMessage("s", {100, -100}, 1.0f));
+  MapPatch patch;
+  patch.box = CellBox::of({99, 0}, {101, 0});
+  patch.message_log_ratio.assign(3, 1.0f);
+  EXPECT_FALSE(global.applyPatch("s", patch));
+  EXPECT_THROW(global.setPrior({0, 1000}, 0.7), std::invalid_argument);
+  EXPECT_LE(global.bounds().max.x, 127);  // storage stayed within the chunk of (100, -100)
+}
+
 TEST(GlobalMap, RejectsBadParameters) {
   GlobalMapParams p;
   p.occupied_threshold = 0.3;  // below the free threshold

@@ -86,6 +86,9 @@ void LocalMapParams::validate(const std::string& where) const {
   if (growth_chunk_cells <= 0 || growth_chunk_cells > 4096) {
     throw std::invalid_argument(where + "growth_chunk_cells must be in [1, 4096]");
   }
+  if (max_extent_cells <= 0 || max_extent_cells > 1000000000) {
+    throw std::invalid_argument(where + "max_extent_cells must be in [1, 1e9]");
+  }
 }
 
 LocalMap::LocalMap(const GridGeometry& geometry, const LocalMapParams& params)
@@ -97,6 +100,7 @@ LocalMap::LocalMap(const GridGeometry& geometry, const LocalMapParams& params)
   // An unbounded (Elfes) store is bounded at a log ratio of 40 (P = 1 - 4e-18): the message
   // arithmetic stays finite in float.
   params_.evidence_bound = std::min(params_.evidence_bound, kMaxEvidence);
+  limit_ = extentBox(params_.max_extent_cells);
 }
 
 void LocalMap::growFor(const CellBox& box) {
@@ -116,14 +120,26 @@ void LocalMap::reserve(const CellBox& box) { growFor(box); }
 
 void LocalMap::assimilate(CellIndex cell, float reading_log_ratio,
                           QuantizedReliability reliability) {
-  if (!evidence_.contains(cell)) growFor(CellBox::of(cell, cell));
+  if (!evidence_.contains(cell)) {
+    if (!limit_.contains(cell)) {
+      ++rejected_outside_;
+      return;
+    }
+    growFor(CellBox::of(cell, cell));
+  }
   accumulateStored(cell, reading_log_ratio, reliability);
 }
 
 bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
                           const Reliability& reliability) {
   if (!isUsable(reading)) return false;
-  if (!evidence_.contains(cell)) growFor(CellBox::of(cell, cell));
+  if (!evidence_.contains(cell)) {
+    if (!limit_.contains(cell)) {
+      ++rejected_outside_;
+      return false;
+    }
+    growFor(CellBox::of(cell, cell));
+  }
   float& e = evidence_[cell];
   e = accumulate(std::isnan(e) ? 0.0f : e, reading, params_.evidence_bound);
   reliability_[cell] = QuantizedReliability::from(reliability);
@@ -131,19 +147,34 @@ bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
   return true;
 }
 
-// Storage grows once per reading (footprint), then each cell is a direct accumulation.
+// Storage grows once per reading (footprint), then each cell is a direct accumulation. A
+// footprint beyond the map's extent rejects the whole reading.
 ReadingStatus LocalMap::assimilate(SonarEvidence& evidence, const RangeReading& reading) {
-  return evidence.forEachCell(
-      geometry_, reading, [this](const CellBox& box) { growFor(box); },
-      [this](const CellEvidence& e)
-          FUSION_CORE_HOT_LAMBDA { accumulateStored(e.cell, e.log_ratio, e.reliability); });
+  bool outside = false;
+  const ReadingStatus status = evidence.forEachCell(
+      geometry_, reading, [this, &outside](const CellBox& box) { outside = !footprint(box); },
+      [this, &outside](const CellEvidence& e) FUSION_CORE_HOT_LAMBDA {
+        if (!outside) accumulateStored(e.cell, e.log_ratio, e.reliability);
+      });
+  return status;
 }
 
 ScanOutcome LocalMap::assimilate(VisionScanEvidence& evidence, const RangeScan& scan) {
+  bool outside = false;
   return evidence.forEachCell(
-      geometry_, scan, [this](const CellBox& box) { growFor(box); },
-      [this](const CellEvidence& e)
-          FUSION_CORE_HOT_LAMBDA { accumulateStored(e.cell, e.log_ratio, e.reliability); });
+      geometry_, scan, [this, &outside](const CellBox& box) { outside = !footprint(box); },
+      [this, &outside](const CellEvidence& e) FUSION_CORE_HOT_LAMBDA {
+        if (!outside) accumulateStored(e.cell, e.log_ratio, e.reliability);
+      });
+}
+
+bool LocalMap::footprint(const CellBox& box) {
+  if (!limit_.contains(box.min) || !limit_.contains(box.max)) {
+    ++rejected_outside_;
+    return false;
+  }
+  growFor(box);
+  return true;
 }
 
 void LocalMap::forget(double elapsed_seconds) {

@@ -196,6 +196,31 @@ TEST(LocalMap, AssimilatesAVisionScanOncePerCell) {
   EXPECT_FALSE(map.observed(g.cellOf(3.55, 0.05)));
 }
 
+TEST(LocalMap, ReadingsFromAbsurdPosesAreRejectedNotStored) {
+  const GridGeometry g(0.1);
+  LocalMapParams p;
+  p.max_extent_cells = 1000;  // +-100 m
+  LocalMap map(g, p);
+  SonarEvidence evidence(RangeEvidenceParams{}, ReliabilityLookup());
+  RangeReading reading;
+  reading.range = 2.0;
+  reading.pose = {1.0e7, 0.0, 0.0};  // a bad transform
+  map.assimilate(evidence, reading);
+  EXPECT_EQ(map.rejectedOutsideMap(), 1u);
+  EXPECT_TRUE(map.bounds().empty());
+  EXPECT_TRUE(map.changedBox().empty());
+  reading.pose = {99.0, 0.0, 0.0};  // its cone reaches past 100 m
+  map.assimilate(evidence, reading);
+  EXPECT_EQ(map.rejectedOutsideMap(), 2u);
+  reading.pose = {0.0, 0.0, 0.0};
+  map.assimilate(evidence, reading);
+  EXPECT_EQ(map.rejectedOutsideMap(), 2u);
+  EXPECT_FALSE(map.changedBox().empty());
+  map.assimilate({5000, 0}, 1.0f, QuantizedReliability{});
+  EXPECT_EQ(map.rejectedOutsideMap(), 3u);
+  EXPECT_FALSE(map.observed({5000, 0}));
+}
+
 TEST(LocalMap, RejectsBadParameters) {
   LocalMapParams p;
   p.evidence_bound = 0.0f;

@@ -15,6 +15,7 @@
 #include "fusion_core/environment/scan_evidence.h"
 #include "fusion_core/environment/sonar_evidence.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,10 @@ struct GridConfig {
   double origin_x = 0.0;     // m, corner of cell (0, 0)
   double origin_y = 0.0;
   int growth_chunk_cells = 64;
+  double max_extent = 1000.0;  // m from the origin on each axis; beyond, readings are refused
+  std::int32_t maxExtentCells() const {
+    return static_cast<std::int32_t>(std::ceil(max_extent / resolution));
+  }
   GridGeometry geometry() const { return GridGeometry(resolution, origin_x, origin_y); }
 };
 

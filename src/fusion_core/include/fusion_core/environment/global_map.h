@@ -32,6 +32,8 @@ struct GlobalMapParams {
   // Forgetting of the a-priori information (forgetting.h; time constant inf = off).
   ForgettingFactor prior_forgetting;
   int growth_chunk_cells = 64;
+  // Cells with |index| > max_extent_cells are refused (patches clipped, priors skipped).
+  std::int32_t max_extent_cells = 10000;
   OccupancyExportMode export_mode = OccupancyExportMode::kProbability;
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
@@ -123,6 +125,7 @@ class GlobalMap {
   CellBox changed_;
   CellBox known_;
   CellBox prior_box_;  // cells that have had a prior
+  CellBox limit_;
   bool resized_ = false;
 };
 

@@ -72,6 +72,12 @@ struct CellBox {
   friend bool operator!=(const CellBox& a, const CellBox& b) { return !(a == b); }
 };
 
+// Cells a map may store: |index| <= extent on both axes, a guard against readings from absurd
+// poses (a bad transform) that would otherwise grow the storage without bound.
+inline CellBox extentBox(std::int32_t extent) {
+  return CellBox::of({-extent, -extent}, {extent, extent});
+}
+
 // A sensor's pose in the map frame (m, rad; yaw counter-clockwise from the map x axis).
 struct SensorPose {
   double x = 0.0;

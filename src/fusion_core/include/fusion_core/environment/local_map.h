@@ -16,6 +16,7 @@
 #include "fusion_core/environment/sonar_evidence.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct LocalMapParams {
   // Forgetting of this sensor's information (forgetting.h; time constant inf = off, M_x = I).
   ForgettingFactor forgetting;
   int growth_chunk_cells = 64;  // storage grows in 64 x 64 cell chunks (6.4 m at 10 cm)
+  // Cells with |index| > max_extent_cells are outside the map: readings reaching them are
+  // rejected and counted (rejectedOutsideMap()). 10000 = +-1 km at 10 cm.
+  std::int32_t max_extent_cells = 10000;
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
 };
@@ -82,11 +86,15 @@ class LocalMap {
   const CellBox& bounds() const { return evidence_.bounds(); }
   std::size_t memoryBytes() const { return evidence_.memoryBytes() + reliability_.memoryBytes(); }
 
+  // Readings / cells refused because they reach beyond max_extent_cells.
+  std::uint64_t rejectedOutsideMap() const { return rejected_outside_; }
+
   // Reserves storage for a box (e.g. the expected workspace) so that no reading allocates.
   void reserve(const CellBox& box);
 
  private:
   void growFor(const CellBox& box);
+  bool footprint(const CellBox& box);  // grows for a reading's cells; false beyond the extent
   FUSION_CORE_HOT void markChanged(CellIndex cell) {
     changed_.include(cell);
     RowSpan& span = spans_[static_cast<std::size_t>(cell.y - evidence_.bounds().min.y)];
@@ -115,8 +123,10 @@ class LocalMap {
   DenseGrid<float> evidence_;
   DenseGrid<QuantizedReliability> reliability_;
   CellBox changed_;
-  CellBox observed_;            // observed cells, not counting those still in changed_
-  std::vector<RowSpan> spans_;  // per stored row: x range of the changed cells
+  CellBox observed_;  // observed cells, not counting those still in changed_
+  std::vector<RowSpan> spans_;
+  CellBox limit_;
+  std::uint64_t rejected_outside_ = 0;  // per stored row: x range of the changed cells
 };
 
 }  // namespace fusion_core::environment
