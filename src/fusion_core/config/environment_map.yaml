@@ -44,6 +44,10 @@ sonar:
   # false = ignore it (a sonar also reports max range on specular surfaces). NaN, negative,
   # < min_range or > max_range readings are rejected and counted.
   no_echo_is_free: true
+  # true: free space before the echo is evidence too (occupancy-grid style, thesis 4.6 option 1);
+  # false: only the echo arc (thesis 4.7.2's simplest sensor, histogram-grid style, needs
+  # forgetting against false echoes).
+  free_space: true
 
 vision:
   field_of_view: 45.0       # deg, per camera (thesis 4.7.3)
@@ -51,6 +55,7 @@ vision:
   max_range: 10.0           # m. OPEN: vision is the better sensor beyond ~5 m (Fig 4-12)
   arc_thickness: 0.10
   no_echo_is_free: false    # OPEN: no depth at a pixel is no evidence for a camera
+  free_space: true
 
 # A-priori map (map_server YAML + PGM) read into the priors (thesis 10.1: a map as a-priori
 # information; Fig 4-25 uses a prior of 0.8 for occupied cells).

@@ -75,7 +75,8 @@ class Section {
 EvidenceGeometryConfig readGeometry(const YAML::Node& root, const std::string& name,
                                     const EvidenceGeometryConfig& d) {
   const Section s(root, name,
-                  {"field_of_view", "min_range", "max_range", "arc_thickness", "no_echo_is_free"});
+                  {"field_of_view", "min_range", "max_range", "arc_thickness", "no_echo_is_free",
+                   "free_space"});
   EvidenceGeometryConfig c = d;
   const double fov_deg = s.positive("field_of_view", d.field_of_view / kDegree);
   if (fov_deg > 360.0) s.fail("field_of_view", "must be <= 360 deg");
@@ -85,6 +86,7 @@ EvidenceGeometryConfig readGeometry(const YAML::Node& root, const std::string& n
   if (!(c.max_range > c.min_range)) s.fail("max_range", "must be > min_range");
   c.arc_thickness = s.nonNegative("arc_thickness", d.arc_thickness);
   c.no_echo_is_free = s.get<bool>("no_echo_is_free", d.no_echo_is_free);
+  c.free_space = s.get<bool>("free_space", d.free_space);
   return c;
 }
 
@@ -127,6 +129,7 @@ RangeEvidenceParams EnvironmentMapConfig::evidenceParams(const EvidenceGeometryC
   p.free = sensor.model->negativeReading();
   p.arc_thickness = kind.arc_thickness;
   p.no_echo_is_free = kind.no_echo_is_free;
+  p.free_space = kind.free_space;
   return p;
 }
 

@@ -36,7 +36,7 @@ bool VisionScanEvidence::prepare(const RangeScan& scan, ScanOutcome& outcome, do
     if (status == ReadingStatus::kAccepted) {
       beam = {static_cast<float>(range) - half_thickness,
               static_cast<float>(range) + half_thickness, true};
-    } else if (status == ReadingStatus::kNoEcho && params_.no_echo_is_free) {
+    } else if (status == ReadingStatus::kNoEcho && params_.no_echo_is_free && params_.free_space) {
       beam = {static_cast<float>(scan.max_range), static_cast<float>(scan.max_range), false};
     }
     if (beam.reach >= 0.0f) {

@@ -105,6 +105,23 @@ TEST(SonarEvidence, NoEchoClearsTheConeOrNothing) {
   EXPECT_EQ(ignoring.counters().no_echo, 1u);
 }
 
+TEST(SonarEvidence, ArcOnlyWhenFreeSpaceIsOff) {
+  const GridGeometry g(0.1);
+  RangeEvidenceParams p;
+  p.free_space = false;
+  SonarEvidence arc_only(p, ReliabilityLookup());
+  SonarEvidence full = identityEvidence();
+  const auto arc = arc_only.cells(g, reading(2.0));
+  int full_occupied = 0;
+  for (const CellEvidence& e : full.cells(g, reading(2.0))) {
+    full_occupied += e.kind == EvidenceKind::kOccupied;
+  }
+  ASSERT_FALSE(arc.empty());
+  for (const CellEvidence& e : arc) EXPECT_EQ(e.kind, EvidenceKind::kOccupied);
+  EXPECT_EQ(static_cast<int>(arc.size()), full_occupied);
+  EXPECT_TRUE(arc_only.cells(g, reading(INFINITY)).empty());  // no echo: nothing to report
+}
+
 TEST(SonarEvidence, RejectsAndCountsBadReadings) {
   const GridGeometry g(0.1);
   SonarEvidence evidence = identityEvidence();

@@ -45,6 +45,7 @@ struct EvidenceGeometryConfig {
   double max_range = 5.0;                      // m
   double arc_thickness = 0.10;                 // m
   bool no_echo_is_free = true;
+  bool free_space = true;
 };
 
 struct EnvironmentMapConfig {

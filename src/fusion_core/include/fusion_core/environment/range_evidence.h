@@ -40,6 +40,9 @@ struct RangeEvidenceParams {
   Likelihood free{0.2, 0.7};      // free space before the echo (thesis 4.5.3 negative reading)
   double arc_thickness = 0.10;    // m (one 10 cm cell)
   bool no_echo_is_free = true;    // a reading without echo clears its cone up to max_range
+  // false: only the echo arc is reported (thesis 4.7.2's "simplest sensor", histogram-grid
+  // style, 4.4.2); no-echo readings then observe nothing.
+  bool free_space = true;
 
   // Throws std::invalid_argument naming the field (non-positive or non-finite likelihoods,
   // negative arc thickness).

@@ -100,6 +100,7 @@ ScanOutcome VisionScanEvidence::forEachCell(const GridGeometry& geometry, const 
     const Beam& b = beams_[static_cast<std::size_t>(beam)];
     if (c.distance > b.reach) continue;
     const bool free = b.echo ? c.distance < b.free_end : true;
+    if (free && !params_.free_space) continue;
     const float axis_angle = c.off_axis_angle + centre_f;
     e.cell = c.index;
     e.kind = free ? EvidenceKind::kFree : EvidenceKind::kOccupied;

@@ -67,7 +67,9 @@ ReadingStatus SonarEvidence::forEachCell(const GridGeometry& geometry, const Ran
   if (geometry_ok) status = classifyRange(reading.range, reading.min_range, reading.max_range);
   counters_.count(status);
   if (status != ReadingStatus::kAccepted && status != ReadingStatus::kNoEcho) return status;
-  if (status == ReadingStatus::kNoEcho && !params_.no_echo_is_free) return status;
+  if (status == ReadingStatus::kNoEcho && !(params_.no_echo_is_free && params_.free_space)) {
+    return status;
+  }
 
   const bool echo = status == ReadingStatus::kAccepted;
   const double half_thickness = 0.5 * params_.arc_thickness;
@@ -82,6 +84,7 @@ ReadingStatus SonarEvidence::forEachCell(const GridGeometry& geometry, const Ran
   for (; !it.isPastEnd(); ++it) {
     const ConeCell& c = *it;
     const bool free = echo ? c.distance < free_end : c.distance <= free_end;
+    if (free && !params_.free_space) continue;
     e.cell = c.index;
     e.kind = free ? EvidenceKind::kFree : EvidenceKind::kOccupied;
     e.log_ratio = free ? free_log_ratio_ : occupied_log_ratio_;
