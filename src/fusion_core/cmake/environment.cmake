@@ -1,3 +1,16 @@
-# Environment fusion (thesis chapter 4): its parameter loader reads YAML with yaml-cpp, which
-# cmake/state.cmake already links. The default parameters, for the tests and tools:
-add_compile_definitions(FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_models.yaml")
+# Environment fusion (thesis chapter 4): its parameter loaders read YAML with yaml-cpp, which
+# cmake/state.cmake already links; the maps export OctoMap trees (liboctomap).
+find_package(octomap REQUIRED)
+list(APPEND FUSION_CORE_EXTRA_LIBRARIES ${OCTOMAP_LIBRARIES})
+list(APPEND FUSION_CORE_EXTRA_INCLUDE_DIRS ${OCTOMAP_INCLUDE_DIRS})
+# The default parameters, for the tests, tools and benchmarks (they also take a path):
+# sensor models (environment_models.yaml) and maps (environment_map.yaml).
+add_compile_definitions(
+  FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_models.yaml"
+  FUSION_CORE_ENVIRONMENT_MAP_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml")
+# The local map's message loop is written to vectorise (bit operations, no selects); GCC's -O2
+# cost model does not vectorise it unless asked.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/environment/local_map.cpp
+                              PROPERTIES COMPILE_OPTIONS "-ftree-vectorize")
+endif()
