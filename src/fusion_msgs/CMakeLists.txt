@@ -6,6 +6,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 
 add_message_files(FILES
   BeaconRange.msg
+  CellEvidence.msg
   CompassHeading.msg
   FaultState.msg
   InformationContribution.msg
@@ -17,6 +18,8 @@ add_message_files(FILES
   WheelTicks.msg
 )
 add_service_files(FILES
+  SaveMap.srv
+  SensorCommand.srv
   SetSonarMode.srv
   TurretCommand.srv
 )

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 
+#include <fusion_msgs/CellEvidence.h>
 #include <fusion_msgs/InformationContribution.h>
 #include <fusion_msgs/NodeEstimate.h>
+#include <fusion_msgs/SensorCommand.h>
 #include <fusion_msgs/SensorStatus.h>
 
 #include <set>
@@ -91,6 +93,34 @@ TEST(FusionMsgs, StatusConstantsAreDistinct) {
   EXPECT_EQ(r.lifecycle, S::LIFECYCLE_ANNULLED);
   EXPECT_EQ(r.last_measurement, ros::Time(3, 0));
   EXPECT_EQ(r.rejected, 7u);
+}
+
+TEST(FusionMsgs, CellEvidenceKeepsCellsAndRatios) {
+  fusion_msgs::CellEvidence e;
+  e.header.stamp = ros::Time(30, 250000000);
+  e.header.frame_id = "map";
+  e.sensor = "sonar_belt";
+  e.resolution = 0.1;
+  e.reset = true;
+  e.cell_x = {-3, 0, 120};
+  e.cell_y = {7, -1, 45};
+  e.log_ratio = {1.5f, -0.25f, 2.94f};
+
+  const auto r = roundTrip(e);
+  EXPECT_EQ(r.header.stamp, e.header.stamp);
+  EXPECT_EQ(r.sensor, "sonar_belt");
+  EXPECT_DOUBLE_EQ(r.resolution, 0.1);
+  EXPECT_TRUE(r.reset);
+  EXPECT_EQ(r.cell_x, e.cell_x);
+  EXPECT_EQ(r.cell_y, e.cell_y);
+  EXPECT_EQ(r.log_ratio, e.log_ratio);
+}
+
+TEST(FusionMsgs, SensorCommandsAreDistinct) {
+  const std::set<int> commands = {
+      fusion_msgs::SensorCommand::Request::ENABLE, fusion_msgs::SensorCommand::Request::ANNUL,
+      fusion_msgs::SensorCommand::Request::RESET, fusion_msgs::SensorCommand::Request::REMOVE};
+  EXPECT_EQ(commands.size(), 4u);
 }
 
 }  // namespace
