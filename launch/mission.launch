@@ -3,18 +3,35 @@
        mode:=hardware   the real robot's boards
        mode:=bag        replay a recording: bag:=/path/to/file.bag
        duration:=S      mission length in seconds (sim and hardware)
-       output_dir:=DIR  where the recorded bag and the mission's outputs are written -->
+       output_dir:=DIR  where the recorded bag and the mission's outputs are written
+       world:=lab       the simulated world (robot_sim/worlds: lab, corridor, hall)
+       real_time_factor:=R  simulated seconds per wall second (sim)
+       environment:=true    run the environment fusion (the fused map; sim and bag)
+     scripts/mission.sh ends the mission: after `duration` it calls environment_fusion/save_map
+     (map.pgm, map.yaml, map.bt, map.png in output_dir) and stops the launch; the recorder's
+     own limit (`duration` + record_margin) is only a safety net. -->
 <launch>
   <arg name="mode" default="sim"/>
   <arg name="bag" default=""/>
   <arg name="duration" default="30"/>
   <arg name="output_dir" default="$(env PWD)/output"/>
   <arg name="record" default="true"/>
+  <arg name="record_margin" default="60"/>
+  <arg name="world" default="lab"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="environment" default="true"/>
 
   <!-- Replayed data carries its own clock. -->
   <param name="use_sim_time" value="true" if="$(eval mode == 'bag')"/>
 
   <include file="$(dirname)/state_fusion.launch"/>
+
+  <!-- Environment fusion: the sonar belt and turrets into the global map. Until the state
+       fusion publishes map -> base_link, the pose source is the simulator's ground truth
+       (truth/base_link, also in a replayed bag). -->
+  <include if="$(eval environment and mode != 'hardware')" file="$(dirname)/environment_fusion.launch">
+    <arg name="start_manager" value="false"/>
+  </include>
 
   <!-- The real robot's boards: the driver in the same nodelet manager (ports: /dev/robot/*). -->
   <include if="$(eval mode == 'hardware')" file="$(dirname)/driver.launch">
@@ -25,13 +42,16 @@
        fusion manager). -->
   <include if="$(eval mode == 'sim')" file="$(dirname)/simulated_robot.launch">
     <arg name="start_manager" value="false"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
 
+  <!-- mission.sh saves the map when the bag has been played, then stops the launch. -->
   <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player"
-        args="--clock --quiet $(arg bag)" required="true" output="screen"/>
+        args="--clock --quiet $(arg bag)" output="screen"/>
 
-  <!-- The recorder ends the mission after `duration` seconds (required="true"). -->
+  <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. -->
   <node if="$(eval mode != 'bag' and record)" pkg="rosbag" type="record" name="recorder"
-        args="--all --output-name=$(arg output_dir)/mission.bag --duration=$(arg duration)"
+        args="--all --output-name=$(arg output_dir)/mission.bag --duration=$(eval duration + record_margin)"
         required="true" output="screen"/>
 </launch>

@@ -1,0 +1,92 @@
+# Parameters of the environment fusion nodelets (thesis chapter 4; docs/environment_nodes.md,
+# "ROS adapters"). launch/environment_fusion.launch loads this file in the root namespace: each
+# top-level key is a node's private namespace: `environment_fusion` that of
+# fusion_nodes/EnvironmentFusion, `environment_sonar_belt`, `environment_turrets`,
+# `environment_vision` those of the fusion_nodes/EnvironmentSensor nodelets. The sensor models, the forgetting
+# factors, the evidence bound and the occupied threshold are fusion_core's
+# (config/environment_models.yaml, `models_file`); here are only the ROS-side choices.
+
+environment_fusion:
+  frame_id: map              # frame of every map output (REP-105 world frame)
+  resolution: 0.1            # m, cell side (thesis Ch. 6: 10 cm); evidence of another size is rejected
+  # A-priori map: `prior_file` (a map_server PGM + YAML) if set, else the latched `prior_map`
+  # topic (the simulator's). The prior's free/occupied/unknown cells become P(occupied) =
+  # prior_free / prior_occupied / the models file's prior.occupied.
+  prior_file: ""
+  prior_topic: prior_map
+  prior_free: 0.2            # P(occupied) given to a cell the prior map says is free
+  prior_occupied: 0.8        # ... and to one it says is occupied (a map is a sensor with its own uncertainty)
+  # Outputs: `map` (latched, full) every map_period, `map_updates` (changed cells) every
+  # update_period, `octomap_binary` every octomap_period (0 disables one), s of ROS time.
+  map_period: 2.0
+  update_period: 0.5
+  octomap_period: 5.0
+  # A sensor that sends nothing for sensor_timeout s is reported STALE in the diagnostics; its
+  # last evidence stays in the map (thesis Case I: a failed sensor simply sends nothing and the
+  # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
+  sensor_timeout: 10.0
+  drop_silent_sensors: false
+  # Octomap output: the 2-D map as one layer of voxels at this height (m).
+  octomap_z: 0.0
+  # Robot path for rviz (`robot_path`, nav_msgs/Path): the pose source's frame, sampled every
+  # path_period s (0 disables it).
+  path_frame: truth/base_link
+  path_period: 0.5
+
+# One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
+# ultrasonic ring counts as one sensor").
+#   model            key under `sensors:` in fusion_core's models file
+#   kind             sonar (sensor_msgs/Range topics) or vision (a depth image)
+#   range_topics     the transducers of the logical sensor
+#   pose_frame       the robot's pose in `map_frame`: truth/base_link (the simulator's ground
+#                    truth) until the state fusion publishes map -> base_link; the sensor frames
+#                    hang off base_frame (the driver's tf), so the sensor's pose is
+#                    map -> pose_frame composed with base_frame -> sensor frame
+#   publish_period   s between two CellEvidence messages (the changed cells since the last)
+#   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
+#   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
+#   sensor           the logical sensor's name in CellEvidence, SensorStatus and diagnostics
+environment_sonar_belt:
+  sensor: sonar_belt
+  model: sonar_ring
+  kind: sonar
+  range_topics: [sonar/belt_00, sonar/belt_01, sonar/belt_02, sonar/belt_03, sonar/belt_04,
+                 sonar/belt_05, sonar/belt_06, sonar/belt_07, sonar/belt_08, sonar/belt_09,
+                 sonar/belt_10, sonar/belt_11]
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+environment_turrets:
+  sensor: turrets
+  model: sonar_turret
+  kind: sonar
+  range_topics: [sonar/turret_front/rx_left, sonar/turret_front/rx_centre,
+                 sonar/turret_front/rx_right, sonar/turret_rear/rx_left,
+                 sonar/turret_rear/rx_centre, sonar/turret_rear/rx_right]
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+# The vision sensor (not started by default: environment_fusion.launch vision:=true).
+#   depth_topic / camera_info_topic  the simulator's 32FC1 depth image and its intrinsics
+#   rows             central rows averaged into one range scan (the 2-D map's slice)
+#   column_step      use every n-th column (one bearing each)
+environment_vision:
+  sensor: vision
+  model: vision
+  kind: vision
+  depth_topic: camera/left/depth/image_raw
+  camera_info_topic: camera/left/camera_info
+  rows: 5
+  column_step: 4
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 1.0
+  max_stamp_age: 3.0
+  tf_wait: 1.0

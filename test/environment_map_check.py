@@ -1,0 +1,329 @@
+#!/usr/bin/python3
+"""Checks the fused environment map (fusion_nodes/EnvironmentFusion) against the simulator's
+true world, after the robot has driven the world's scripted route:
+  - walls: at least ~min_wall_fraction of the wall cells the robot saw are occupied;
+  - free space: at most ~max_free_occupied_fraction of the free cells it saw are occupied;
+  - moving obstacles: the cells they covered, seen free after they left, are not occupied at
+    the end (at most ~max_trail_occupied_fraction);
+  - ~save_map writes .pgm, .yaml, .bt and .png, and the .bt loads with the OctoMap library
+    and matches the grid (checked by fusion_core_bt_check, ~bt_check).
+The simulator starts paused; this node unpauses it once the fusion is up.
+
+"Seen" (the definition of the check, on the true map, at every ~pose_period of the true
+route): rays from the robot's centre every ~ray_step_deg, up to ~seen_range (shorter than
+the sonar's 5 m: the evidence of a far, wide cone is weak by design). The cells a ray crosses
+before the first occupied cell are seen free; that occupied cell is a seen wall if the sonar
+could return an echo from there: a corner or post (diffuse), or a plane within
+~critical_angle_deg of its normal (the simulator's own rule and parameters, sim.yaml). Moving
+obstacles do not stop the rays (they are counted apart). A wall counts as found if a fused
+cell within ~wall_tolerance of it is occupied (range noise and the cell size move it by up
+to a cell); free cells nearer than ~free_margin to a true obstacle or ever under a moving
+obstacle are left out of the free statistic (the cone's arc smears a wall by design).
+"""
+import math
+import os
+import subprocess
+import tempfile
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+import yaml
+from fusion_msgs.srv import SaveMap
+from nav_msgs.msg import OccupancyGrid, Odometry
+from std_srvs.srv import Empty
+from visualization_msgs.msg import MarkerArray
+
+
+def grid_array(msg):
+    return np.array(msg.data, dtype=np.int16).reshape(msg.info.height, msg.info.width)
+
+
+class Grid:
+    """Index arithmetic of an OccupancyGrid (no rotation: the stack's maps have none)."""
+
+    def __init__(self, msg):
+        self.res = msg.info.resolution
+        self.ox = msg.info.origin.position.x
+        self.oy = msg.info.origin.position.y
+        self.w = msg.info.width
+        self.h = msg.info.height
+        self.data = grid_array(msg)
+
+    def index(self, x, y):
+        return (np.floor((np.asarray(y) - self.oy) / self.res).astype(int),
+                np.floor((np.asarray(x) - self.ox) / self.res).astype(int))
+
+    def centre(self, row, col):
+        return self.ox + (col + 0.5) * self.res, self.oy + (row + 0.5) * self.res
+
+
+def surface_normals(occupied, window, corner_ratio):
+    """The simulator's SurfaceMap: normal angle of each boundary cell (NaN: diffuse)."""
+    h, w = occupied.shape
+    normals = np.full(occupied.shape, np.nan)
+    padded = np.pad(occupied, window + 1)
+    rows, cols = np.nonzero(occupied)
+    offsets = [(dy, dx) for dy in range(-window, window + 1) for dx in range(-window, window + 1)]
+    for r, c in zip(rows, cols):
+        pr, pc = r + window + 1, c + window + 1
+        if (padded[pr + 1, pc] and padded[pr - 1, pc] and padded[pr, pc + 1]
+                and padded[pr, pc - 1]):
+            continue  # interior: reflects nothing
+        pts = np.array([(dx, dy) for dy, dx in offsets if padded[pr + dy, pc + dx]], float)
+        cov = np.cov((pts - pts.mean(axis=0)).T, bias=True) * len(pts)
+        evals, evecs = np.linalg.eigh(cov)
+        if evals[1] <= 0 or evals[0] > corner_ratio * evals[1]:
+            continue
+        normals[r, c] = math.atan2(evecs[1, 0], evecs[0, 0])
+    return normals
+
+
+class EnvironmentMapCheck(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('environment_map_check')
+        p = lambda name, default: rospy.get_param('~' + name, default)
+        cls.duration = p('duration', 75.0)
+        cls.seen_range = p('seen_range', 3.0)
+        cls.ray_step = math.radians(p('ray_step_deg', 0.5))
+        cls.pose_period = p('pose_period', 0.5)
+        cls.occupied_value = p('occupied_value', 64)
+        cls.wall_tolerance = p('wall_tolerance', 0.1)
+        cls.free_margin = p('free_margin', 0.2)
+        cls.trail_delay = p('trail_delay', 2.0)
+        cls.bt_check = p('bt_check', '')
+        cls.output_dir = p('output_dir', '') or tempfile.mkdtemp(prefix='environment_map_')
+        sim = yaml.safe_load(open(p('sim_config', ''))) if p('sim_config', '') else {}
+        sonar = sim.get('sonar', {})
+        cls.critical_angle = math.radians(p('critical_angle_deg',
+                                            sonar.get('critical_angle_deg', 20.0)))
+        cls.surface_window = sonar.get('surface_window_cells', 2)
+        cls.corner_ratio = sonar.get('corner_eigen_ratio', 0.4)
+
+        cls.msgs = {'truth': [], 'obstacles': [], 'world': None, 'map': None}
+
+        def keep_truth(m):
+            q = m.pose.pose.orientation
+            cls.msgs['truth'].append((m.header.stamp.to_sec(), m.pose.pose.position.x,
+                                      m.pose.pose.position.y, 2 * math.atan2(q.z, q.w)))
+
+        def keep_obstacles(m):
+            for k in m.markers:
+                if k.ns == 'moving_obstacles':
+                    q = k.pose.orientation
+                    cls.msgs['obstacles'].append((
+                        k.header.stamp.to_sec(), k.id, k.type, k.pose.position.x,
+                        k.pose.position.y, 2 * math.atan2(q.z, q.w), k.scale.x, k.scale.y))
+
+        subs = [
+            rospy.Subscriber('sim/ground_truth', Odometry, keep_truth, queue_size=100),
+            rospy.Subscriber('sim/obstacles', MarkerArray, keep_obstacles, queue_size=20),
+            rospy.Subscriber('sim/world_map', OccupancyGrid,
+                             lambda m: cls.msgs.__setitem__('world', m)),
+            rospy.Subscriber('map', OccupancyGrid, lambda m: cls.msgs.__setitem__('map', m)),
+        ]
+        save_service = p('save_service', 'environment_fusion/save_map')
+        rospy.wait_for_service(save_service, timeout=60.0)
+        cls.save = rospy.ServiceProxy(save_service, SaveMap)
+        deadline = time.time() + 60.0
+        while time.time() < deadline and not all(s.get_num_connections() > 0 for s in subs):
+            time.sleep(0.1)
+        # The sensor nodes subscribe to the driver's topics before their first reading.
+        time.sleep(p('settle', 2.0))
+        rospy.wait_for_service('sim/unpause', timeout=30.0)
+        wall0 = time.time()
+        rospy.ServiceProxy('sim/unpause', Empty)()
+        deadline = time.time() + p('wall_limit', 150.0)
+        while rospy.get_rostime().to_sec() < cls.duration and time.time() < deadline:
+            time.sleep(0.05)
+        cls.sim_end = rospy.get_rostime().to_sec()
+        cls.wall = time.time() - wall0
+        # Pause so that the map saved is the map checked.
+        try:
+            rospy.ServiceProxy('sim/pause', Empty)()
+        except rospy.ServiceException:
+            pass
+        time.sleep(p('drain', 1.0))
+        cls.prefix = os.path.join(cls.output_dir, 'map')
+        cls.saved = cls.save(cls.prefix)
+        time.sleep(0.5)
+        for s in subs:
+            s.unregister()
+        cls.analyse()
+
+    @classmethod
+    def analyse(cls):
+        if cls.msgs['world'] is None or cls.msgs['map'] is None or not cls.msgs['truth']:
+            cls.stats = None
+            return
+        world = Grid(cls.msgs['world'])
+        fused = Grid(cls.msgs['map'])
+        occupied = world.data > 50
+        normals = surface_normals(occupied, cls.surface_window, cls.corner_ratio)
+
+        # Fused-grid bookkeeping, keyed by fused (row, col).
+        seen_wall = set()          # true-map cells (row, col)
+        seen_free = {}             # fused cell -> last time seen free
+        angles = np.arange(0.0, 2 * math.pi, cls.ray_step)
+        steps = np.arange(0.0, cls.seen_range, world.res / 2)
+        dirs = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        next_t = -1e9
+        for t, x, y, _ in sorted(cls.msgs['truth']):
+            if t < next_t:
+                continue
+            next_t = t + cls.pose_period
+            px = x + dirs[:, 0:1] * steps[None, :]
+            py = y + dirs[:, 1:2] * steps[None, :]
+            r, c = world.index(px, py)
+            inside = (r >= 0) & (r < world.h) & (c >= 0) & (c < world.w)
+            hit = np.zeros_like(inside)
+            hit[inside] = occupied[r[inside], c[inside]]
+            has_hit = hit.any(axis=1)
+            first = np.where(has_hit, hit.argmax(axis=1), steps.size)
+            for k in range(angles.size):
+                n = first[k]
+                fr, fc = fused.index(px[k, :n], py[k, :n])
+                for cell in zip(fr.tolist(), fc.tolist()):
+                    seen_free[cell] = t
+                if has_hit[k]:
+                    wr, wc = int(r[k, n]), int(c[k, n])
+                    normal = normals[wr, wc]
+                    if np.isnan(normal):
+                        seen_wall.add((wr, wc))
+                    else:
+                        cx, cy = world.centre(wr, wc)
+                        vx, vy = x - cx, y - cy
+                        cosine = abs(math.cos(normal) * vx + math.sin(normal) * vy) / \
+                            max(1e-9, math.hypot(vx, vy))
+                        if math.acos(min(1.0, cosine)) <= cls.critical_angle:
+                            seen_wall.add((wr, wc))
+
+        fused_occ = fused.data >= cls.occupied_value
+
+        def fused_occupied_near(x, y, radius):
+            r0, c0 = fused.index(x - radius, y - radius)
+            r1, c1 = fused.index(x + radius, y + radius)
+            r0, c0 = max(r0, 0), max(c0, 0)
+            r1, c1 = min(r1, fused.h - 1), min(c1, fused.w - 1)
+            if r0 > r1 or c0 > c1:
+                return False
+            return bool(fused_occ[r0:r1 + 1, c0:c1 + 1].any())
+
+        found = sum(fused_occupied_near(*world.centre(r, c), cls.wall_tolerance)
+                    for r, c in seen_wall)
+
+        # Distance to the nearest true obstacle, on the true grid (a square window suffices).
+        margin = int(math.ceil(cls.free_margin / world.res))
+        near_wall = np.zeros_like(occupied)
+        rows, cols = np.nonzero(occupied)
+        for dr in range(-margin, margin + 1):
+            for dc in range(-margin, margin + 1):
+                rr, cc = rows + dr, cols + dc
+                ok = (rr >= 0) & (rr < world.h) & (cc >= 0) & (cc < world.w)
+                near_wall[rr[ok], cc[ok]] = True
+
+        # Cells under a moving obstacle, with the last time each was covered.
+        covered = {}
+        finals = {}
+        for t, oid, kind, ox, oy, yaw, sx, sy in sorted(cls.msgs['obstacles']):
+            finals[oid] = (ox, oy, max(sx, sy) / 2)
+            half = max(sx, sy) / 2 + cls.free_margin
+            for cell in cls.cells_in_disc(fused, ox, oy, half):
+                covered[cell] = t
+
+        free_seen = free_bad = 0
+        trail_seen = trail_bad = 0
+        trail_bad_cells = []
+        for (fr, fc), t_seen in seen_free.items():
+            if not (0 <= fr < fused.h and 0 <= fc < fused.w):
+                continue
+            cx, cy = fused.centre(fr, fc)
+            wr, wc = world.index(cx, cy)
+            if not (0 <= wr < world.h and 0 <= wc < world.w) or near_wall[wr, wc] or \
+                    occupied[wr, wc]:
+                continue
+            if (fr, fc) in covered:
+                # Where a moving obstacle was: a trail cell if seen free after it left and not
+                # under (or beside) where the obstacle stands at the end.
+                if t_seen < covered[(fr, fc)] + cls.trail_delay:
+                    continue
+                if any(math.hypot(cx - ox, cy - oy) < rad + 2 * cls.free_margin
+                       for ox, oy, rad in finals.values()):
+                    continue
+                trail_seen += 1
+                if fused_occ[fr, fc]:
+                    trail_bad += 1
+                    trail_bad_cells.append((round(cx, 2), round(cy, 2)))
+                continue
+            free_seen += 1
+            free_bad += int(fused_occ[fr, fc])
+        cls.stats = {
+            'walls_seen': len(seen_wall), 'walls_found': found,
+            'free_seen': free_seen, 'free_occupied': free_bad,
+            'trail_seen': trail_seen, 'trail_occupied': trail_bad,
+            'trail_occupied_cells': trail_bad_cells[:20],
+        }
+        rospy.loginfo('environment map check: %s, %.1f s simulated in %.1f s wall', cls.stats,
+                      cls.sim_end, cls.wall)
+
+    @staticmethod
+    def cells_in_disc(grid, x, y, radius):
+        r0, c0 = grid.index(x - radius, y - radius)
+        r1, c1 = grid.index(x + radius, y + radius)
+        for r in range(int(r0), int(r1) + 1):
+            for c in range(int(c0), int(c1) + 1):
+                cx, cy = grid.centre(r, c)
+                if math.hypot(cx - x, cy - y) <= radius:
+                    yield (r, c)
+
+    # -- checks ---------------------------------------------------------------------------
+    def test_00_ran(self):
+        self.assertGreaterEqual(self.sim_end, self.duration - 1.0,
+                                'the simulation reached %.1f s only' % self.sim_end)
+        self.assertIsNotNone(self.msgs['world'], 'no sim/world_map')
+        self.assertIsNotNone(self.msgs['map'], 'no fused map on "map"')
+        self.assertTrue(self.msgs['truth'], 'no ground truth')
+        self.assertEqual(self.msgs['map'].header.frame_id, 'map')
+
+    def test_walls_seen_are_occupied(self):
+        self.assertIsNotNone(self.stats)
+        s = self.stats
+        self.assertGreater(s['walls_seen'], 100, s)
+        fraction = s['walls_found'] / s['walls_seen']
+        self.assertGreaterEqual(fraction, rospy.get_param('~min_wall_fraction', 0.9), s)
+
+    def test_free_seen_is_not_occupied(self):
+        self.assertIsNotNone(self.stats)
+        s = self.stats
+        self.assertGreater(s['free_seen'], 500, s)
+        fraction = s['free_occupied'] / s['free_seen']
+        self.assertLessEqual(fraction, rospy.get_param('~max_free_occupied_fraction', 0.02), s)
+
+    def test_moving_obstacle_leaves_no_trail(self):
+        self.assertIsNotNone(self.stats)
+        s = self.stats
+        self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
+        fraction = s['trail_occupied'] / s['trail_seen']
+        self.assertLessEqual(fraction, rospy.get_param('~max_trail_occupied_fraction', 0.02), s)
+
+    def test_saved_files_and_octomap(self):
+        self.assertTrue(self.saved.success, self.saved.message)
+        for ext in ('.pgm', '.yaml', '.bt', '.png'):
+            path = self.prefix + ext
+            self.assertIn(path, self.saved.files)
+            self.assertTrue(os.path.isfile(path) and os.path.getsize(path) > 0, path)
+        info = yaml.safe_load(open(self.prefix + '.yaml'))
+        self.assertAlmostEqual(info['resolution'], self.msgs['map'].info.resolution, places=6)
+        self.assertTrue(self.bt_check, '~bt_check (the fusion_core_bt_check tool) is not set')
+        result = subprocess.run([self.bt_check, self.prefix + '.bt', self.prefix + '.yaml'],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                timeout=60)
+        self.assertEqual(result.returncode, 0, result.stdout)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('fusion_bringup', 'environment_map_check', EnvironmentMapCheck)
