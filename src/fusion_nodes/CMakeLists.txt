@@ -3,9 +3,13 @@ project(fusion_nodes)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 set(FUSION_NODES_CATKIN_COMPONENTS
-  fusion_core fusion_msgs roscpp nodelet pluginlib geometry_msgs diagnostic_updater tf2)
+  fusion_core fusion_msgs octomap_msgs roscpp nodelet pluginlib geometry_msgs sensor_msgs
+  nav_msgs map_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs)
 find_package(catkin REQUIRED COMPONENTS ${FUSION_NODES_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
+# The environment fusion's OctoMap output and its PNG map image.
+find_package(octomap REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -13,20 +17,22 @@ catkin_package(
   CATKIN_DEPENDS ${FUSION_NODES_CATKIN_COMPONENTS})
 
 include_directories(include)
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # Message <-> fusion_core conversions, shared by the nodelets and tested on their own.
 file(GLOB FUSION_NODES_CONVERSIONS CONFIGURE_DEPENDS src/conversions/*.cpp)
 list(FILTER FUSION_NODES_CONVERSIONS EXCLUDE REGEX "_test\\.cpp$")
 add_library(fusion_nodes_conversions ${FUSION_NODES_CONVERSIONS})
-target_link_libraries(fusion_nodes_conversions ${catkin_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(fusion_nodes_conversions ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES}
+  Eigen3::Eigen)
 add_dependencies(fusion_nodes_conversions ${catkin_EXPORTED_TARGETS})
 
 # Every src/nodelets/*.cpp is one nodelet; all of them live in one plugin library.
 file(GLOB FUSION_NODES_NODELETS CONFIGURE_DEPENDS src/nodelets/*.cpp)
 list(FILTER FUSION_NODES_NODELETS EXCLUDE REGEX "_test\\.cpp$")
 add_library(fusion_nodes_nodelets ${FUSION_NODES_NODELETS})
-target_link_libraries(fusion_nodes_nodelets fusion_nodes_conversions ${catkin_LIBRARIES})
+target_link_libraries(fusion_nodes_nodelets fusion_nodes_conversions ${catkin_LIBRARIES}
+  ${OCTOMAP_LIBRARIES} ${OpenCV_LIBRARIES})
 add_dependencies(fusion_nodes_nodelets ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)

@@ -7,4 +7,20 @@
       one (minimum covariance determinant) as the robot's pose.
     </description>
   </class>
+  <class name="fusion_nodes/EnvironmentSensor"
+         type="fusion_nodes::EnvironmentSensorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      One environment logical sensor's node (sonar belt, turrets, vision): fuses its readings
+      into its local map and sends the changed cells' lambda messages (fusion_msgs/CellEvidence).
+    </description>
+  </class>
+  <class name="fusion_nodes/EnvironmentFusion"
+         type="fusion_nodes::EnvironmentFusionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      The environment fusion node: the global Bayesian occupancy map from every sensor's
+      evidence and the a-priori map; publishes map, map_updates, octomap_binary; ~save_map.
+    </description>
+  </class>
 </library>

@@ -15,7 +15,15 @@
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>octomap_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>map_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>liboctomap-dev</depend>
+  <depend>libopencv-dev</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
   <depend>eigen</depend>

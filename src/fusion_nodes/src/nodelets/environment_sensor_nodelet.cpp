@@ -1,0 +1,533 @@
+// Thin ROS adapter of one environment logical sensor's node (thesis 4.5.1 "sensor node", Ch. 5
+// nodoBayes): readings (sensor_msgs/Range per transducer, or a depth image) -> the sensor's
+// LocalMap (fusion_core::environment) -> fusion_msgs/CellEvidence with the lambda messages of
+// the changed cells, every publish_period. Also its life cycle (fusion_msgs/SensorStatus), a
+// command service (fusion_msgs/SensorCommand) and diagnostics with every rejection counted.
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <fusion_core/environment/environment_map_config.h>
+#include <fusion_core/environment/environment_models.h>
+#include <fusion_core/environment/local_map.h>
+#include <fusion_core/environment/scan_evidence.h>
+#include <fusion_core/environment/sonar_evidence.h>
+#include <fusion_msgs/CellEvidence.h>
+#include <fusion_msgs/FaultState.h>
+#include <fusion_msgs/SensorCommand.h>
+#include <fusion_msgs/SensorStatus.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Range.h>
+#include <tf2/exceptions.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "fusion_nodes/environment_conversions.h"
+
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace fusion_nodes {
+
+namespace env = fusion_core::environment;
+
+class EnvironmentSensorNodelet : public nodelet::Nodelet {
+ private:
+  // Rejections the adapter counts itself (the evidence builders count the rest).
+  struct Counts {
+    std::uint64_t readings = 0;
+    std::uint64_t stale = 0;
+    std::uint64_t tf_failures = 0;
+    std::uint64_t annulled = 0;
+    std::uint64_t link_down = 0;
+    std::uint64_t bad_image = 0;
+    std::uint64_t messages = 0;
+    std::uint64_t cells_sent = 0;
+  };
+
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    const std::string node_name = getName();
+    sensor_ = pnh.param<std::string>("sensor", node_name.substr(node_name.rfind('/') + 1));
+    kind_ = pnh.param<std::string>("kind", "sonar");
+    map_frame_ = pnh.param<std::string>("map_frame", "map");
+    pose_frame_ = pnh.param<std::string>("pose_frame", "truth/base_link");
+    base_frame_ = pnh.param<std::string>("base_frame", "base_link");
+    publish_period_ = positive(pnh, "publish_period", 0.5);
+    max_stamp_age_ = positive(pnh, "max_stamp_age", 3.0);
+    tf_wait_ = positive(pnh, "tf_wait", 1.0);
+    silence_timeout_ = positive(pnh, "silence_timeout", 5.0);
+    link_ = pnh.param<std::string>("link", sensor_);
+    if (kind_ != "sonar" && kind_ != "vision") {
+      NODELET_FATAL("%s: ~kind must be sonar or vision, got '%s'", sensor_.c_str(), kind_.c_str());
+      throw std::invalid_argument("EnvironmentSensor: ~kind must be sonar or vision");
+    }
+    loadModels(pnh);
+
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+
+    evidence_pub_ = nh.advertise<fusion_msgs::CellEvidence>(
+        pnh.param<std::string>("evidence_topic", "environment/evidence"), 10);
+    status_pub_ = nh.advertise<fusion_msgs::SensorStatus>(
+        pnh.param<std::string>("status_topic", "environment/sensor_status"), 10, true);
+    command_srv_ = pnh.advertiseService("command", &EnvironmentSensorNodelet::onCommand, this);
+    fault_sub_ = nh.subscribe("sim/faults", 5, &EnvironmentSensorNodelet::onFaults, this);
+
+    if (kind_ == "sonar") {
+      std::vector<std::string> topics;
+      pnh.getParam("range_topics", topics);
+      if (topics.empty()) {
+        NODELET_WARN("%s: ~range_topics is empty: this sensor will receive nothing",
+                     sensor_.c_str());
+      }
+      for (const auto& topic : topics) {
+        range_subs_.push_back(nh.subscribe(topic, 50, &EnvironmentSensorNodelet::onRange, this));
+      }
+    } else {
+      rows_ = pnh.param("rows", 5);
+      column_step_ = std::max(1, pnh.param("column_step", 4));
+      depth_sub_ =
+          nh.subscribe(pnh.param<std::string>("depth_topic", "camera/left/depth/image_raw"), 2,
+                       &EnvironmentSensorNodelet::onDepth, this);
+      info_sub_ =
+          nh.subscribe(pnh.param<std::string>("camera_info_topic", "camera/left/camera_info"), 2,
+                       &EnvironmentSensorNodelet::onCameraInfo, this);
+    }
+
+    diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
+    diagnostics_->setHardwareID("environment_fusion/" + sensor_);
+    diagnostics_->add("environment sensor " + sensor_, this, &EnvironmentSensorNodelet::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0),
+                                        [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    publish_timer_ = nh.createTimer(ros::Duration(publish_period_),
+                                    &EnvironmentSensorNodelet::onPublishTimer, this);
+    pending_timer_ =
+        nh.createTimer(ros::Duration(std::min(0.1, tf_wait_ / 4)), [this](const ros::TimerEvent&) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          processPending();
+        });
+    lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
+    publishStatus("waiting for the first reading");
+    NODELET_INFO("%s: %s sensor, model '%s', pose %s -> %s + %s -> sensor", sensor_.c_str(),
+                 kind_.c_str(), model_name_.c_str(), map_frame_.c_str(), pose_frame_.c_str(),
+                 base_frame_.c_str());
+  }
+
+  static double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+    double value = pnh.param(name, fallback);
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      ROS_ERROR("~%s must be positive and finite, got %f; using %f", name.c_str(), value, fallback);
+      value = fallback;
+    }
+    return value;
+  }
+
+  // The map geometry and evidence parameters (fusion_core config/environment_map.yaml) and the
+  // sensor model with its forgetting factor (config/environment_models.yaml).
+  void loadModels(ros::NodeHandle& pnh) {
+    const std::string map_config = pnh.param<std::string>("map_config", "");
+    const std::string models_file = pnh.param<std::string>("models_file", "");
+    model_name_ = pnh.param<std::string>("model", kind_ == "sonar" ? "sonar_ring" : "vision");
+    try {
+      config_ = map_config.empty() ? env::EnvironmentMapConfig::thesisDefaults()
+                                   : env::loadEnvironmentMapConfig(map_config);
+      if (models_file.empty()) throw std::invalid_argument("~models_file is not set");
+      const env::EnvironmentModels models = env::loadEnvironmentModels(models_file);
+      const env::SensorSettings& settings = models.sensor(model_name_);
+      kind_config_ = kind_ == "sonar" ? config_.sonar : config_.vision;
+      // The sensor's own forgetting factor and the evidence bound are its model's.
+      env::LocalMapParams local = config_.localParams(kind_config_);
+      local.evidence_bound = models.evidence_bound;
+      local.forgetting_time_constant =
+          settings.forgetting.enabled() ? settings.forgetting.time_constant : 0.0;
+      local_params_ = local;
+      const auto model = settings.model;
+      const double max_angle = 0.5 * kind_config_.field_of_view;
+      table_ = std::make_unique<env::ReliabilityTable>(
+          [model](double r, double a) { return model->reliability(r, a); },
+          kind_config_.max_range + 1.0, std::max(max_angle, 1e-3));
+      resetLocalMap();
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s: cannot load the sensor model: %s", sensor_.c_str(), e.what());
+      throw;
+    }
+  }
+
+  void resetLocalMap() {
+    local_map_ = std::make_unique<env::LocalMap>(config_.grid.geometry(), local_params_);
+    if (kind_ == "sonar") {
+      sonar_ = std::make_unique<env::SonarEvidence>(kind_config_.evidence, *table_);
+    } else {
+      vision_ = std::make_unique<env::VisionScanEvidence>(kind_config_.evidence, *table_);
+    }
+  }
+
+  // -- readings ---------------------------------------------------------------------------
+  struct PendingRange {
+    sensor_msgs::Range::ConstPtr msg;
+  };
+
+  void onRange(const sensor_msgs::Range::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counts_.readings;
+    last_reading_ = ros::Time::now();
+    if (!accepting(msg->header.stamp)) return;
+    pending_.push_back({msg});
+    processPending();
+  }
+
+  // Whether a reading at `stamp` is fused at all (life cycle, link, age).
+  bool accepting(const ros::Time& stamp) {
+    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) return false;
+    if (!incoming_up_) {
+      ++counts_.link_down;
+      return false;
+    }
+    const ros::Time now = ros::Time::now();
+    if (stamp.isZero() || (now - stamp).toSec() > max_stamp_age_) {
+      ++counts_.stale;
+      NODELET_WARN_THROTTLE(5.0, "%s: rejected a reading stamped %.3f at %.3f (older than %.1f s)",
+                            sensor_.c_str(), stamp.toSec(), now.toSec(), max_stamp_age_);
+      return false;
+    }
+    return true;
+  }
+
+  // Readings wait (at most tf_wait) for the transforms at their stamps.
+  void processPending() {
+    const ros::Time now = ros::Time::now();
+    while (!pending_.empty()) {
+      const auto& msg = pending_.front().msg;
+      tf2::Transform pose;
+      std::string error;
+      if (!sensorPose(msg->header.frame_id, msg->header.stamp, pose, error)) {
+        if ((now - msg->header.stamp).toSec() <= tf_wait_) return;  // later
+        ++counts_.tf_failures;
+        NODELET_WARN_THROTTLE(5.0, "%s: no pose for a reading of %s: %s", sensor_.c_str(),
+                              msg->header.frame_id.c_str(), error.c_str());
+        pending_.pop_front();
+        continue;
+      }
+      assimilateRange(*msg, planarPoseOf(pose, tf2::Vector3(1, 0, 0)));
+      pending_.pop_front();
+    }
+  }
+
+  void assimilateRange(const sensor_msgs::Range& msg, const PlanarPose& pose) {
+    env::RangeReading reading;
+    reading.range = msg.range;
+    reading.field_of_view = msg.field_of_view;
+    reading.min_range = msg.min_range;
+    reading.max_range = msg.max_range;
+    reading.pose = env::SensorPose{pose.x, pose.y, pose.yaw};
+    const env::ReadingStatus status = local_map_->assimilate(*sonar_, reading);
+    noteMeasurement(msg.header.stamp, status == env::ReadingStatus::kAccepted ||
+                                          status == env::ReadingStatus::kNoEcho);
+  }
+
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_info_ = msg;
+  }
+
+  void onDepth(const sensor_msgs::Image::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counts_.readings;
+    last_reading_ = ros::Time::now();
+    if (!accepting(msg->header.stamp)) return;
+    if (!camera_info_) {
+      ++counts_.bad_image;
+      return;
+    }
+    DepthScan scan;
+    std::string error;
+    const int beams = std::max(2, static_cast<int>(msg->width) / column_step_);
+    if (!depthImageToScan(*msg, *camera_info_, rows_, beams, scan, error)) {
+      ++counts_.bad_image;
+      NODELET_WARN_THROTTLE(5.0, "%s: rejected a depth image: %s", sensor_.c_str(), error.c_str());
+      return;
+    }
+    // Images are few: wait for the transform synchronously, bounded by tf_wait.
+    tf2::Transform pose;
+    const ros::Time deadline = ros::Time::now() + ros::Duration(tf_wait_);
+    while (!sensorPose(msg->header.frame_id, msg->header.stamp, pose, error)) {
+      if (ros::Time::now() > deadline || !ros::ok()) {
+        ++counts_.tf_failures;
+        NODELET_WARN_THROTTLE(5.0, "%s: no pose for an image: %s", sensor_.c_str(), error.c_str());
+        return;
+      }
+      mutex_.unlock();
+      ros::WallDuration(0.005).sleep();
+      mutex_.lock();
+    }
+    const PlanarPose p = planarPoseOf(pose, tf2::Vector3(0, 0, 1));
+    env::RangeScan range_scan;
+    range_scan.pose = env::SensorPose{p.x, p.y, p.yaw};
+    range_scan.angle_min = scan.angle_min;
+    range_scan.angle_increment = scan.angle_increment;
+    range_scan.ranges = scan.ranges.data();
+    range_scan.count = scan.ranges.size();
+    range_scan.min_range = kind_config_.min_range;
+    range_scan.max_range = kind_config_.max_range;
+    // Beyond the sensor's range a depth is no evidence (no echo).
+    for (float& r : scan.ranges) {
+      if (r > range_scan.max_range) r = std::numeric_limits<float>::infinity();
+    }
+    const env::ScanOutcome outcome = local_map_->assimilate(*vision_, range_scan);
+    noteMeasurement(msg->header.stamp, !outcome.rejected);
+  }
+
+  void noteMeasurement(const ros::Time& stamp, bool used) {
+    if (!used) return;
+    ++measurements_;
+    if (stamp > last_measurement_) last_measurement_ = stamp;
+    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED ||
+        lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_FAILED) {
+      lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE;
+      publishStatus("measuring");
+    }
+  }
+
+  // map -> sensor at `stamp`: map -> pose_frame composed with base_frame -> sensor frame.
+  bool sensorPose(const std::string& frame, const ros::Time& stamp, tf2::Transform& out,
+                  std::string& error) {
+    try {
+      if (pose_frame_ == base_frame_) {
+        tf2::fromMsg(tf_buffer_->lookupTransform(map_frame_, frame, stamp).transform, out);
+      } else {
+        tf2::Transform robot, mount;
+        tf2::fromMsg(tf_buffer_->lookupTransform(map_frame_, pose_frame_, stamp).transform, robot);
+        tf2::fromMsg(tf_buffer_->lookupTransform(base_frame_, frame, stamp).transform, mount);
+        out = robot * mount;
+      }
+      return true;
+    } catch (const tf2::TransformException& e) {
+      error = e.what();
+      return false;
+    }
+  }
+
+  // -- outputs ----------------------------------------------------------------------------
+  void onPublishTimer(const ros::TimerEvent& event) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // The sensor's own forgetting, for the time since the last period (thesis 4.6.1.2).
+    if (!event.last_real.isZero() && event.current_real > event.last_real) {
+      local_map_->forget((event.current_real - event.last_real).toSec());
+    }
+    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE && !last_reading_.isZero() &&
+        (ros::Time::now() - last_reading_).toSec() > silence_timeout_) {
+      lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_FAILED;
+      publishStatus("no reading for " + std::to_string(silence_timeout_) + " s");
+    }
+    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ANNULLED ||
+        lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) {
+      return;
+    }
+    if (!outgoing_up_) {
+      ++counts_.link_down;
+      return;  // the changes wait in the local map until the link is back
+    }
+    if (local_map_->changedBox().empty() && !send_reset_) return;
+    auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
+    msg->header.stamp = last_measurement_.isZero() ? ros::Time::now() : last_measurement_;
+    msg->header.frame_id = map_frame_;
+    msg->sensor = sensor_;
+    msg->resolution = local_map_->geometry().resolution();
+    msg->reset = send_reset_;
+    local_map_->takeChanges(patch_);
+    counts_.cells_sent += appendPatch(patch_, *msg);
+    ++counts_.messages;
+    send_reset_ = false;
+    evidence_pub_.publish(msg);
+  }
+
+  // The whole local map, as a reset message (after re-enabling: the global map lost it).
+  void resendAll() {
+    auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
+    msg->header.stamp = ros::Time::now();
+    msg->header.frame_id = map_frame_;
+    msg->sensor = sensor_;
+    msg->resolution = local_map_->geometry().resolution();
+    msg->reset = true;
+    const env::CellBox observed = local_map_->observedBox();
+    for (std::int32_t y = observed.min.y; !observed.empty() && y <= observed.max.y; ++y) {
+      for (std::int32_t x = observed.min.x; x <= observed.max.x; ++x) {
+        const float v = local_map_->messageLogRatio({x, y});
+        if (std::isnan(v)) continue;
+        msg->cell_x.push_back(x);
+        msg->cell_y.push_back(y);
+        msg->log_ratio.push_back(v);
+      }
+    }
+    local_map_->takeChanges(patch_);  // all sent
+    send_reset_ = false;
+    ++counts_.messages;
+    counts_.cells_sent += msg->cell_x.size();
+    evidence_pub_.publish(msg);
+  }
+
+  // An empty reset message withdraws this sensor's evidence from the global map.
+  void withdraw() {
+    auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
+    msg->header.stamp = ros::Time::now();
+    msg->header.frame_id = map_frame_;
+    msg->sensor = sensor_;
+    msg->resolution = local_map_->geometry().resolution();
+    msg->reset = true;
+    evidence_pub_.publish(msg);
+  }
+
+  bool onCommand(fusion_msgs::SensorCommand::Request& req,
+                 fusion_msgs::SensorCommand::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    using Cmd = fusion_msgs::SensorCommand::Request;
+    using Status = fusion_msgs::SensorStatus;
+    res.success = true;
+    if (lifecycle_ == Status::LIFECYCLE_REMOVED) {
+      res.success = false;
+      res.message = "removed for the rest of the run";
+    } else if (req.command == Cmd::ENABLE) {
+      const bool was_annulled = lifecycle_ == Status::LIFECYCLE_ANNULLED;
+      lifecycle_ = measurements_ > 0 ? Status::LIFECYCLE_ACTIVE : Status::LIFECYCLE_CREATED;
+      if (was_annulled) resendAll();
+      res.message = "enabled";
+    } else if (req.command == Cmd::ANNUL) {
+      lifecycle_ = Status::LIFECYCLE_ANNULLED;
+      withdraw();
+      res.message = "annulled: its evidence is withdrawn, it keeps measuring";
+    } else if (req.command == Cmd::RESET) {
+      resetLocalMap();
+      pending_.clear();
+      if (lifecycle_ != Status::LIFECYCLE_ANNULLED) withdraw();
+      res.message = "local map cleared";
+    } else if (req.command == Cmd::REMOVE) {
+      lifecycle_ = Status::LIFECYCLE_REMOVED;
+      withdraw();
+      for (auto& s : range_subs_) s.shutdown();
+      depth_sub_.shutdown();
+      res.message = "removed";
+    } else {
+      res.success = false;
+      res.message = "unknown command " + std::to_string(req.command);
+    }
+    res.lifecycle = lifecycle_;
+    publishStatus(res.message);
+    return true;
+  }
+
+  void onFaults(const fusion_msgs::FaultState::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& link : msg->links) {
+      if (link.name != link_) continue;
+      const bool was_down = !outgoing_up_;
+      incoming_up_ = link.incoming_up;
+      outgoing_up_ = link.outgoing_up;
+      if (was_down != !outgoing_up_) {
+        publishStatus(outgoing_up_ ? "link up" : "link down: evidence held back");
+      }
+    }
+  }
+
+  void publishStatus(const std::string& message) {
+    fusion_msgs::SensorStatus s;
+    s.header.stamp = ros::Time::now();
+    s.sensor = sensor_;
+    s.kind = fusion_msgs::SensorStatus::KIND_ENVIRONMENT;
+    s.lifecycle = lifecycle_;
+    s.period = publish_period_;
+    s.last_measurement = last_measurement_;
+    s.measurements = static_cast<std::uint32_t>(measurements_);
+    s.rejected = static_cast<std::uint32_t>(rejected());
+    s.message = message;
+    status_pub_.publish(s);
+  }
+
+  const env::EvidenceCounters& evidenceCounters() const {
+    static const env::EvidenceCounters kNone;
+    if (sonar_) return sonar_->counters();
+    if (vision_) return vision_->counters();
+    return kNone;
+  }
+
+  std::uint64_t rejected() const {
+    return evidenceCounters().rejected() + counts_.stale + counts_.tf_failures + counts_.bad_image;
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    using Status = fusion_msgs::SensorStatus;
+    if (lifecycle_ == Status::LIFECYCLE_ACTIVE) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "active");
+    } else if (lifecycle_ == Status::LIFECYCLE_FAILED) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "no readings");
+    } else if (lifecycle_ == Status::LIFECYCLE_CREATED) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no reading fused yet");
+    } else {
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                     lifecycle_ == Status::LIFECYCLE_ANNULLED ? "annulled" : "removed");
+    }
+    const env::EvidenceCounters& c = evidenceCounters();
+    status.add("readings received", counts_.readings);
+    status.add("readings fused (echo)", c.accepted);
+    status.add("readings fused (no echo)", c.no_echo);
+    status.add("rejected: NaN range", c.rejected_nan);
+    status.add("rejected: negative range", c.rejected_negative);
+    status.add("rejected: out of limits (incl. -inf, dead zone)", c.rejected_out_of_limits);
+    status.add("rejected: bad geometry", c.rejected_bad_geometry);
+    status.add("rejected: stale stamp", counts_.stale);
+    status.add("rejected: no transform", counts_.tf_failures);
+    status.add("rejected: bad image or no camera_info", counts_.bad_image);
+    status.add("dropped: link down", counts_.link_down);
+    status.add("waiting for tf", pending_.size());
+    status.add("cell evidences", c.cells);
+    status.add("evidence messages sent", counts_.messages);
+    status.add("cells sent", counts_.cells_sent);
+    status.add("local map bytes", local_map_->memoryBytes());
+  }
+
+  std::mutex mutex_;
+  std::string sensor_, kind_, model_name_, link_;
+  std::string map_frame_, pose_frame_, base_frame_;
+  double publish_period_ = 0.5, max_stamp_age_ = 3.0, tf_wait_ = 1.0, silence_timeout_ = 5.0;
+  int rows_ = 5, column_step_ = 4;
+
+  env::EnvironmentMapConfig config_;
+  env::SensorKindConfig kind_config_;
+  env::LocalMapParams local_params_;
+  std::unique_ptr<env::ReliabilityTable> table_;
+  std::unique_ptr<env::LocalMap> local_map_;
+  std::unique_ptr<env::SonarEvidence> sonar_;
+  std::unique_ptr<env::VisionScanEvidence> vision_;
+  env::MapPatch patch_;
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::deque<PendingRange> pending_;
+  sensor_msgs::CameraInfo::ConstPtr camera_info_;
+
+  std::uint8_t lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
+  bool incoming_up_ = true, outgoing_up_ = true, send_reset_ = true;
+  std::uint64_t measurements_ = 0;
+  ros::Time last_measurement_, last_reading_;
+  Counts counts_;
+
+  ros::Publisher evidence_pub_, status_pub_;
+  ros::ServiceServer command_srv_;
+  std::vector<ros::Subscriber> range_subs_;
+  ros::Subscriber depth_sub_, info_sub_, fault_sub_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  ros::Timer diagnostics_timer_, publish_timer_, pending_timer_;
+};
+
+}  // namespace fusion_nodes
+
+PLUGINLIB_EXPORT_CLASS(fusion_nodes::EnvironmentSensorNodelet, nodelet::Nodelet)
