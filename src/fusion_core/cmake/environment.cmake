@@ -1,7 +1,10 @@
-# Environment fusion (thesis chapter 4): the maps export OctoMap trees (liboctomap).
+# Environment fusion (thesis chapter 4): its parameter loaders read YAML with yaml-cpp, which
+# cmake/state.cmake already links; the maps export OctoMap trees (liboctomap).
 find_package(octomap REQUIRED)
 list(APPEND FUSION_CORE_EXTRA_LIBRARIES ${OCTOMAP_LIBRARIES})
 list(APPEND FUSION_CORE_EXTRA_INCLUDE_DIRS ${OCTOMAP_INCLUDE_DIRS})
-# The default parameters, for the tests, tools and benchmark (they also take a path).
+# The default parameters, for the tests, tools and benchmarks (they also take a path):
+# sensor models (environment_models.yaml) and maps (environment_map.yaml).
 add_compile_definitions(
-  FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml")
+  FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_models.yaml"
+  FUSION_CORE_ENVIRONMENT_MAP_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml")

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "fusion_core/environment/dense_grid.h"
+#include "fusion_core/environment/forgetting.h"
 #include "fusion_core/environment/map_patch.h"
 #include "fusion_core/environment/occupancy_raster.h"
 
@@ -28,8 +29,8 @@ struct GlobalMapParams {
   double default_prior = 0.5;        // P(occ) of cells without a-priori knowledge (indifference)
   double occupied_threshold = 0.64;  // thesis 4.7.2 / Ch. 6
   double free_threshold = 0.36;      // OPEN: symmetric to the occupied threshold
-  // tau0 of the prior forgetting (s); <= 0 or inf disables it.
-  double prior_forgetting_time_constant = 0.0;
+  // Forgetting of the a-priori information (forgetting.h; time constant inf = off).
+  ForgettingFactor prior_forgetting;
   int growth_chunk_cells = 64;
   OccupancyExportMode export_mode = OccupancyExportMode::kProbability;
 
@@ -76,7 +77,8 @@ class GlobalMap {
   // 100 = occupied, 0 = free, -1 = unknown, other values = their probability) into the priors.
   // Returns the number of cells given a prior.
   std::size_t setPrior(const OccupancyRaster& apriori, const PriorProbabilities& probabilities);
-  // Prior forgetting over elapsed seconds: pi <- M_x pi (4.25), toward 0.5. Marks changed.
+  // Prior forgetting over elapsed seconds: pi <- M_x^n pi, n = elapsed / period (4.25), toward
+  // 0.5. Marks the cells with a prior changed.
   void forgetPrior(double elapsed_seconds);
 
   bool hasPrior(CellIndex cell) const;
@@ -120,6 +122,7 @@ class GlobalMap {
   std::vector<std::unique_ptr<Sensor>> sensors_;
   CellBox changed_;
   CellBox known_;
+  CellBox prior_box_;  // cells that have had a prior
   bool resized_ = false;
 };
 

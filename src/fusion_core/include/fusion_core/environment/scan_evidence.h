@@ -36,7 +36,7 @@ struct ScanOutcome {
 class VisionScanEvidence {
  public:
   // Throws std::invalid_argument if params are invalid.
-  VisionScanEvidence(const RangeEvidenceParams& params, ReliabilityTable reliability);
+  VisionScanEvidence(const RangeEvidenceParams& params, ReliabilityLookup reliability);
 
   // Calls visit(const CellEvidence&) once per observed cell.
   template <typename Visit>
@@ -60,7 +60,7 @@ class VisionScanEvidence {
   bool prepare(const RangeScan& scan, ScanOutcome& outcome, double& reach);
 
   RangeEvidenceParams params_;
-  ReliabilityTable reliability_;
+  ReliabilityLookup reliability_;
   float occupied_log_ratio_;
   float free_log_ratio_;
   EvidenceCounters counters_;
