@@ -4,6 +4,7 @@
      services and parameters: docs/INTERFACES.md, "Environment fusion").
        params:=FILE          the nodelets' parameters (fusion_nodes/config/environment_fusion.yaml)
        models_file:=FILE     fusion_core's sensor models and forgetting factors
+       map_config:=FILE      fusion_core's map parameters (grid, evidence geometry, OctoMap)
        belt:= turrets:= vision:=true|false   which logical sensors run
        pose_frame:=FRAME     the robot's pose source in `map` (truth/base_link: the simulator)
        prior_file:=FILE      a map_server YAML to use as the a-priori map instead of prior_map -->
@@ -12,6 +13,7 @@
   <arg name="start_manager" default="true"/>
   <arg name="params" default="$(find fusion_nodes)/config/environment_fusion.yaml"/>
   <arg name="models_file" default="$(find fusion_core)/config/environment_models.yaml"/>
+  <arg name="map_config" default="$(find fusion_core)/config/environment_map.yaml"/>
   <arg name="belt" default="true"/>
   <arg name="turrets" default="true"/>
   <arg name="vision" default="false"/>
@@ -28,22 +30,26 @@
   <node pkg="nodelet" type="nodelet" name="environment_fusion" output="screen"
         args="load fusion_nodes/EnvironmentFusion /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
     <param name="path_frame" value="$(arg pose_frame)"/>
     <param name="prior_file" value="$(arg prior_file)"/>
   </node>
   <node if="$(arg belt)" pkg="nodelet" type="nodelet" name="environment_sonar_belt"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
   </node>
   <node if="$(arg turrets)" pkg="nodelet" type="nodelet" name="environment_turrets"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
   </node>
   <node if="$(arg vision)" pkg="nodelet" type="nodelet" name="environment_vision"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
   </node>
 </launch>

@@ -1,21 +1,24 @@
 # Parameters of the environment fusion nodelets (thesis chapter 4; docs/environment_nodes.md,
 # "ROS adapters"). launch/environment_fusion.launch loads this file in the root namespace: each
 # top-level key is a node's private namespace: `environment_fusion` that of
-# fusion_nodes/EnvironmentFusion, `environment_sonar_belt`, `environment_turrets`,
-# `environment_vision` those of the fusion_nodes/EnvironmentSensor nodelets. The sensor models, the forgetting
-# factors, the evidence bound and the occupied threshold are fusion_core's
-# (config/environment_models.yaml, `models_file`); here are only the ROS-side choices.
+# fusion_nodes/EnvironmentFusion; `environment_sonar_belt`, `environment_turrets` and
+# `environment_vision` those of the fusion_nodes/EnvironmentSensor nodelets.
+# The algorithms' parameters are fusion_core's, in two files the launch file passes to every
+# node: `models_file` (config/environment_models.yaml: sensor models, reading likelihoods,
+# forgetting factors, evidence bound, default prior, occupied threshold) and `map_config`
+# (config/environment_map.yaml: grid resolution and origin, evidence geometry, export mode,
+# a-priori map probabilities, OctoMap layer). Here are only the ROS-side choices.
 
 environment_fusion:
   frame_id: map              # frame of every map output (REP-105 world frame)
-  resolution: 0.1            # m, cell side (thesis Ch. 6: 10 cm); evidence of another size is rejected
   # A-priori map: `prior_file` (a map_server PGM + YAML) if set, else the latched `prior_map`
-  # topic (the simulator's). The prior's free/occupied/unknown cells become P(occupied) =
-  # prior_free / prior_occupied / the models file's prior.occupied.
+  # topic (the simulator's); its cells become priors as map_config's prior_map says. Evidence
+  # of a resolution other than map_config's grid.resolution is rejected.
   prior_file: ""
   prior_topic: prior_map
-  prior_free: 0.2            # P(occupied) given to a cell the prior map says is free
-  prior_occupied: 0.8        # ... and to one it says is occupied (a map is a sensor with its own uncertainty)
+  # s of ROS time between two applications of the prior forgetting (models_file's
+  # prior.forgetting; the result does not depend on this period, only its granularity).
+  prior_forgetting_period: 1.0
   # Outputs: `map` (latched, full) every map_period, `map_updates` (changed cells) every
   # update_period, `octomap_binary` every octomap_period (0 disables one), s of ROS time.
   map_period: 2.0
@@ -26,8 +29,6 @@ environment_fusion:
   # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
   sensor_timeout: 10.0
   drop_silent_sensors: false
-  # Octomap output: the 2-D map as one layer of voxels at this height (m).
-  octomap_z: 0.0
   # Robot path for rviz (`robot_path`, nav_msgs/Path): the pose source's frame, sampled every
   # path_period s (0 disables it).
   path_frame: truth/base_link

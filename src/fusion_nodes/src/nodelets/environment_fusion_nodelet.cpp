@@ -54,12 +54,17 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     frame_id_ = pnh.param<std::string>("frame_id", "map");
     const std::string map_config = pnh.param<std::string>("map_config", "");
+    const std::string models_file = pnh.param<std::string>("models_file", "");
     try {
       config_ = map_config.empty() ? env::EnvironmentMapConfig::thesisDefaults()
                                    : env::loadEnvironmentMapConfig(map_config);
-      map_ = std::make_unique<env::GlobalMap>(config_.grid.geometry(), config_.globalParams());
+      if (models_file.empty()) throw std::invalid_argument("~models_file is not set");
+      const env::EnvironmentModels models = env::loadEnvironmentModels(models_file);
+      global_params_ = config_.globalParams(models);
+      map_ = std::make_unique<env::GlobalMap>(config_.grid.geometry(), global_params_);
     } catch (const std::exception& e) {
-      NODELET_FATAL("environment fusion: cannot load %s: %s", map_config.c_str(), e.what());
+      NODELET_FATAL("environment fusion: cannot load %s / %s: %s", map_config.c_str(),
+                    models_file.c_str(), e.what());
       throw;
     }
     map_period_ = pnh.param("map_period", 2.0);
@@ -319,9 +324,9 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     try {
       env::MapSaveThresholds thresholds;
       thresholds.occupied_percent =
-          static_cast<int>(std::lround(100.0 * config_.global.occupied_threshold));
+          static_cast<int>(std::lround(100.0 * global_params_.occupied_threshold));
       thresholds.free_percent =
-          static_cast<int>(std::lround(100.0 * config_.global.free_threshold));
+          static_cast<int>(std::lround(100.0 * global_params_.free_threshold));
       env::writeMapServerMap(raster, prefix + ".yaml", thresholds);
       res.files.push_back(prefix + ".pgm");
       res.files.push_back(prefix + ".yaml");
@@ -412,6 +417,7 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
   double prior_forgetting_period_ = 1.0, sensor_timeout_ = 10.0;
   bool drop_silent_sensors_ = false;
   env::EnvironmentMapConfig config_;
+  env::GlobalMapParams global_params_;
   std::unique_ptr<env::GlobalMap> map_;
   env::MapPatch patch_;
   env::OccupancyRaster part_;

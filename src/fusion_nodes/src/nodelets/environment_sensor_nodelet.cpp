@@ -142,19 +142,10 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
                                    : env::loadEnvironmentMapConfig(map_config);
       if (models_file.empty()) throw std::invalid_argument("~models_file is not set");
       const env::EnvironmentModels models = env::loadEnvironmentModels(models_file);
-      const env::SensorSettings& settings = models.sensor(model_name_);
-      kind_config_ = kind_ == "sonar" ? config_.sonar : config_.vision;
+      settings_ = models.sensor(model_name_);
+      geometry_config_ = kind_ == "sonar" ? config_.sonar : config_.vision;
       // The sensor's own forgetting factor and the evidence bound are its model's.
-      env::LocalMapParams local = config_.localParams(kind_config_);
-      local.evidence_bound = models.evidence_bound;
-      local.forgetting_time_constant =
-          settings.forgetting.enabled() ? settings.forgetting.time_constant : 0.0;
-      local_params_ = local;
-      const auto model = settings.model;
-      const double max_angle = 0.5 * kind_config_.field_of_view;
-      table_ = std::make_unique<env::ReliabilityTable>(
-          [model](double r, double a) { return model->reliability(r, a); },
-          kind_config_.max_range + 1.0, std::max(max_angle, 1e-3));
+      local_params_ = config_.localParams(models, settings_);
       resetLocalMap();
     } catch (const std::exception& e) {
       NODELET_FATAL("%s: cannot load the sensor model: %s", sensor_.c_str(), e.what());
@@ -165,9 +156,9 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   void resetLocalMap() {
     local_map_ = std::make_unique<env::LocalMap>(config_.grid.geometry(), local_params_);
     if (kind_ == "sonar") {
-      sonar_ = std::make_unique<env::SonarEvidence>(kind_config_.evidence, *table_);
+      sonar_ = std::make_unique<env::SonarEvidence>(config_.sonarEvidence(settings_));
     } else {
-      vision_ = std::make_unique<env::VisionScanEvidence>(kind_config_.evidence, *table_);
+      vision_ = std::make_unique<env::VisionScanEvidence>(config_.visionEvidence(settings_));
     }
   }
 
@@ -276,8 +267,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     range_scan.angle_increment = scan.angle_increment;
     range_scan.ranges = scan.ranges.data();
     range_scan.count = scan.ranges.size();
-    range_scan.min_range = kind_config_.min_range;
-    range_scan.max_range = kind_config_.max_range;
+    range_scan.min_range = geometry_config_.min_range;
+    range_scan.max_range = geometry_config_.max_range;
     // Beyond the sensor's range a depth is no evidence (no echo).
     for (float& r : scan.ranges) {
       if (r > range_scan.max_range) r = std::numeric_limits<float>::infinity();
@@ -501,9 +492,9 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   int rows_ = 5, column_step_ = 4;
 
   env::EnvironmentMapConfig config_;
-  env::SensorKindConfig kind_config_;
+  env::EvidenceGeometryConfig geometry_config_;
+  env::SensorSettings settings_;
   env::LocalMapParams local_params_;
-  std::unique_ptr<env::ReliabilityTable> table_;
   std::unique_ptr<env::LocalMap> local_map_;
   std::unique_ptr<env::SonarEvidence> sonar_;
   std::unique_ptr<env::VisionScanEvidence> vision_;
