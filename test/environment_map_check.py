@@ -10,15 +10,18 @@ true world, after the robot has driven the world's scripted route:
 The simulator starts paused; this node unpauses it once the fusion is up.
 
 "Seen" (the definition of the check, on the true map, at every ~pose_period of the true
-route): rays from the robot's centre every ~ray_step_deg, up to ~seen_range (shorter than
-the sonar's 5 m: the evidence of a far, wide cone is weak by design). The cells a ray crosses
-before the first occupied cell are seen free; that occupied cell is a seen wall if the sonar
-could return an echo from there: a corner or post (diffuse), or a plane within
-~critical_angle_deg of its normal (the simulator's own rule and parameters, sim.yaml). Moving
-obstacles do not stop the rays (they are counted apart). A wall counts as found if a fused
-cell within ~wall_tolerance of it is occupied (range noise and the cell size move it by up
-to a cell); free cells nearer than ~free_margin to a true obstacle or ever under a moving
-obstacle are left out of the free statistic (the cone's arc smears a wall by design).
+route) follows what a sonar can learn: rays from the robot's centre every ~ray_step_deg, up
+to ~seen_range (the sensors' mapping_range: beyond it a cone's arc is too wide to map). A ray
+whose first occupied cell lies within range and can return an echo -- a corner or post
+(diffuse), or a plane within ~critical_angle_deg of its normal (the simulator's own rule and
+parameters, sim.yaml) -- sees that wall cell, and sees free the cells it crosses before it,
+from the robot's edge (~robot_radius: the transducers cannot see under the robot). A ray
+without an echo (nothing within range, or a plane seen too obliquely) sees nothing: a sonar
+learns no free space from silence. Moving obstacles do not stop the rays (they are counted
+apart). A wall counts as found if a fused cell within ~wall_tolerance of it is occupied (range
+noise and the cell size move it by up to a cell); free cells nearer than ~free_margin to a
+true obstacle or ever under a moving obstacle are left out of the free statistic (the cone's
+arc smears a wall by design).
 """
 import math
 import os
@@ -94,8 +97,9 @@ class EnvironmentMapCheck(unittest.TestCase):
         cls.occupied_value = p('occupied_value', 64)
         cls.wall_tolerance = p('wall_tolerance', 0.1)
         cls.free_margin = p('free_margin', 0.2)
+        cls.robot_radius = p('robot_radius', 0.33)
         cls.trail_delay = p('trail_delay', 2.0)
-        cls.bt_check = p('bt_check', '')
+        cls.bt_check = p('bt_check', '') or cls.find_tool('fusion_core', 'fusion_core_bt_check')
         cls.output_dir = p('output_dir', '') or tempfile.mkdtemp(prefix='environment_map_')
         sim = yaml.safe_load(open(p('sim_config', ''))) if p('sim_config', '') else {}
         sonar = sim.get('sonar', {})
@@ -170,6 +174,8 @@ class EnvironmentMapCheck(unittest.TestCase):
         seen_free = {}             # fused cell -> last time seen free
         angles = np.arange(0.0, 2 * math.pi, cls.ray_step)
         steps = np.arange(0.0, cls.seen_range, world.res / 2)
+        # The transducers are on the robot's edge: cells under it are never seen.
+        start = int(np.searchsorted(steps, cls.robot_radius))
         dirs = np.stack([np.cos(angles), np.sin(angles)], axis=1)
         next_t = -1e9
         for t, x, y, _ in sorted(cls.msgs['truth']):
@@ -185,22 +191,24 @@ class EnvironmentMapCheck(unittest.TestCase):
             has_hit = hit.any(axis=1)
             first = np.where(has_hit, hit.argmax(axis=1), steps.size)
             for k in range(angles.size):
+                if not has_hit[k]:
+                    continue  # no echo within range: a sonar learns nothing along this ray
                 n = first[k]
-                fr, fc = fused.index(px[k, :n], py[k, :n])
-                for cell in zip(fr.tolist(), fc.tolist()):
-                    seen_free[cell] = t
-                if has_hit[k]:
-                    wr, wc = int(r[k, n]), int(c[k, n])
-                    normal = normals[wr, wc]
-                    if np.isnan(normal):
-                        seen_wall.add((wr, wc))
-                    else:
-                        cx, cy = world.centre(wr, wc)
-                        vx, vy = x - cx, y - cy
-                        cosine = abs(math.cos(normal) * vx + math.sin(normal) * vy) / \
-                            max(1e-9, math.hypot(vx, vy))
-                        if math.acos(min(1.0, cosine)) <= cls.critical_angle:
-                            seen_wall.add((wr, wc))
+                wr, wc = int(r[k, n]), int(c[k, n])
+                normal = normals[wr, wc]
+                if not np.isnan(normal):
+                    cx, cy = world.centre(wr, wc)
+                    vx, vy = x - cx, y - cy
+                    cosine = abs(math.cos(normal) * vx + math.sin(normal) * vy) / \
+                        max(1e-9, math.hypot(vx, vy))
+                    if math.acos(min(1.0, cosine)) > cls.critical_angle:
+                        continue  # specular: no echo, nothing learnt
+                seen_wall.add((wr, wc))
+                m0 = start
+                if n > m0:
+                    fr, fc = fused.index(px[k, m0:n], py[k, m0:n])
+                    for cell in zip(fr.tolist(), fc.tolist()):
+                        seen_free[cell] = t
 
         fused_occ = fused.data >= cls.occupied_value
 
@@ -213,8 +221,19 @@ class EnvironmentMapCheck(unittest.TestCase):
                 return False
             return bool(fused_occ[r0:r1 + 1, c0:c1 + 1].any())
 
-        found = sum(fused_occupied_near(*world.centre(r, c), cls.wall_tolerance)
-                    for r, c in seen_wall)
+        found_cells = [(r, c) for r, c in seen_wall
+                       if fused_occupied_near(*world.centre(r, c), cls.wall_tolerance)]
+        found = len(found_cells)
+
+        def fused_max_near(x, y, radius):
+            r0, c0 = fused.index(x - radius, y - radius)
+            r1, c1 = fused.index(x + radius, y + radius)
+            block = fused.data[max(r0, 0):max(0, r1 + 1), max(c0, 0):max(0, c1 + 1)]
+            return int(block.max()) if block.size else -1
+
+        missed = [fused_max_near(*world.centre(r, c), cls.wall_tolerance)
+                  for r, c in seen_wall if (r, c) not in set(found_cells)]
+        missed_quantiles = np.percentile(missed, [10, 50, 90]).tolist() if missed else []
 
         # Distance to the nearest true obstacle, on the true grid (a square window suffices).
         margin = int(math.ceil(cls.free_margin / world.res))
@@ -238,6 +257,7 @@ class EnvironmentMapCheck(unittest.TestCase):
         free_seen = free_bad = 0
         trail_seen = trail_bad = 0
         trail_bad_cells = []
+        free_bad_cells = []
         for (fr, fc), t_seen in seen_free.items():
             if not (0 <= fr < fused.h and 0 <= fc < fused.w):
                 continue
@@ -260,15 +280,56 @@ class EnvironmentMapCheck(unittest.TestCase):
                     trail_bad_cells.append((round(cx, 2), round(cy, 2)))
                 continue
             free_seen += 1
-            free_bad += int(fused_occ[fr, fc])
+            if fused_occ[fr, fc]:
+                free_bad += 1
+                free_bad_cells.append((round(cx, 2), round(cy, 2)))
+        debug_image = rospy.get_param('~debug_image', '')
+        if debug_image:
+            np.savez(debug_image + '.npz', fused=fused.data, fused_origin=(fused.ox, fused.oy),
+                     world=world.data, truth=np.array(sorted(cls.msgs['truth'])))
+            cls.draw(debug_image, world, fused, occupied, seen_wall, set(found_cells),
+                     free_bad_cells, trail_bad_cells)
         cls.stats = {
             'walls_seen': len(seen_wall), 'walls_found': found,
             'free_seen': free_seen, 'free_occupied': free_bad,
             'trail_seen': trail_seen, 'trail_occupied': trail_bad,
             'trail_occupied_cells': trail_bad_cells[:20],
+            'free_occupied_cells': free_bad_cells[:20],
+            'missed_wall_value_p10_p50_p90': missed_quantiles,
         }
         rospy.loginfo('environment map check: %s, %.1f s simulated in %.1f s wall', cls.stats,
                       cls.sim_end, cls.wall)
+
+    @staticmethod
+    def draw(path, world, fused, occupied, seen_wall, found, free_bad, trail_bad):
+        """A picture for tuning (~debug_image): the fused belief in grey on the true map's
+        grid, true walls dark blue, seen walls green (found) or red (missed), occupied free
+        cells magenta, occupied trail cells orange; 4 pixels per true cell, north up."""
+        import cv2
+        img = np.zeros((world.h, world.w, 3), np.uint8)
+        rows, cols = np.mgrid[0:world.h, 0:world.w]
+        xs, ys = world.centre(rows, cols)
+        fr, fc = fused.index(xs, ys)
+        inside = (fr >= 0) & (fr < fused.h) & (fc >= 0) & (fc < fused.w)
+        value = np.full(rows.shape, -1)
+        value[inside] = fused.data[fr[inside], fc[inside]]
+        grey = np.where(value < 0, 128, 255 - value * 255 // 100).astype(np.uint8)
+        img[..., 0] = img[..., 1] = img[..., 2] = grey
+        img[occupied] = (120, 40, 40)
+        for r, c in seen_wall:
+            img[r, c] = (0, 200, 0) if (r, c) in found else (0, 0, 255)
+        for cells, colour in ((free_bad, (255, 0, 255)), (trail_bad, (0, 140, 255))):
+            for x, y in cells:
+                r, c = world.index(x, y)
+                img[max(0, r - 1):r + 2, max(0, c - 1):c + 2] = colour
+        img = cv2.resize(img[::-1], (world.w * 4, world.h * 4), interpolation=cv2.INTER_NEAREST)
+        cv2.imwrite(path, img)
+
+    @staticmethod
+    def find_tool(package, name):
+        from catkin.find_in_workspaces import find_in_workspaces
+        found = find_in_workspaces(['libexec'], project=package, path=name, first_match_only=True)
+        return found[0] if found else ''
 
     @staticmethod
     def cells_in_disc(grid, x, y, radius):

@@ -46,6 +46,21 @@ environment_fusion:
 #   publish_period   s between two CellEvidence messages (the changed cells since the last)
 #   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
 #   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
+#   silence_timeout  s without any reading after which the sensor reports LIFECYCLE_FAILED
+# Overrides of fusion_core's values for this sensor (unset: fusion_core's):
+#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off). The
+#                    models file reads Table 6-2's 10 s / 20 s as tau0 applied every second,
+#                    which halves a cell's evidence in a few seconds: right for tracking
+#                    moving objects, too fast to build a map on a 70 s route (the thesis: "for
+#                    map building the forgetting must be slower"). The mission keeps a map, so
+#                    10 times slower; moving objects are still cleared quickly by the free
+#                    space later readings see (the evidence bound ln 19 lets ~3 readings flip a
+#                    cell).
+#   no_echo_is_free  whether a reading without echo (+Inf, REP 117) clears its cone up to
+#                    max_range. The sonar misses a plane seen more than ~20 deg off its normal
+#                    (specular reflection): along a corridor the 45-degree transducers see no
+#                    echo from the walls beside them, and a free no-echo cone would erase
+#                    those walls. false: no echo is no evidence.
 #   sensor           the logical sensor's name in CellEvidence, SensorStatus and diagnostics
 environment_sonar_belt:
   sensor: sonar_belt
@@ -60,6 +75,12 @@ environment_sonar_belt:
   publish_period: 0.5
   max_stamp_age: 3.0
   tf_wait: 1.0
+  silence_timeout: 5.0
+  forgetting_time_constant: 0.0
+  no_echo_is_free: false
+  arc_thickness: 0.2
+  mapping_range: 3.0
+  far_echo_is_free: false
 environment_turrets:
   sensor: turrets
   model: sonar_turret
@@ -73,6 +94,12 @@ environment_turrets:
   publish_period: 0.5
   max_stamp_age: 3.0
   tf_wait: 1.0
+  silence_timeout: 5.0
+  forgetting_time_constant: 0.0
+  no_echo_is_free: false
+  arc_thickness: 0.2
+  mapping_range: 3.0
+  far_echo_is_free: false
 # The vision sensor (not started by default: environment_fusion.launch vision:=true).
 #   depth_topic / camera_info_topic  the simulator's 32FC1 depth image and its intrinsics
 #   rows             central rows averaged into one range scan (the 2-D map's slice)

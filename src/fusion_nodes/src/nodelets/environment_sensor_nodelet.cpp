@@ -48,6 +48,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     std::uint64_t annulled = 0;
     std::uint64_t link_down = 0;
     std::uint64_t bad_image = 0;
+    std::uint64_t beyond_mapping_range = 0;
     std::uint64_t messages = 0;
     std::uint64_t cells_sent = 0;
   };
@@ -65,6 +66,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     max_stamp_age_ = positive(pnh, "max_stamp_age", 3.0);
     tf_wait_ = positive(pnh, "tf_wait", 1.0);
     silence_timeout_ = positive(pnh, "silence_timeout", 5.0);
+    mapping_range_ = pnh.param("mapping_range", 0.0);
+    far_echo_is_free_ = pnh.param("far_echo_is_free", true);
     link_ = pnh.param<std::string>("link", sensor_);
     if (kind_ != "sonar" && kind_ != "vision") {
       NODELET_FATAL("%s: ~kind must be sonar or vision, got '%s'", sensor_.c_str(), kind_.c_str());
@@ -117,9 +120,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
         });
     lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
     publishStatus("waiting for the first reading");
-    NODELET_INFO("%s: %s sensor, model '%s', pose %s -> %s + %s -> sensor", sensor_.c_str(),
-                 kind_.c_str(), model_name_.c_str(), map_frame_.c_str(), pose_frame_.c_str(),
-                 base_frame_.c_str());
+    NODELET_INFO(
+        "%s: %s sensor, model '%s', forgetting tau0 %.1f s, no echo %s, pose %s -> %s + %s -> "
+        "sensor",
+        sensor_.c_str(), kind_.c_str(), model_name_.c_str(), local_params_.forgetting.time_constant,
+        geometry_config_.no_echo_is_free ? "clears the cone" : "ignored", map_frame_.c_str(),
+        pose_frame_.c_str(), base_frame_.c_str());
   }
 
   static double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
@@ -143,9 +149,32 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       if (models_file.empty()) throw std::invalid_argument("~models_file is not set");
       const env::EnvironmentModels models = env::loadEnvironmentModels(models_file);
       settings_ = models.sensor(model_name_);
-      geometry_config_ = kind_ == "sonar" ? config_.sonar : config_.vision;
+      // Adapter-level overrides (environment_fusion.yaml documents why they are set).
+      env::EvidenceGeometryConfig& geometry = kind_ == "sonar" ? config_.sonar : config_.vision;
+      pnh.getParam("no_echo_is_free", geometry.no_echo_is_free);
+      double arc = 0.0;
+      if (pnh.getParam("arc_thickness", arc)) {
+        if (!(arc >= 0.0) || !std::isfinite(arc)) {
+          throw std::invalid_argument("~arc_thickness must be >= 0 and finite");
+        }
+        geometry.arc_thickness = arc;
+      }
+      geometry_config_ = geometry;
+      evidence_params_ = config_.evidenceParams(geometry_config_, settings_);
+      std::vector<double> free_reading;
+      if (pnh.getParam("free_reading", free_reading)) {
+        if (free_reading.size() != 2) {
+          throw std::invalid_argument("~free_reading must be [lambda(occupied), lambda(free)]");
+        }
+        evidence_params_.free = env::Likelihood{free_reading[0], free_reading[1]};
+      }
+      evidence_params_.validate("~free_reading / ~arc_thickness");
       // The sensor's own forgetting factor and the evidence bound are its model's.
       local_params_ = config_.localParams(models, settings_);
+      double tau = 0.0;
+      if (pnh.getParam("forgetting_time_constant", tau)) {
+        local_params_.forgetting.time_constant = tau > 0.0 ? tau : INFINITY;
+      }
       resetLocalMap();
     } catch (const std::exception& e) {
       NODELET_FATAL("%s: cannot load the sensor model: %s", sensor_.c_str(), e.what());
@@ -155,10 +184,18 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
 
   void resetLocalMap() {
     local_map_ = std::make_unique<env::LocalMap>(config_.grid.geometry(), local_params_);
+    // As EnvironmentMapConfig::sonarEvidence / visionEvidence, with the overridden parameters.
+    auto lookup = env::ReliabilityLookup::fromModel(
+        *settings_.model, geometry_config_.max_range + geometry_config_.arc_thickness,
+        0.5 * geometry_config_.field_of_view);
     if (kind_ == "sonar") {
-      sonar_ = std::make_unique<env::SonarEvidence>(config_.sonarEvidence(settings_));
+      sonar_ = std::make_unique<env::SonarEvidence>(evidence_params_, lookup);
+      // An echo beyond the mapping range: free space up to it, no arc.
+      env::RangeEvidenceParams far = evidence_params_;
+      far.no_echo_is_free = true;
+      far_sonar_ = std::make_unique<env::SonarEvidence>(far, std::move(lookup));
     } else {
-      vision_ = std::make_unique<env::VisionScanEvidence>(config_.visionEvidence(settings_));
+      vision_ = std::make_unique<env::VisionScanEvidence>(evidence_params_, std::move(lookup));
     }
   }
 
@@ -219,8 +256,22 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     reading.field_of_view = msg.field_of_view;
     reading.min_range = msg.min_range;
     reading.max_range = msg.max_range;
+    // Within the mapping range only: a far cone's arc smears over metres. An echo beyond it
+    // says the cone is free up to it (far_echo_is_free) or nothing.
+    env::SonarEvidence* evidence = sonar_.get();
+    if (mapping_range_ > 0.0 && reading.max_range > mapping_range_) {
+      if (std::isfinite(reading.range) && reading.range > mapping_range_) {
+        ++counts_.beyond_mapping_range;
+        if (!far_echo_is_free_) return;
+        evidence = far_sonar_.get();
+        reading.range = std::numeric_limits<double>::infinity();
+      } else if (reading.range == reading.max_range) {
+        reading.range = std::numeric_limits<double>::infinity();  // no echo
+      }
+      reading.max_range = mapping_range_;
+    }
     reading.pose = env::SensorPose{pose.x, pose.y, pose.yaw};
-    const env::ReadingStatus status = local_map_->assimilate(*sonar_, reading);
+    const env::ReadingStatus status = local_map_->assimilate(*evidence, reading);
     noteMeasurement(msg.header.stamp, status == env::ReadingStatus::kAccepted ||
                                           status == env::ReadingStatus::kNoEcho);
   }
@@ -268,7 +319,9 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     range_scan.ranges = scan.ranges.data();
     range_scan.count = scan.ranges.size();
     range_scan.min_range = geometry_config_.min_range;
-    range_scan.max_range = geometry_config_.max_range;
+    range_scan.max_range = mapping_range_ > 0.0
+                               ? std::min(mapping_range_, geometry_config_.max_range)
+                               : geometry_config_.max_range;
     // Beyond the sensor's range a depth is no evidence (no echo).
     for (float& r : scan.ranges) {
       if (r > range_scan.max_range) r = std::numeric_limits<float>::infinity();
@@ -478,6 +531,9 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     status.add("rejected: no transform", counts_.tf_failures);
     status.add("rejected: bad image or no camera_info", counts_.bad_image);
     status.add("dropped: link down", counts_.link_down);
+    status.add(far_echo_is_free_ ? "echo beyond mapping_range (free space only)"
+                                 : "ignored: echo beyond mapping_range",
+               counts_.beyond_mapping_range);
     status.add("waiting for tf", pending_.size());
     status.add("cell evidences", c.cells);
     status.add("evidence messages sent", counts_.messages);
@@ -488,15 +544,18 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   std::string sensor_, kind_, model_name_, link_;
   std::string map_frame_, pose_frame_, base_frame_;
+  double mapping_range_ = 0.0;
+  bool far_echo_is_free_ = true;
   double publish_period_ = 0.5, max_stamp_age_ = 3.0, tf_wait_ = 1.0, silence_timeout_ = 5.0;
   int rows_ = 5, column_step_ = 4;
 
   env::EnvironmentMapConfig config_;
   env::EvidenceGeometryConfig geometry_config_;
+  env::RangeEvidenceParams evidence_params_;
   env::SensorSettings settings_;
   env::LocalMapParams local_params_;
   std::unique_ptr<env::LocalMap> local_map_;
-  std::unique_ptr<env::SonarEvidence> sonar_;
+  std::unique_ptr<env::SonarEvidence> sonar_, far_sonar_;
   std::unique_ptr<env::VisionScanEvidence> vision_;
   env::MapPatch patch_;
 
