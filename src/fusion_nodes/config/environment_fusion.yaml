@@ -47,6 +47,10 @@ environment_fusion:
 #   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
 #   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
 #   silence_timeout  s without any reading after which the sensor reports LIFECYCLE_FAILED
+#   sweep_front_deg, sweep_rear_deg  angles (deg from the turret's zero step) a turret sweeps
+#                    back and forth, one step every sweep_period s, through turret_service
+#                    (the driver's fusion_msgs/TurretCommand); one angle: pointed once; unset:
+#                    left where it is
 # Overrides of fusion_core's values for this sensor (unset: fusion_core's):
 #   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off). The
 #                    models file reads Table 6-2's 10 s / 20 s as tau0 applied every second,
@@ -100,6 +104,13 @@ environment_turrets:
   arc_thickness: 0.2
   mapping_range: 3.0
   far_echo_is_free: false
+  # The belt looks mostly forward (7 of 12 transducers): the turrets look sideways, sweeping
+  # 30 degrees either side of the perpendicular (front turret left, rear turret right: its zero
+  # step looks backwards), one step per reading (Table 6-2: 0.6 s).
+  sweep_front_deg: [60, 90, 120]
+  sweep_rear_deg: [60, 90, 120]
+  sweep_period: 0.6
+  turret_service: sonar/turret_command
 # The vision sensor (not started by default: environment_fusion.launch vision:=true).
 #   depth_topic / camera_info_topic  the simulator's 32FC1 depth image and its intrinsics
 #   rows             central rows averaged into one range scan (the 2-D map's slice)

@@ -13,6 +13,7 @@
 #include <fusion_msgs/FaultState.h>
 #include <fusion_msgs/SensorCommand.h>
 #include <fusion_msgs/SensorStatus.h>
+#include <fusion_msgs/TurretCommand.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -51,6 +52,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     std::uint64_t beyond_mapping_range = 0;
     std::uint64_t messages = 0;
     std::uint64_t cells_sent = 0;
+    std::uint64_t turret_commands = 0;
+    std::uint64_t turret_failures = 0;
   };
 
   void onInit() override {
@@ -106,6 +109,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
                        &EnvironmentSensorNodelet::onCameraInfo, this);
     }
 
+    setUpSweeps(nh, pnh);
+
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     diagnostics_->setHardwareID("environment_fusion/" + sensor_);
     diagnostics_->add("environment sensor " + sensor_, this, &EnvironmentSensorNodelet::diagnose);
@@ -126,6 +131,61 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
         sensor_.c_str(), kind_.c_str(), model_name_.c_str(), local_params_.forgetting.time_constant,
         geometry_config_.no_echo_is_free ? "clears the cone" : "ignored", map_frame_.c_str(),
         pose_frame_.c_str(), base_frame_.c_str());
+  }
+
+  // The sensor node forwards commands to its physical sensor (thesis 4.5.1): a turret sweeps
+  // the angles of ~sweep_front_deg / ~sweep_rear_deg (from its zero step, back and forth, one
+  // step every ~sweep_period s) through the driver's turret command service.
+  void setUpSweeps(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    const std::pair<const char*, std::uint8_t> turrets[] = {
+        {"sweep_front_deg", fusion_msgs::TurretCommand::Request::TURRET_FRONT},
+        {"sweep_rear_deg", fusion_msgs::TurretCommand::Request::TURRET_REAR}};
+    for (const auto& [param, turret] : turrets) {
+      std::vector<double> angles;
+      if (!pnh.getParam(param, angles) || angles.empty()) continue;
+      Sweep sweep;
+      sweep.turret = turret;
+      for (double a : angles) {
+        if (!std::isfinite(a)) throw std::invalid_argument(std::string("~") + param + ": NaN");
+        sweep.angles.push_back(a * M_PI / 180.0);
+      }
+      sweeps_.push_back(sweep);
+    }
+    if (sweeps_.empty()) return;
+    turret_client_ = nh.serviceClient<fusion_msgs::TurretCommand>(
+        pnh.param<std::string>("turret_service", "sonar/turret_command"));
+    sweep_timer_ = nh.createTimer(ros::Duration(positive(pnh, "sweep_period", 0.6)),
+                                  &EnvironmentSensorNodelet::onSweep, this);
+  }
+
+  void onSweep(const ros::TimerEvent&) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) return;
+    }
+    for (Sweep& sweep : sweeps_) {
+      const int n = static_cast<int>(sweep.angles.size());
+      if (n > 1) {  // back and forth: 0 1 .. n-1 n-2 .. 1 0 1 ..
+        if (sweep.next + sweep.direction < 0 || sweep.next + sweep.direction >= n) {
+          sweep.direction = -sweep.direction;
+        }
+      } else if (sweep.done) {
+        continue;  // a single angle: pointed once
+      }
+      fusion_msgs::TurretCommand command;
+      command.request.turret = sweep.turret;
+      command.request.command = fusion_msgs::TurretCommand::Request::COMMAND_POINT_TO;
+      command.request.angle = sweep.angles[static_cast<std::size_t>(sweep.next)];
+      const bool ok = turret_client_.call(command) && command.response.success;
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++counts_.turret_commands;
+      if (!ok) {
+        ++counts_.turret_failures;  // the driver is not up yet, or refused: retried next time
+        continue;
+      }
+      sweep.done = true;
+      if (n > 1) sweep.next += sweep.direction;
+    }
   }
 
   static double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
@@ -539,9 +599,24 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     status.add("evidence messages sent", counts_.messages);
     status.add("cells sent", counts_.cells_sent);
     status.add("local map bytes", local_map_->memoryBytes());
+    if (!sweeps_.empty()) {
+      status.add("turret commands", counts_.turret_commands);
+      status.add("turret commands failed", counts_.turret_failures);
+    }
   }
 
+  struct Sweep {
+    std::uint8_t turret = 0;
+    std::vector<double> angles;  // rad from the turret's zero
+    int next = 0;
+    int direction = 1;
+    bool done = false;
+  };
+
   std::mutex mutex_;
+  std::vector<Sweep> sweeps_;
+  ros::ServiceClient turret_client_;
+  ros::Timer sweep_timer_;
   std::string sensor_, kind_, model_name_, link_;
   std::string map_frame_, pose_frame_, base_frame_;
   double mapping_range_ = 0.0;
