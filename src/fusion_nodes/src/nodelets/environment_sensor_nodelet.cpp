@@ -142,7 +142,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
         {"sweep_rear_deg", fusion_msgs::TurretCommand::Request::TURRET_REAR}};
     for (const auto& [param, turret] : turrets) {
       std::vector<double> angles;
-      if (!pnh.getParam(param, angles) || angles.empty()) continue;
+      if (!readNumbers(pnh, param, angles) || angles.empty()) continue;
       Sweep sweep;
       sweep.turret = turret;
       for (double a : angles) {
@@ -188,6 +188,27 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     }
   }
 
+  // A list of numbers, ints or doubles as YAML writes them (getParam's vector<double> refuses
+  // ints). False if unset; throws std::invalid_argument if it is not a list of numbers.
+  static bool readNumbers(ros::NodeHandle& pnh, const std::string& name, std::vector<double>& out) {
+    XmlRpc::XmlRpcValue value;
+    if (!pnh.getParam(name, value)) return false;
+    if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+      throw std::invalid_argument("~" + name + " must be a list of numbers");
+    }
+    out.clear();
+    for (int i = 0; i < value.size(); ++i) {
+      if (value[i].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+        out.push_back(static_cast<int>(value[i]));
+      } else if (value[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+        out.push_back(static_cast<double>(value[i]));
+      } else {
+        throw std::invalid_argument("~" + name + " must be a list of numbers");
+      }
+    }
+    return true;
+  }
+
   static double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
     double value = pnh.param(name, fallback);
     if (!(value > 0.0) || !std::isfinite(value)) {
@@ -222,7 +243,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       geometry_config_ = geometry;
       evidence_params_ = config_.evidenceParams(geometry_config_, settings_);
       std::vector<double> free_reading;
-      if (pnh.getParam("free_reading", free_reading)) {
+      if (readNumbers(pnh, "free_reading", free_reading)) {
         if (free_reading.size() != 2) {
           throw std::invalid_argument("~free_reading must be [lambda(occupied), lambda(free)]");
         }
