@@ -52,6 +52,6 @@
 
   <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. -->
   <node if="$(eval mode != 'bag' and record)" pkg="rosbag" type="record" name="recorder"
-        args="--all --output-name=$(arg output_dir)/mission.bag --duration=$(eval duration + record_margin)"
+        args="$(eval '--all --output-name=' + arg('output_dir') + '/mission.bag --duration=' + str(arg('duration') + arg('record_margin')))"
         required="true" output="screen"/>
 </launch>

@@ -20,10 +20,19 @@ def main():
     parser.add_argument('--prefix', required=True)
     parser.add_argument('--service', default='/environment_fusion/save_map')
     args = parser.parse_args(rospy.myargv()[1:])
+    # rospy reads /use_sim_time once, in init_node: wait until the launch has set it (sim and
+    # bag missions run on /clock), else the mission would be timed on the wall clock.
+    master = rosgraph.Master('/mission_end')
+    while True:
+        try:
+            if master.hasParam('/use_sim_time'):
+                break
+        except (rosgraph.MasterError, OSError):
+            pass  # the master is not up yet
+        time.sleep(0.2)
     rospy.init_node('mission_end', anonymous=True, disable_signals=True)
 
     if args.mode == 'bag':
-        master = rosgraph.Master('/mission_end')
         seen = False
         while True:
             try:
