@@ -34,7 +34,8 @@ import numpy as np
 import rospy
 import rostest
 import yaml
-from fusion_msgs.srv import SaveMap
+from fusion_msgs.msg import SensorStatus
+from fusion_msgs.srv import SaveMap, SensorCommand, SensorCommandRequest
 from nav_msgs.msg import OccupancyGrid, Odometry
 from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
@@ -370,6 +371,51 @@ class EnvironmentMapCheck(unittest.TestCase):
         self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
         fraction = s['trail_occupied'] / s['trail_seen']
         self.assertLessEqual(fraction, rospy.get_param('~max_trail_occupied_fraction', 0.02), s)
+
+    def save_and_get_map(self, name):
+        """Saves the map (which republishes it, latched) and returns the published grid."""
+        got = []
+        sub = rospy.Subscriber('map', OccupancyGrid, got.append)
+        deadline = time.time() + 5.0
+        while time.time() < deadline and not got:  # the latched one first
+            time.sleep(0.05)
+        seen = len(got)
+        result = self.save(os.path.join(self.output_dir, name))
+        self.assertTrue(result.success, result.message)
+        deadline = time.time() + 5.0
+        while time.time() < deadline and len(got) <= seen:  # then the one this save published
+            time.sleep(0.05)
+        sub.unregister()
+        self.assertGreater(len(got), seen, 'no map published by the save')
+        return grid_array(got[-1])
+
+    def test_annul_withdraws_and_enable_restores(self):
+        """Commands to a logical sensor (the clock is paused: no new readings): annulling the
+        turrets withdraws their evidence from the global map, enabling them sends their local
+        map again and restores the very same map."""
+        command = rospy.ServiceProxy('environment_turrets/command', SensorCommand)
+        # Readings fused since the last evidence message are still in the local map: annul and
+        # enable once so that the global map holds all of it.
+        self.assertTrue(command(SensorCommandRequest.ANNUL).success)
+        self.assertTrue(command(SensorCommandRequest.ENABLE).success)
+        time.sleep(0.5)
+        before = self.save_and_get_map('before_annul')
+        annul = command(SensorCommandRequest.ANNUL)
+        self.assertTrue(annul.success, annul.message)
+        self.assertEqual(annul.lifecycle, SensorStatus.LIFECYCLE_ANNULLED)
+        time.sleep(0.5)  # the withdrawal reaches the fusion node
+        annulled = self.save_and_get_map('annulled')
+        occupied = lambda grid: int((grid >= self.occupied_value).sum())
+        self.assertLess(occupied(annulled), occupied(before))
+        enable = command(SensorCommandRequest.ENABLE)
+        self.assertTrue(enable.success, enable.message)
+        self.assertEqual(enable.lifecycle, SensorStatus.LIFECYCLE_ACTIVE)
+        time.sleep(0.5)
+        restored = self.save_and_get_map('restored')
+        self.assertEqual(restored.shape, before.shape)
+        self.assertTrue(np.array_equal(restored, before),
+                        '%d cells differ' % int((restored != before).sum()))
+        self.assertFalse(command(99).success)
 
     def test_saved_files_and_octomap(self):
         self.assertTrue(self.saved.success, self.saved.message)
