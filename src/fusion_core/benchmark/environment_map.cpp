@@ -1,7 +1,8 @@
 // Cost of the environment maps (thesis chapter 4) on one core:
 //   CellUpdate       cells per second of LocalMap::assimilate on a fixed set of cells, and in
 //                    the same run OctoMap's OcTree::updateNode on the same cells (map_cells_per_s,
-//                    octomap_cells_per_s, ratio). Target: ratio >= 5.
+//                    octomap_cells_per_s, ratio; *_lazy: updateNode with lazy_eval and one
+//                    updateInnerOccupancy). Target: ratio >= 5.
 //   BeltSweep        one sweep of the thesis's 12-sonar belt (7 front, 2 per side, 1 rear; 25 deg
 //                    cones; 10 cm cells; ranges to 5 m) into the ring's local map; *Fused adds the
 //                    patch to the global map. Target: <= 0.25 ms per sweep, no allocation.
@@ -75,7 +76,7 @@ void BM_CellUpdate(benchmark::State& state) {
     map.assimilate(kGeometry.cellOf(p.x, p.y), kUpdate, reliability);
     tree.updateNode(p.x, p.y, 0.05, kUpdate);
   }
-  double map_seconds = 0.0, octomap_seconds = 0.0;
+  double map_seconds = 0.0, octomap_seconds = 0.0, lazy_seconds = 0.0;
   float sign = -1.0f;
   for (auto _ : state) {
     sign = -sign;  // alternate so that neither saturates into a no-op
@@ -88,13 +89,21 @@ void BM_CellUpdate(benchmark::State& state) {
     for (const Point& p : points) tree.updateNode(p.x, p.y, 0.05, sign * kUpdate);
     benchmark::ClobberMemory();
     const auto t2 = std::chrono::steady_clock::now();
+    // OctoMap's fastest mode: leaves only, inner nodes updated once at the end.
+    for (const Point& p : points) tree.updateNode(p.x, p.y, 0.05, -sign * kUpdate, true);
+    tree.updateInnerOccupancy();
+    benchmark::ClobberMemory();
+    const auto t3 = std::chrono::steady_clock::now();
     map_seconds += std::chrono::duration<double>(t1 - t0).count();
     octomap_seconds += std::chrono::duration<double>(t2 - t1).count();
+    lazy_seconds += std::chrono::duration<double>(t3 - t2).count();
   }
   const double updates = static_cast<double>(points.size()) * state.iterations();
   state.counters["map_cells_per_s"] = updates / map_seconds;
   state.counters["octomap_cells_per_s"] = updates / octomap_seconds;
   state.counters["ratio"] = octomap_seconds / map_seconds;
+  state.counters["octomap_lazy_cells_per_s"] = updates / lazy_seconds;
+  state.counters["ratio_lazy"] = lazy_seconds / map_seconds;
 }
 BENCHMARK(BM_CellUpdate)->Arg(100000)->Unit(benchmark::kMillisecond);
 
@@ -156,7 +165,7 @@ struct Belt {
 void beltSweep(benchmark::State& state, bool fused, bool max_range) {
   Belt belt(max_range);
   const std::size_t sensors = belt.mounts.size();
-  std::size_t sweep = 0, cells = 0;
+  std::size_t sweep = 0, cells = 0, patch_cells = 0, messages = 0;
   auto run = [&] {
     const std::size_t first = (sweep++ % 64) * sensors;
     for (std::size_t i = 0; i < sensors; ++i)
@@ -164,17 +173,24 @@ void beltSweep(benchmark::State& state, bool fused, bool max_range) {
     if (fused) {
       belt.local.takeChanges(belt.patch);
       belt.global.applyPatch("sonar_ring", belt.patch);
+      patch_cells += belt.patch.message_log_ratio.size();
+      for (float m : belt.patch.message_log_ratio) messages += !std::isnan(m);
     }
   };
   for (int i = 0; i < 128; ++i) run();  // warm-up: buffers at their final size
   const std::uint64_t cells_before = belt.evidence.counters().cells;
   const std::size_t allocations = g_allocations.load();
+  patch_cells = messages = 0;
   for (auto _ : state) run();
   cells = belt.evidence.counters().cells - cells_before;
   const double iterations = static_cast<double>(state.iterations());
   state.counters["allocs_per_sweep"] = (g_allocations.load() - allocations) / iterations;
   state.counters["cells_per_sweep"] = cells / iterations;
   state.counters["sensors"] = static_cast<double>(sensors);
+  if (fused) {
+    state.counters["patch_cells"] = patch_cells / iterations;
+    state.counters["messages"] = messages / iterations;
+  }
 }
 
 void BM_BeltSweep(benchmark::State& state) { beltSweep(state, false, false); }

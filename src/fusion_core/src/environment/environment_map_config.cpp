@@ -75,7 +75,8 @@ class Section {
 EvidenceGeometryConfig readGeometry(const YAML::Node& root, const std::string& name,
                                     const EvidenceGeometryConfig& d) {
   const Section s(root, name,
-                  {"field_of_view", "min_range", "max_range", "arc_thickness", "no_echo_is_free"});
+                  {"field_of_view", "min_range", "max_range", "arc_thickness", "no_echo_is_free",
+                   "free_space"});
   EvidenceGeometryConfig c = d;
   const double fov_deg = s.positive("field_of_view", d.field_of_view / kDegree);
   if (fov_deg > 360.0) s.fail("field_of_view", "must be <= 360 deg");
@@ -85,6 +86,7 @@ EvidenceGeometryConfig readGeometry(const YAML::Node& root, const std::string& n
   if (!(c.max_range > c.min_range)) s.fail("max_range", "must be > min_range");
   c.arc_thickness = s.nonNegative("arc_thickness", d.arc_thickness);
   c.no_echo_is_free = s.get<bool>("no_echo_is_free", d.no_echo_is_free);
+  c.free_space = s.get<bool>("free_space", d.free_space);
   return c;
 }
 
@@ -105,6 +107,7 @@ GlobalMapParams EnvironmentMapConfig::globalParams(const EnvironmentModels& mode
   p.free_threshold = free_threshold;
   p.prior_forgetting = models.prior_forgetting;
   p.growth_chunk_cells = grid.growth_chunk_cells;
+  p.max_extent_cells = grid.maxExtentCells();
   p.export_mode = export_mode;
   return p;
 }
@@ -115,6 +118,7 @@ LocalMapParams EnvironmentMapConfig::localParams(const EnvironmentModels& models
   p.evidence_bound = models.evidence_bound;
   p.forgetting = sensor.forgetting;
   p.growth_chunk_cells = grid.growth_chunk_cells;
+  p.max_extent_cells = grid.maxExtentCells();
   return p;
 }
 
@@ -125,6 +129,7 @@ RangeEvidenceParams EnvironmentMapConfig::evidenceParams(const EvidenceGeometryC
   p.free = sensor.model->negativeReading();
   p.arc_thickness = kind.arc_thickness;
   p.no_echo_is_free = kind.no_echo_is_free;
+  p.free_space = kind.free_space;
   return p;
 }
 
@@ -168,7 +173,7 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
   }
   EnvironmentMapConfig c = EnvironmentMapConfig::thesisDefaults();
 
-  const Section grid(root, "grid", {"resolution", "origin", "growth_chunk_cells"});
+  const Section grid(root, "grid", {"resolution", "origin", "growth_chunk_cells", "max_extent"});
   c.grid.resolution = grid.positive("resolution", c.grid.resolution);
   const auto origin = grid.get<std::vector<double>>("origin", {c.grid.origin_x, c.grid.origin_y});
   if (origin.size() != 2 || !std::isfinite(origin[0]) || !std::isfinite(origin[1])) {
@@ -180,6 +185,8 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
   if (c.grid.growth_chunk_cells < 1 || c.grid.growth_chunk_cells > 4096) {
     grid.fail("growth_chunk_cells", "must be in [1, 4096]");
   }
+  c.grid.max_extent = grid.positive("max_extent", c.grid.max_extent);
+  if (c.grid.max_extent / c.grid.resolution > 1.0e9) grid.fail("max_extent", "more than 1e9 cells");
 
   const Section map(root, "map", {"free_threshold", "export_mode"});
   c.free_threshold = map.probability("free_threshold", c.free_threshold);

@@ -27,6 +27,9 @@ struct Reliability {
   float false_alarm = 0.5f;  // P(+ | free), 1 - specificity
 };
 
+// Reliability that carries no information (both rows equal): the cell keeps its belief.
+constexpr Reliability kUninformative{0.5f, 0.5f};
+
 // The lambda message from a sensor child to the cell node (A.14/4.14): lambda(x) = sum_s M(s|x)
 // Lambda(s), with Lambda normalised to (p, 1-p), p = 1/(1+exp(-log_ratio)).
 struct CellMessage {
@@ -46,11 +49,11 @@ inline bool isUsable(const Likelihood& reading) {
 }
 
 // Double-precision form of accumulate() (same rule, no rounding to float): for reference
-// computations and tests. A NaN bound is treated as "no bound".
+// computations and tests. A NaN or negative bound is treated as "no bound".
 inline double accumulateLogRatio(double log_ratio, const Likelihood& reading, double bound) {
   if (!isUsable(reading)) return log_ratio;
   const double sum = log_ratio + (std::log(reading.occupied) - std::log(reading.free));
-  if (!(bound >= 0.0)) return sum;  // NaN bound
+  if (!(bound >= 0.0)) return sum;  // NaN or negative bound
   return std::clamp(sum, -bound, bound);
 }
 

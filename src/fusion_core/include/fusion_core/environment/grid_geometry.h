@@ -10,6 +10,16 @@
 #include <cstdint>
 #include <limits>
 
+// The per-cell steps of the map hot paths (cone walk, evidence, accumulation) must be inlined
+// into the walk; GCC otherwise keeps some of them as calls.
+#if defined(__GNUC__)
+#define FUSION_CORE_HOT inline __attribute__((always_inline))
+#define FUSION_CORE_HOT_LAMBDA __attribute__((always_inline))
+#else
+#define FUSION_CORE_HOT inline
+#define FUSION_CORE_HOT_LAMBDA
+#endif
+
 namespace fusion_core::environment {
 
 struct CellIndex {
@@ -61,6 +71,12 @@ struct CellBox {
   }
   friend bool operator!=(const CellBox& a, const CellBox& b) { return !(a == b); }
 };
+
+// Cells a map may store: |index| <= extent on both axes, a guard against readings from absurd
+// poses (a bad transform) that would otherwise grow the storage without bound.
+inline CellBox extentBox(std::int32_t extent) {
+  return CellBox::of({-extent, -extent}, {extent, extent});
+}
 
 // A sensor's pose in the map frame (m, rad; yaw counter-clockwise from the map x axis).
 struct SensorPose {
