@@ -340,7 +340,10 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     // Within the mapping range only: a far cone's arc smears over metres. An echo beyond it
     // says the cone is free up to it (far_echo_is_free) or nothing.
     env::SonarEvidence* evidence = sonar_.get();
-    if (mapping_range_ > 0.0 && reading.max_range > mapping_range_) {
+    // Readings outside the sensor's own limits go to the evidence builder, which rejects them.
+    const bool valid = reading.range == std::numeric_limits<double>::infinity() ||
+                       (reading.range >= reading.min_range && reading.range <= reading.max_range);
+    if (mapping_range_ > 0.0 && reading.max_range > mapping_range_ && valid) {
       if (std::isfinite(reading.range) && reading.range > mapping_range_) {
         ++counts_.beyond_mapping_range;
         if (!far_echo_is_free_) return;

@@ -1,0 +1,169 @@
+#!/usr/bin/python3
+"""Drives one fusion_nodes/EnvironmentSensor (a sonar logical sensor with one transducer,
+`probe`) with hand-made sensor_msgs/Range readings, its pose from two static transforms
+(map -> truth/base_link, the ground truth, and base_link -> probe_link, the mounting), and
+checks: an echo gives fusion_msgs/CellEvidence with occupied cells at the echo and free
+ones before it, in the map frame; NaN, -Inf (dead zone), out-of-limits, stale and
+untransformable readings are rejected and counted by reason in /diagnostics; +Inf (no echo) is
+no evidence; the command service (RESET, ANNUL, ENABLE, REMOVE) and its status messages."""
+import math
+import time
+import unittest
+
+import rospy
+import rostest
+import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray
+from fusion_msgs.msg import CellEvidence, SensorStatus
+from fusion_msgs.srv import SensorCommand, SensorCommandRequest
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import Range
+
+# Where the static transforms put the transducer: at (2.05, 3.05) in map, looking along +x.
+SENSOR_X, SENSOR_Y = 2.05, 3.05
+
+
+class EnvironmentSensorCheck(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('environment_sensor_check')
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        transforms = []
+        for parent, child, x, y in (('map', 'truth/base_link', 1.0, SENSOR_Y),
+                                    ('base_link', 'probe_link', SENSOR_X - 1.0, 0.0)):
+            t = TransformStamped()
+            t.header.stamp = rospy.Time.now()
+            t.header.frame_id = parent
+            t.child_frame_id = child
+            t.transform.translation.x = x
+            t.transform.translation.y = y
+            t.transform.rotation.w = 1.0
+            transforms.append(t)
+        cls.tf.sendTransform(transforms)
+        cls.evidence, cls.status, cls.diagnostics = [], [], []
+        cls.subs = [
+            rospy.Subscriber('environment/evidence', CellEvidence, cls.evidence.append),
+            rospy.Subscriber('environment/sensor_status', SensorStatus, cls.status.append),
+            rospy.Subscriber('/diagnostics', DiagnosticArray, cls.keep_diagnostics),
+        ]
+        cls.pub = rospy.Publisher('probe/range', Range, queue_size=20)
+        rospy.wait_for_service('environment_probe/command', timeout=30.0)
+        cls.command = rospy.ServiceProxy('environment_probe/command', SensorCommand)
+        deadline = time.time() + 20.0
+        while time.time() < deadline and cls.pub.get_num_connections() == 0:
+            time.sleep(0.05)
+        time.sleep(1.0)  # the static transforms reach the node's buffer
+
+    @classmethod
+    def keep_diagnostics(cls, msg):
+        for s in msg.status:
+            if s.name.endswith('environment sensor probe'):
+                cls.diagnostics.append({kv.key: kv.value for kv in s.values})
+
+    def reading(self, value, frame='probe_link', age=0.0):
+        r = Range()
+        r.header.stamp = rospy.Time.now() - rospy.Duration(age)
+        r.header.frame_id = frame
+        r.radiation_type = Range.ULTRASOUND
+        r.field_of_view = math.radians(25)
+        r.min_range = 0.3
+        r.max_range = 5.0
+        r.range = value
+        self.pub.publish(r)
+
+    def counter(self, key):
+        return int(self.diagnostics[-1][key]) if self.diagnostics else 0
+
+    def wait_counter(self, key, value, timeout=5.0):
+        deadline = time.time() + timeout
+        while time.time() < deadline and self.counter(key) < value:
+            time.sleep(0.05)
+        self.assertEqual(self.counter(key), value, self.diagnostics[-1] if self.diagnostics else {})
+
+    def cells(self, message):
+        return [((x + 0.5) * message.resolution, (y + 0.5) * message.resolution, l)
+                for x, y, l in zip(message.cell_x, message.cell_y, message.log_ratio)]
+
+    def test_1_echo_gives_an_arc_and_free_space(self):
+        del self.evidence[:]
+        for _ in range(3):
+            self.reading(1.5)
+            time.sleep(0.1)
+        deadline = time.time() + 5.0
+        while time.time() < deadline and not any(m.cell_x for m in self.evidence):
+            time.sleep(0.05)
+        msgs = [m for m in self.evidence if m.cell_x]
+        self.assertTrue(msgs, 'no evidence for an echo')
+        m = msgs[-1]
+        self.assertEqual(m.sensor, 'probe')
+        self.assertEqual(m.header.frame_id, 'map')
+        self.assertAlmostEqual(m.resolution, 0.1, places=6)
+        occupied = [c for c in self.cells(m) if c[2] > 0]
+        free = [c for c in self.cells(m) if c[2] < 0]
+        self.assertTrue(occupied and free)
+        for x, y, _ in occupied:  # on the arc, 1.5 m ahead (arc 0.2 m, cell centres)
+            self.assertLess(abs(math.hypot(x - SENSOR_X, y - SENSOR_Y) - 1.5), 0.2, (x, y))
+            self.assertGreater(x, SENSOR_X)
+        for x, y, _ in free:  # before it, in the cone
+            self.assertLess(math.hypot(x - SENSOR_X, y - SENSOR_Y), 1.5)
+            self.assertLessEqual(abs(math.atan2(y - SENSOR_Y, x - SENSOR_X)),
+                                 math.radians(12.5) + 0.1)
+        self.wait_counter('readings fused (echo)', 3)
+        self.assertTrue(any(s.lifecycle == SensorStatus.LIFECYCLE_ACTIVE for s in self.status))
+
+    def test_2_bad_readings_are_counted_by_reason(self):
+        self.reading(float('nan'))
+        self.reading(float('-inf'))      # inside the dead zone
+        self.reading(7.0)                # beyond max_range
+        self.reading(-1.0)
+        self.reading(1.0, age=10.0)      # older than max_stamp_age
+        self.reading(1.0, frame='no_such_frame')
+        self.wait_counter('rejected: NaN range', 1)
+        self.wait_counter('rejected: out of limits (incl. -inf, dead zone)', 2)
+        self.wait_counter('rejected: negative range', 1)
+        self.wait_counter('rejected: stale stamp', 1)
+        self.wait_counter('rejected: no transform', 1)  # after tf_wait
+        self.assertEqual(self.counter('readings fused (echo)'), 3)
+
+    def test_3_no_echo_is_no_evidence(self):
+        time.sleep(0.5)
+        del self.evidence[:]
+        self.reading(float('inf'))
+        self.wait_counter('readings fused (no echo)', 1)
+        time.sleep(0.5)
+        self.assertFalse(any(m.cell_x for m in self.evidence))
+
+    def test_4_commands(self):
+        del self.evidence[:]
+        r = self.command(SensorCommandRequest.ANNUL)
+        self.assertTrue(r.success)
+        self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_ANNULLED)
+        time.sleep(0.3)
+        self.assertTrue(self.evidence and self.evidence[-1].reset and not self.evidence[-1].cell_x)
+        # Annulled: it keeps measuring but sends nothing.
+        del self.evidence[:]
+        self.reading(2.0)
+        time.sleep(0.6)
+        self.assertFalse(self.evidence)
+        # Enabled: its whole local map goes again, as a reset message.
+        r = self.command(SensorCommandRequest.ENABLE)
+        self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_ACTIVE)
+        time.sleep(0.3)
+        self.assertTrue(self.evidence and self.evidence[-1].reset)
+        self.assertGreater(len(self.evidence[-1].cell_x), 10)
+        # Reset: the local map is empty, the global map is told.
+        del self.evidence[:]
+        self.assertTrue(self.command(SensorCommandRequest.RESET).success)
+        time.sleep(0.3)
+        self.assertTrue(self.evidence and self.evidence[-1].reset and not self.evidence[-1].cell_x)
+        self.assertFalse(self.command(42).success)
+        r = self.command(SensorCommandRequest.REMOVE)
+        self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_REMOVED)
+        self.assertFalse(self.command(SensorCommandRequest.ENABLE).success)
+        time.sleep(0.3)
+        self.assertEqual(self.status[-1].lifecycle, SensorStatus.LIFECYCLE_REMOVED)
+
+
+if __name__ == '__main__':
+    rostest.rosrun('fusion_bringup', 'environment_sensor_check', EnvironmentSensorCheck)
