@@ -46,9 +46,11 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
   </include>
 
-  <!-- mission.sh saves the map when the bag has been played, then stops the launch. -->
-  <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player"
-        args="--clock --quiet $(arg bag)" output="screen"/>
+  <!-- mission.sh saves the map when the bag has been played, then stops the launch. The
+       recorded outputs of the environment fusion are replayed under /recorded, so that they
+       do not mix with those computed now. -->
+  <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player" output="screen"
+        args="--clock --quiet $(arg bag) /clock:=/recorded/clock /map:=/recorded/map /map_updates:=/recorded/map_updates /octomap_binary:=/recorded/octomap_binary /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
 
   <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. -->
   <node if="$(eval mode != 'bag' and record)" pkg="rosbag" type="record" name="recorder"

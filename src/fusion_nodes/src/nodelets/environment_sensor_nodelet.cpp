@@ -123,8 +123,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
           std::lock_guard<std::mutex> lock(mutex_);
           processPending();
         });
-    lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
-    publishStatus("waiting for the first reading");
+    {
+      std::lock_guard<std::mutex> lock(mutex_);  // readings may already be arriving
+      if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED) {
+        publishStatus("waiting for the first reading");
+      }
+    }
     NODELET_INFO(
         "%s: %s sensor, model '%s', forgetting tau0 %.1f s, no echo %s, pose %s -> %s + %s -> "
         "sensor",
