@@ -50,10 +50,11 @@
        recorded outputs of the environment fusion are replayed under /recorded, so that they
        do not mix with those computed now. -->
   <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player" output="screen"
-        args="--clock --quiet $(arg bag) /clock:=/recorded/clock /map:=/recorded/map /map_updates:=/recorded/map_updates /octomap_binary:=/recorded/octomap_binary /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
+        args="--clock --quiet $(arg bag) /map:=/recorded/map /map_updates:=/recorded/map_updates /octomap_binary:=/recorded/octomap_binary /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
 
-  <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. -->
+  <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. It
+       leaves out /clock: a replay publishes its own (the player's clock option). -->
   <node if="$(eval mode != 'bag' and record)" pkg="rosbag" type="record" name="recorder"
-        args="$(eval '--all --output-name=' + arg('output_dir') + '/mission.bag --duration=' + str(arg('duration') + arg('record_margin')))"
+        args="$(eval '--all --exclude=/clock --output-name=' + arg('output_dir') + '/mission.bag --duration=' + str(arg('duration') + arg('record_margin')))"
         required="true" output="screen"/>
 </launch>
