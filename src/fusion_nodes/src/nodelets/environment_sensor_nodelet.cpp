@@ -27,12 +27,15 @@
 
 #include "fusion_nodes/environment_conversions.h"
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace fusion_nodes {
@@ -158,11 +161,31 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     if (sweeps_.empty()) return;
     turret_client_ = nh.serviceClient<fusion_msgs::TurretCommand>(
         pnh.param<std::string>("turret_service", "sonar/turret_command"));
-    sweep_timer_ = nh.createTimer(ros::Duration(positive(pnh, "sweep_period", 0.6)),
-                                  &EnvironmentSensorNodelet::onSweep, this);
+    // The driver's service blocks until the board acknowledges (up to its command_timeout):
+    // the calls run on a thread of their own, never on the manager's callback threads.
+    const double period = positive(pnh, "sweep_period", 0.6);
+    sweep_thread_ = std::thread([this, period] {
+      ros::Time next = ros::Time::now();
+      while (!stop_sweeping_ && ros::ok()) {
+        const ros::Time now = ros::Time::now();
+        if (now.isZero() || now < next) {  // ROS time: a paused simulation waits here
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          continue;
+        }
+        next = now + ros::Duration(period);
+        sweepStep();
+      }
+    });
   }
 
-  void onSweep(const ros::TimerEvent&) {
+ public:
+  ~EnvironmentSensorNodelet() override {
+    stop_sweeping_ = true;
+    if (sweep_thread_.joinable()) sweep_thread_.join();
+  }
+
+ private:
+  void sweepStep() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) return;
@@ -644,7 +667,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   std::vector<Sweep> sweeps_;
   ros::ServiceClient turret_client_;
-  ros::Timer sweep_timer_;
+  std::thread sweep_thread_;
+  std::atomic<bool> stop_sweeping_{false};
   std::string sensor_, kind_, model_name_, link_;
   std::string map_frame_, pose_frame_, base_frame_;
   double mapping_range_ = 0.0;
