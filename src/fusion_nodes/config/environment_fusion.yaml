@@ -1,0 +1,131 @@
+# Parameters of the environment fusion nodelets (thesis chapter 4; docs/environment_nodes.md,
+# "ROS adapters"). launch/environment_fusion.launch loads this file in the root namespace: each
+# top-level key is a node's private namespace: `environment_fusion` that of
+# fusion_nodes/EnvironmentFusion; `environment_sonar_belt`, `environment_turrets` and
+# `environment_vision` those of the fusion_nodes/EnvironmentSensor nodelets.
+# The algorithms' parameters are fusion_core's, in two files the launch file passes to every
+# node: `models_file` (config/environment_models.yaml: sensor models, reading likelihoods,
+# forgetting factors, evidence bound, default prior, occupied threshold) and `map_config`
+# (config/environment_map.yaml: grid resolution and origin, evidence geometry, export mode,
+# a-priori map probabilities, OctoMap layer). Here are only the ROS-side choices.
+
+environment_fusion:
+  frame_id: map              # frame of every map output (REP-105 world frame)
+  # A-priori map: `prior_file` (a map_server PGM + YAML) if set, else the latched `prior_map`
+  # topic (the simulator's); its cells become priors as map_config's prior_map says. Evidence
+  # of a resolution other than map_config's grid.resolution is rejected.
+  prior_file: ""
+  prior_topic: prior_map
+  # s of ROS time between two applications of the prior forgetting (models_file's
+  # prior.forgetting; the result does not depend on this period, only its granularity).
+  prior_forgetting_period: 1.0
+  # Outputs: `map` (latched, full) every map_period, `map_updates` (changed cells) every
+  # update_period, `octomap_binary` every octomap_period (0 disables one), s of ROS time.
+  map_period: 2.0
+  update_period: 0.5
+  octomap_period: 5.0
+  # A sensor that sends nothing for sensor_timeout s is reported STALE in the diagnostics; its
+  # last evidence stays in the map (thesis Case I: a failed sensor simply sends nothing and the
+  # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
+  sensor_timeout: 10.0
+  drop_silent_sensors: false
+  # Robot path for rviz (`robot_path`, nav_msgs/Path): the pose source's frame, sampled every
+  # path_period s (0 disables it).
+  path_frame: truth/base_link
+  path_period: 0.5
+
+# One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
+# ultrasonic ring counts as one sensor").
+#   model            key under `sensors:` in fusion_core's models file
+#   kind             sonar (sensor_msgs/Range topics) or vision (a depth image)
+#   range_topics     the transducers of the logical sensor
+#   pose_frame       the robot's pose in `map_frame`: truth/base_link (the simulator's ground
+#                    truth) until the state fusion publishes map -> base_link; the sensor frames
+#                    hang off base_frame (the driver's tf), so the sensor's pose is
+#                    map -> pose_frame composed with base_frame -> sensor frame
+#   publish_period   s between two CellEvidence messages (the changed cells since the last)
+#   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
+#   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
+#   silence_timeout  s without any reading after which the sensor reports LIFECYCLE_FAILED
+#   sweep_front_deg, sweep_rear_deg  angles (deg from the turret's zero step) a turret sweeps
+#                    back and forth, one step every sweep_period s, through turret_service
+#                    (the driver's fusion_msgs/TurretCommand); one angle: pointed once; unset:
+#                    left where it is
+# Overrides of fusion_core's values for this sensor (unset: fusion_core's):
+#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off). The
+#                    models file reads Table 6-2's 10 s / 20 s as tau0 applied every second,
+#                    which halves a cell's evidence in a few seconds: right for tracking
+#                    moving objects, too fast to build a map on a 70 s route (the thesis: "for
+#                    map building the forgetting must be slower"). The mission keeps a map, so
+#                    10 times slower; moving objects are still cleared quickly by the free
+#                    space later readings see (the evidence bound ln 19 lets ~3 readings flip a
+#                    cell).
+#   no_echo_is_free  whether a reading without echo (+Inf, REP 117) clears its cone up to
+#                    max_range. The sonar misses a plane seen more than ~20 deg off its normal
+#                    (specular reflection): along a corridor the 45-degree transducers see no
+#                    echo from the walls beside them, and a free no-echo cone would erase
+#                    those walls. false: no echo is no evidence.
+#   sensor           the logical sensor's name in CellEvidence, SensorStatus and diagnostics
+environment_sonar_belt:
+  sensor: sonar_belt
+  model: sonar_ring
+  kind: sonar
+  range_topics: [sonar/belt_00, sonar/belt_01, sonar/belt_02, sonar/belt_03, sonar/belt_04,
+                 sonar/belt_05, sonar/belt_06, sonar/belt_07, sonar/belt_08, sonar/belt_09,
+                 sonar/belt_10, sonar/belt_11]
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+  silence_timeout: 5.0
+  forgetting_time_constant: 0.0
+  no_echo_is_free: false
+  arc_thickness: 0.2
+  mapping_range: 3.0
+  far_echo_is_free: false
+environment_turrets:
+  sensor: turrets
+  model: sonar_turret
+  kind: sonar
+  range_topics: [sonar/turret_front/rx_left, sonar/turret_front/rx_centre,
+                 sonar/turret_front/rx_right, sonar/turret_rear/rx_left,
+                 sonar/turret_rear/rx_centre, sonar/turret_rear/rx_right]
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+  silence_timeout: 5.0
+  forgetting_time_constant: 0.0
+  no_echo_is_free: false
+  arc_thickness: 0.2
+  mapping_range: 3.0
+  far_echo_is_free: false
+  # The belt looks mostly forward (7 of 12 transducers): the turrets look sideways, sweeping
+  # 30 degrees either side of the perpendicular (front turret left, rear turret right: its zero
+  # step looks backwards), one step per reading (Table 6-2: 0.6 s).
+  sweep_front_deg: [60, 90, 120]
+  sweep_rear_deg: [60, 90, 120]
+  sweep_period: 0.6
+  turret_service: sonar/turret_command
+# The vision sensor (not started by default: environment_fusion.launch vision:=true).
+#   depth_topic / camera_info_topic  the simulator's 32FC1 depth image and its intrinsics
+#   rows             central rows averaged into one range scan (the 2-D map's slice)
+#   column_step      use every n-th column (one bearing each)
+environment_vision:
+  sensor: vision
+  model: vision
+  kind: vision
+  depth_topic: camera/left/depth/image_raw
+  camera_info_topic: camera/left/camera_info
+  rows: 5
+  column_step: 4
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 1.0
+  max_stamp_age: 3.0
+  tf_wait: 1.0
