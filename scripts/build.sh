@@ -28,7 +28,8 @@ if [ "$tool" = colcon ]; then
   # colcon builds every package in isolation; src/CMakeLists.txt (catkin_make's top level)
   # is not a package, so the package folders are passed explicitly.
   colcon --log-base log_colcon build --build-base build_colcon --install-base install_colcon \
-    --paths src/*/ --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUSION_SANITIZE=$sanitize
+    --paths src/*/ --cmake-args -DCMAKE_BUILD_TYPE="${FUSION_COLCON_BUILD_TYPE:-RelWithDebInfo}" \
+    -DFUSION_SANITIZE=$sanitize
   exit 0
 fi
 

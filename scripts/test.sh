@@ -48,10 +48,11 @@ format_status=0
 python3 "$ROOT/scripts/check_format.py" "$results/format/format-clang-format.xml" "$ROOT" \
   || format_status=$?
 
-# The README builds with catkin_make; colcon must build the same sources too.
+# The README builds with catkin_make; colcon must build the same sources too (unoptimised:
+# this only checks that it builds, and -O2 would double the test command's build time).
 if [ "$colcon_check" = 1 ] && [ "$sanitize" = 0 ]; then
   python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" colcon_build \
-    -- "$ROOT/scripts/build.sh" --colcon || true
+    -- env FUSION_COLCON_BUILD_TYPE=None "$ROOT/scripts/build.sh" --colcon || true
 fi
 
 # libFuzzer targets of the driver's parsers (clang, ASan + UBSan), about 14 s each.

@@ -492,12 +492,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       return;  // the changes wait in the local map until the link is back
     }
     if (local_map_->changedBox().empty() && !send_reset_) return;
-    auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
-    msg->header.stamp = last_measurement_.isZero() ? ros::Time::now() : last_measurement_;
-    msg->header.frame_id = map_frame_;
-    msg->sensor = sensor_;
-    msg->resolution = local_map_->geometry().resolution();
-    msg->reset = send_reset_;
+    auto msg = evidenceMessage(last_measurement_.isZero() ? ros::Time::now() : last_measurement_,
+                               send_reset_);
     local_map_->takeChanges(patch_);
     counts_.cells_sent += appendPatch(patch_, *msg);
     ++counts_.messages;
@@ -505,14 +501,20 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     evidence_pub_.publish(msg);
   }
 
-  // The whole local map, as a reset message (after re-enabling: the global map lost it).
-  void resendAll() {
+  // An evidence message with its header; `reset` drops this sensor's earlier evidence first.
+  fusion_msgs::CellEvidencePtr evidenceMessage(const ros::Time& stamp, bool reset) const {
     auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
-    msg->header.stamp = ros::Time::now();
+    msg->header.stamp = stamp;
     msg->header.frame_id = map_frame_;
     msg->sensor = sensor_;
     msg->resolution = local_map_->geometry().resolution();
-    msg->reset = true;
+    msg->reset = reset;
+    return msg;
+  }
+
+  // The whole local map, as a reset message (after re-enabling: the global map lost it).
+  void resendAll() {
+    auto msg = evidenceMessage(ros::Time::now(), true);
     const env::CellBox observed = local_map_->observedBox();
     for (std::int32_t y = observed.min.y; !observed.empty() && y <= observed.max.y; ++y) {
       for (std::int32_t x = observed.min.x; x <= observed.max.x; ++x) {
@@ -532,12 +534,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
 
   // An empty reset message withdraws this sensor's evidence from the global map.
   void withdraw() {
-    auto msg = boost::make_shared<fusion_msgs::CellEvidence>();
-    msg->header.stamp = ros::Time::now();
-    msg->header.frame_id = map_frame_;
-    msg->sensor = sensor_;
-    msg->resolution = local_map_->geometry().resolution();
-    msg->reset = true;
+    auto msg = evidenceMessage(ros::Time::now(), true);
     evidence_pub_.publish(msg);
   }
 
