@@ -51,3 +51,12 @@ function(fusion_add_gtest target)
     endif()
   endif()
 endfunction()
+
+# A developer's rebuilds (and several work trees) share compiled objects through ccache
+# when it is installed; FUSION_CCACHE=OFF turns it off. CI machines have no ccache.
+option(FUSION_CCACHE "Compile through ccache when it is installed" ON)
+find_program(FUSION_CCACHE_PROGRAM ccache)
+if(FUSION_CCACHE AND FUSION_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${FUSION_CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${FUSION_CCACHE_PROGRAM}")
+endif()
