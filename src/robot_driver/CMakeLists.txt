@@ -82,6 +82,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(robot_driver_core_test robot_driver_core)
   target_compile_definitions(robot_driver_core_test PRIVATE
     ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # The ROS parameter reading, on parameter trees (no master needed).
+  file(GLOB ROBOT_DRIVER_ROS_TESTS CONFIGURE_DEPENDS src/ros/*_test.cpp)
+  fusion_add_gtest(robot_driver_ros_test ${ROBOT_DRIVER_ROS_TESTS})
+  target_link_libraries(robot_driver_ros_test robot_driver_nodelet)
+  target_compile_definitions(robot_driver_ros_test PRIVATE
+    ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   fusion_add_gtest(robot_driver_emulation_test ${ROBOT_DRIVER_EMULATION_TESTS})
   target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
 

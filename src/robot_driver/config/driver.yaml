@@ -2,9 +2,15 @@
 # src/ros/driver_params.cpp; launch/driver.launch loads this file and sets the ports, the
 # robot description and the beacon map from its arguments. The geometry, counts per
 # revolution and rates come from robot.yaml, not from here.
+#
+# Strict: a value of the wrong type (a number given a word, an integer given 2.5, a flag
+# given 1) stops the driver with an error naming the parameter; a key the driver does not
+# know is a warning naming it. Each board section's `enabled: false` describes a robot
+# without that board: the driver runs without it and reports it on /diagnostics.
 
 robot_file: ""          # robot description (config/robot.yaml); set by the launch file
-beacons_file: ""        # the world's beacons.yaml (emitter positions); set by the launch file
+beacons_file: ""        # the world's beacons.yaml (emitter positions); set by the launch file;
+                        # needed only with the beacon board
 odom_frame: odom        # parent of base_link in odometry/wheel and its tf (REP-105)
 publish_odom_tf: true   # broadcast odom -> base_link from the wheel odometry
 publish_sensor_tf: true # static sensor frames from robot.yaml and the turrets' dynamic frames
@@ -23,6 +29,7 @@ clock_window: 30.0      # s
 receive_latency: 0.0    # s, only used when use_board_time is false
 
 encoders:               # motor / encoder board: HCTL-2020 counters, dynamos, wheel speeds
+  enabled: true         # false: the robot has no such board (port not needed)
   port: /dev/robot/encoders
   baud: 115200          # the board protocol's default rate (doc/board_protocol.md)
   framing: 8N1
@@ -37,6 +44,7 @@ encoders:               # motor / encoder board: HCTL-2020 counters, dynamos, wh
   cmd_vel_timeout: 0.5  # s without cmd_vel before the wheels are commanded to stop
 
 compass:                # Azimuth 314AC, NMEA 0183; calibration in config/compass.yaml
+  enabled: true         # false: the robot has no such board (port not needed)
   port: /dev/robot/compass
   baud: 4800            # NMEA 0183 default
   framing: 8N1
@@ -48,6 +56,7 @@ compass:                # Azimuth 314AC, NMEA 0183; calibration in config/compas
   roll_pitch_variance: 1.0e6   # rad^2 in compass/imu: the compass does not measure them
 
 sonar:                  # sonar board: 12-transducer belt, two turrets
+  enabled: true         # false: the robot has no such board (port not needed)
   port: /dev/robot/sonar
   baud: 115200
   framing: 8N1
@@ -55,6 +64,7 @@ sonar:                  # sonar board: 12-transducer belt, two turrets
   max_range: 5.0        # m, belt range/power at start (within robot.yaml's 0.30-5 m)
 
 beacons:                # beacon board: two receivers, the world's emitters
+  enabled: true         # false: the robot has no such board (port not needed)
   port: /dev/robot/beacons
   baud: 115200
   framing: 8N1

@@ -5,6 +5,10 @@
 // their measurement stamps, the sonar services, cmd_vel, and the diagnostics of corrupted
 // input. The boards' clock runs 1234.5 s ahead of ROS time, so stamps prove the driver
 // recovers measurement times from board time.
+//
+// test/robot_driver_board_subset.test runs the BoardSubset tests instead: a robot with only
+// the encoder and compass boards (sonar not configured, the beacon board's device missing),
+// a reconnection of the encoder link, and a wrong-typed parameter.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <fusion_msgs/BeaconRange.h>
 #include <fusion_msgs/CompassHeading.h>
@@ -20,9 +24,12 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -121,19 +128,40 @@ struct Bench {
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;
   ros::Subscriber diagnostics_sub;
 
-  void start(ros::NodeHandle& nh, const std::string& port_dir) {
-    ::mkdir(port_dir.c_str(), 0755);
+  std::string port_dir;
+  std::vector<std::string> boards;  // the devices the emulators provide
+
+  // The emulators, with links only for `boards` (the other devices are missing).
+  void startEmulators() {
     em::EmulatorOptions options;
-    for (em::Board b : em::kAllBoards) options.links[b] = port_dir + "/" + em::boardName(b);
+    for (em::Board b : em::kAllBoards) {
+      const std::string name = em::boardName(b);
+      if (std::find(boards.begin(), boards.end(), name) != boards.end()) {
+        options.links[b] = port_dir + "/" + name;
+      }
+    }
     options.board_clock_offset = 1234.5;
     options.clock = [] { return ros::Time::now().toSec(); };
     emulators = std::make_unique<em::BoardEmulators>(&commands, options);
+    running = true;
     poller = std::thread([this] {
       while (running) {
         emulators->poll();
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
     });
+  }
+  void stopEmulators() {
+    running = false;
+    if (poller.joinable()) poller.join();
+    emulators.reset();  // closes the ptys: the driver sees its devices fail
+  }
+
+  void start(ros::NodeHandle& nh, const std::string& dir, const std::vector<std::string>& with) {
+    port_dir = dir;
+    boards = with;
+    ::mkdir(port_dir.c_str(), 0755);
+    startEmulators();
     ticks.subscribe(nh, "wheels/ticks");
     wheel_joints.subscribe(nh, "wheels/joint_states");
     increments.subscribe(nh, "odometry/increment");
@@ -152,10 +180,11 @@ struct Bench {
           for (const auto& s : m->status) diagnostics[s.name] = s;
         });
   }
-  void stop() {
-    running = false;
-    if (poller.joinable()) poller.join();
-    emulators.reset();
+  void stop() { stopEmulators(); }
+  diagnostic_msgs::DiagnosticStatus status(const std::string& device) {
+    std::lock_guard<std::mutex> lock(diagnostics_mutex);
+    const auto it = diagnostics.find("robot_driver: " + device);
+    return it == diagnostics.end() ? diagnostic_msgs::DiagnosticStatus() : it->second;
   }
   // A value of the driver's latest diagnostic status for `device`, or "".
   std::string diagnostic(const std::string& device, const std::string& key) {
@@ -455,6 +484,116 @@ TEST(EmulatedDriver, CorruptedInputIsCountedOnDiagnosticsWithItsReason) {
   }));
 }
 
+// ---- test/robot_driver_board_subset.test: encoder and compass boards only ----
+
+TEST(BoardSubset, AbsentBoardsAreReportedAndTheOthersWork) {
+  using diagnostic_msgs::DiagnosticStatus;
+  for (const char* device : {"encoders", "compass"}) {
+    EXPECT_TRUE(waitFor([&] { return bench->diagnostic(device, "connected") == "True"; }, 20.0))
+        << device << " never connected";
+  }
+  // Not configured (sonar/enabled: false): said so, not an error.
+  ASSERT_TRUE(waitFor([&] { return !bench->status("sonar").message.empty(); }));
+  EXPECT_EQ(bench->status("sonar").level, DiagnosticStatus::OK);
+  EXPECT_EQ(bench->status("sonar").message, "not configured (sonar/enabled: false)");
+  // Configured, but its device is missing: an error on /diagnostics, the driver goes on.
+  ASSERT_TRUE(waitFor([&] { return !bench->status("beacons").message.empty(); }));
+  EXPECT_EQ(bench->status("beacons").level, DiagnosticStatus::ERROR);
+  EXPECT_NE(bench->status("beacons").message.find("not connected"), std::string::npos)
+      << bench->status("beacons").message;
+  // No topic for the absent sonar; its services say why they cannot work.
+  ros::master::V_TopicInfo topics;
+  ASSERT_TRUE(ros::master::getTopics(topics));
+  for (const auto& t : topics) EXPECT_EQ(t.name.find("/sonar/"), std::string::npos) << t.name;
+  ros::NodeHandle nh;
+  ros::ServiceClient mode = nh.serviceClient<fusion_msgs::SetSonarMode>("sonar/set_mode");
+  ASSERT_TRUE(mode.waitForExistence(ros::Duration(10)));
+  fusion_msgs::SetSonarMode set;
+  set.request.pattern = fusion_msgs::SetSonarMode::Request::PATTERN_CIRCULAR;
+  set.request.max_range = 3.0;
+  ASSERT_TRUE(mode.call(set));
+  EXPECT_FALSE(set.response.success);
+  EXPECT_NE(set.response.message.find("no sonar board"), std::string::npos);
+
+  ros::WallDuration(0.3).sleep();  // past the driver's discard of stale bytes at connection
+  bench->emulators->onCompass(em::CompassReading{now(), 30.0});
+  EXPECT_TRUE(waitFor([&] { return bench->imu.size() > 0; }));
+  em::WheelReading w;
+  for (int i = 0; i < 3; ++i) {
+    w.stamp = now();
+    w.left_count = w.right_count = static_cast<uint16_t>(100 + 10 * i);
+    w.left_speed = w.right_speed = 0.2;
+    bench->emulators->onWheels(w);
+    ros::WallDuration(0.05).sleep();
+  }
+  EXPECT_TRUE(waitFor([&] { return bench->increments.size() >= 2; }));
+}
+
+TEST(BoardSubset, AReconnectedEncoderLinkResetsTheCounters) {
+  // Drives, then the link drops (the emulators close their ptys) and comes back with the
+  // board's counters elsewhere (it restarted): no glitch, no motion across the outage.
+  const auto drive = [](int64_t from, int readings) {
+    for (int i = 0; i < readings; ++i) {
+      em::WheelReading w;
+      w.stamp = now();
+      w.left_count = w.right_count = static_cast<uint16_t>(from + 10 * i);
+      w.left_speed = w.right_speed = 10.0 * 20.0 / kCountsPerMetre;
+      bench->emulators->onWheels(w);
+      ros::WallDuration(0.05).sleep();
+    }
+  };
+  ASSERT_TRUE(waitFor([&] { return bench->diagnostic("encoders", "connected") == "True"; }, 20.0));
+  ros::WallDuration(0.3).sleep();
+  drive(1000, 5);
+  ASSERT_TRUE(waitFor([&] {
+    const auto t = bench->ticks.all();
+    return !t.empty() && t.back().left_raw == 1040;
+  }));
+  const int64_t before = bench->ticks.all().back().left;
+  const uint64_t resets = bench->diagnosticCount("encoders", "counter resets (link reconnected)");
+  const uint32_t glitches = bench->ticks.all().back().glitches;
+
+  bench->stopEmulators();
+  EXPECT_TRUE(waitFor([&] { return bench->diagnostic("encoders", "connected") == "False"; }));
+  bench->startEmulators();
+  EXPECT_TRUE(waitFor([&] { return bench->diagnostic("encoders", "connected") == "True"; }));
+  ros::WallDuration(0.3).sleep();
+  bench->increments.clear();
+  drive(40000, 4);
+  ASSERT_TRUE(waitFor([&] {
+    const auto t = bench->ticks.all();
+    return !t.empty() && t.back().left_raw == 40030;
+  }));
+  const auto after = bench->ticks.all().back();
+  EXPECT_EQ(after.glitches, glitches);
+  // The first reading after the reconnection is the new reference: 30 counts since it.
+  EXPECT_EQ(after.left - before, 30);
+  for (const auto& inc : bench->increments.all()) EXPECT_LT(std::fabs(inc.distance), 0.01);
+  EXPECT_TRUE(waitFor([&] {
+    return bench->diagnosticCount("encoders", "counter resets (link reconnected)") == resets + 1;
+  }));
+}
+
+TEST(BoardSubset, AWrongTypedParameterStopsTheNodeNamingIt) {
+  // A second driver node with the first one's parameters, one of them a word for a number.
+  XmlRpc::XmlRpcValue params;
+  ASSERT_TRUE(ros::param::get("/robot_driver", params));
+  params["encoders"]["speed_margin"] = std::string("fast");
+  ros::param::set("/bad_driver", params);
+  FILE* out = ::popen("rosrun robot_driver robot_driver_node __name:=bad_driver 2>&1", "r");
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), out)) text += buffer;
+  const int status = ::pclose(out);
+  ASSERT_TRUE(WIFEXITED(status)) << text;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << text;
+  EXPECT_NE(text.find("/bad_driver/encoders/speed_margin has the wrong type (expected a number)"),
+            std::string::npos)
+      << text;
+  ros::param::del("/bad_driver");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -466,7 +605,9 @@ int main(int argc, char** argv) {
   Bench b;
   bench = &b;
   const std::string port_dir = pnh.param<std::string>("port_dir", "/tmp/robot_driver_emulated");
-  b.start(nh, port_dir);
+  const auto boards = pnh.param<std::vector<std::string>>(
+      "boards", std::vector<std::string>{"encoders", "compass", "sonar", "beacons"});
+  b.start(nh, port_dir, boards);
   const int result = RUN_ALL_TESTS();
   b.stop();  // removes the links
   ::rmdir(port_dir.c_str());

@@ -43,10 +43,15 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
       // No motion across the discontinuity; the next increment starts here.
       have_previous_ = true;
       previous_stamp_ = stamp;
+      previous_left_speed_ = vl;
+      previous_right_speed_ = vr;
       return;
     case Status::kBadStamp:
       link_.reject("wheel sample not newer than the last one (board clock)");
       return;
+    case Status::kGap:
+      link_.reject("gap beyond the counters' unambiguous travel, counters re-anchored");
+      break;
     case Status::kFirst:
     case Status::kOk:
       break;
@@ -67,13 +72,21 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
   w.glitches = tracker_.glitches();
   if (outputs_.on_wheels) outputs_.on_wheels(w);
 
-  if (have_previous_ && u.status == Status::kOk) {
+  if (have_previous_ && (u.status == Status::kOk || u.status == Status::kGap)) {
     OdometryStep o;
     o.start = previous_stamp_;
     o.stamp = stamp;
-    o.increment = encoders::odometryIncrement(
-        static_cast<double>(u.left_delta) * metres_per_count_,
-        static_cast<double>(u.right_delta) * metres_per_count_, config_.track, config_.noise);
+    double left = static_cast<double>(u.left_delta) * metres_per_count_;
+    double right = static_cast<double>(u.right_delta) * metres_per_count_;
+    encoders::OdometryNoise noise = config_.noise;
+    if (u.status == Status::kGap) {
+      const bool dynamos = config_.limits.dynamo_check && tracker_.dynamoTrusted();
+      left = dynamos ? 0.5 * (vl + previous_left_speed_) * u.dt : 0.0;
+      right = dynamos ? 0.5 * (vr + previous_right_speed_) * u.dt : 0.0;
+      const double reach = config_.limits.max_speed * config_.limits.speed_margin * u.dt;
+      noise.quantisation_variance += reach * reach / 3.0;
+    }
+    o.increment = encoders::odometryIncrement(left, right, config_.track, noise);
     encoders::integrate(pose_, o.increment);
     o.pose = pose_;
     o.linear = 0.5 * (vl + vr);
@@ -85,6 +98,14 @@ void EncoderBoard::onFrame(const p::Frame& f, double receive_time) {
   }
   have_previous_ = true;
   previous_stamp_ = stamp;
+  previous_left_speed_ = vl;
+  previous_right_speed_ = vr;
+}
+
+void EncoderBoard::resetCounters() {
+  if (have_previous_) ++counter_resets_;  // a reference was dropped (not the first connection)
+  tracker_.reset();
+  have_previous_ = false;
 }
 
 std::pair<double, double> EncoderBoard::wheelSpeeds(double linear, double angular, double track) {

@@ -103,6 +103,101 @@ TEST(EncoderBoard, GlitchesCorruptionAndLostFramesAreCountedWithTheirReason) {
               320 / board.tracker().limits().counts_per_metre, 1e-12);
 }
 
+// Drives straight at `v` for `samples` readings at 20 Hz from board time t0 and counts c0.
+void driveStraight(EncoderBoard& board, uint8_t& seq, double& t, double& counts, double v,
+                   int samples) {
+  const double cpm = thesisRobot().limits.counts_per_metre;
+  for (int i = 0; i < samples; ++i) {
+    feed(board, sample(seq++, t, counts, counts, v, v), 100.0 + t);
+    t += 0.05;
+    counts += v * 0.05 * cpm;
+  }
+}
+
+TEST(EncoderBoard, AGapIsReportedAndItsIncrementCarriesACovarianceCoveringAnyMotion) {
+  Recorder rec;
+  const EncoderBoardConfig c = thesisRobot();
+  EncoderBoard board(c, rec.outputs());
+  uint8_t seq = 0;
+  double t = 0.0, counts = 1000.0;
+  const double v = 0.5;
+  driveStraight(board, seq, t, counts, v, 21);
+  const int64_t before = rec.wheels.back().left;
+  const std::size_t steps = rec.odometry.size();
+  const double normal_variance = rec.odometry.back().increment.covariance[0];
+  // The link stalls for 10 s (longer than the 6.86 s of unambiguous travel); the robot
+  // kept driving at 0.5 m/s.
+  const double gap = 10.0;
+  t += gap - 0.05;
+  counts += v * (gap - 0.05) * c.limits.counts_per_metre;
+  driveStraight(board, seq, t, counts, v, 1);
+  EXPECT_EQ(board.tracker().gaps(), 1u);
+  EXPECT_EQ(board.tracker().glitches(), 0u);
+  EXPECT_EQ(board.stats().rejected.count(
+                "gap beyond the counters' unambiguous travel, counters re-anchored"),
+            1u);
+  EXPECT_EQ(rec.wheels.back().left, before);  // the counts invent nothing
+  ASSERT_EQ(rec.odometry.size(), steps + 1);
+  const OdometryStep& o = rec.odometry.back();
+  EXPECT_NEAR(o.stamp - o.start, gap, 1e-3);
+  EXPECT_NEAR(o.increment.dx, v * gap, 1e-5);  // the dynamos' estimate
+  // Each wheel: uniform over +-1.5 m/s x 10 s, variance 75 m^2; dx is their mean.
+  const double reach = c.limits.max_speed * c.limits.speed_margin * gap;
+  EXPECT_GT(o.increment.covariance[0], 0.5 * reach * reach / 3.0);
+  EXPECT_GT(o.increment.covariance[8], 2.0 * reach * reach / 3.0 / (c.track * c.track));
+  EXPECT_GT(o.increment.covariance[0], 1e5 * normal_variance);
+  // The next reading continues normally from the re-anchored counters.
+  driveStraight(board, seq, t, counts, v, 1);
+  ASSERT_EQ(rec.odometry.size(), steps + 2);
+  EXPECT_NEAR(rec.odometry.back().increment.dx, v * 0.05, 1e-3);
+  EXPECT_LT(rec.odometry.back().increment.covariance[0], 10 * normal_variance);
+}
+
+TEST(EncoderBoard, AGapWithoutTrustedDynamosReportsNoMotionAndTheSameCovariance) {
+  Recorder rec;
+  EncoderBoardConfig c = thesisRobot();
+  c.limits.dynamo_check = false;
+  EncoderBoard board(c, rec.outputs());
+  uint8_t seq = 0;
+  double t = 0.0, counts = 0.0;
+  driveStraight(board, seq, t, counts, 0.5, 2);
+  t += 8.0;
+  driveStraight(board, seq, t, counts, 0.5, 1);
+  ASSERT_EQ(board.tracker().gaps(), 1u);
+  const OdometryStep& o = rec.odometry.back();
+  EXPECT_EQ(o.increment.dx, 0.0);
+  EXPECT_EQ(o.increment.dtheta, 0.0);
+  // Zero distance: only the reach term (the test robot has no quantisation noise).
+  EXPECT_NEAR(o.increment.covariance[0], 0.5 * std::pow(1.5 * 8.05, 2) / 3.0, 1e-4);
+}
+
+TEST(EncoderBoard, AReconnectResetsTheCountersWithoutGlitchOrMotion) {
+  Recorder rec;
+  EncoderBoard board(thesisRobot(), rec.outputs());
+  uint8_t seq = 0;
+  double t = 0.0, counts = 500.0;
+  driveStraight(board, seq, t, counts, 0.3, 10);
+  const int64_t before = rec.wheels.back().left;
+  const std::size_t steps = rec.odometry.size();
+  const auto pose = rec.odometry.back().pose;
+  // The link drops; the board restarts with its counters at 0 and the robot elsewhere.
+  board.resetCounters();
+  EXPECT_EQ(board.counterResets(), 1u);
+  t += 3.0;
+  counts = 40000.0;
+  driveStraight(board, seq, t, counts, 0.3, 1);
+  EXPECT_EQ(rec.wheels.back().left, before);
+  EXPECT_EQ(rec.odometry.size(), steps);  // no increment across the outage
+  EXPECT_EQ(board.tracker().glitches(), 0u);
+  EXPECT_EQ(board.tracker().gaps(), 0u);
+  driveStraight(board, seq, t, counts, 0.3, 2);
+  ASSERT_EQ(rec.odometry.size(), steps + 2);
+  EXPECT_EQ(rec.wheels.back().left - before, std::llround(40000.0 + 2 * 0.3 * 0.05 *
+                                                           thesisRobot().limits.counts_per_metre) -
+                                                 40000);
+  EXPECT_NEAR(rec.odometry.back().pose.x - pose.x, 2 * 0.3 * 0.05, 2e-3);
+}
+
 TEST(EncoderBoard, WheelSpeedCommandsKeepTheCurvatureWhenLimited) {
   EncoderBoard board(thesisRobot(), {});
   const auto [l, r] = EncoderBoard::wheelSpeeds(1.0, 2.0, 0.5);

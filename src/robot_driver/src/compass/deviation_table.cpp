@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "robot_driver/config/yaml_reader.h"
+
 namespace robot_driver {
 namespace compass {
 
@@ -79,6 +81,25 @@ double DeviationTable::sensorFromMagnetic(double magnetic_deg) const {
     if (along < rise) return wrap360(a.first + along / rise * span);
   }
   return wrap360(m - deviation(m));  // unreachable for a valid table
+}
+
+DeviationTable readDeviationTable(const config::YamlReader& reader, const std::string& key) {
+  std::vector<std::pair<double, double>> points;
+  const auto rows = reader.sequence(key);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const YAML::Node& row = rows[i].node();
+    try {
+      if (!row.IsSequence() || row.size() != 2) throw YAML::Exception(YAML::Mark(), "");
+      points.emplace_back(row[0].as<double>(), row[1].as<double>());
+    } catch (const YAML::Exception&) {
+      reader.fail(key, "entry " + std::to_string(i) + " must be [sensor_heading_deg, deviation_deg]");
+    }
+  }
+  try {
+    return DeviationTable(points);
+  } catch (const std::invalid_argument& e) {
+    reader.fail(key, e.what());
+  }
 }
 
 }  // namespace compass

@@ -4,19 +4,14 @@
 #include <set>
 #include <sstream>
 
-#include "yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 
 namespace robot_driver {
 namespace config {
 
 BeaconMap parseBeaconMap(const std::string& yaml_text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(std::string("beacon map is not valid YAML: ") + e.what());
-  }
-  const YamlReader r(root, "");
+  const YamlReader r = YamlReader::parse(yaml_text, "beacon map");
+  r.expectKeys({"frame", "emitters"});
   BeaconMap map;
   map.frame = r.get<std::string>("frame", "map");
   const YamlReader emitters = r.child("emitters");
@@ -27,6 +22,7 @@ BeaconMap parseBeaconMap(const std::string& yaml_text) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < emitters.size(); ++i) {
     const YamlReader e = emitters.at(i);
+    e.expectKeys({"name", "x", "y", "z"});
     Emitter em{e.get<std::string>("name"), e.finite("x"), e.finite("y"), e.finite("z")};
     if (!names.insert(em.name).second) e.fail("name", "repeats emitter '" + em.name + "'");
     map.emitters.push_back(em);

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 
 namespace robot_driver {
 namespace config {

@@ -30,22 +30,29 @@ std::optional<std::string> checkReadRate(const CounterLimits& limits, double rea
 
 WheelCounterTracker::WheelCounterTracker(const CounterLimits& limits) : limits_(limits) {}
 
+void WheelCounterTracker::reset() {
+  initialised_ = false;
+  consecutive_glitches_ = 0;
+}
+
+double WheelCounterTracker::travelLimit(double dt) const {
+  return limits_.max_speed * limits_.speed_margin * limits_.counts_per_metre * dt +
+         limits_.slack_counts;
+}
+
+double WheelCounterTracker::unambiguousInterval() const {
+  return (kCounterRange / 2 - limits_.slack_counts) /
+         (limits_.max_speed * limits_.speed_margin * limits_.counts_per_metre);
+}
+
 WheelCounterTracker::WheelDelta WheelCounterTracker::wheelDelta(uint16_t previous, uint16_t current,
                                                                 double dt, double speed,
                                                                 double previous_speed,
                                                                 int direction) const {
-  const double limit = limits_.max_speed * limits_.speed_margin * limits_.counts_per_metre * dt +
-                       limits_.slack_counts;
-  // Predicted motion in counter units from the mean dynamo speed over the interval.
+  const double limit = travelLimit(dt);  // below half the counter range (no gap)
   const double scale = limits_.counts_per_metre * dt * static_cast<double>(direction);
-  const double predicted = 0.5 * (speed + previous_speed) * scale;
   WheelDelta w;
   w.delta = counterDelta(previous, current);
-  if (limit >= kCounterRange / 2) {
-    // Several wraps are possible: take the candidate nearest to the dynamo's prediction.
-    const double k = std::round((predicted - static_cast<double>(w.delta)) / kCounterRange);
-    w.delta += static_cast<int64_t>(k) * 65536;
-  }
   const double d = static_cast<double>(w.delta);
   if (std::fabs(d) > limit) {
     w.verdict = Verdict::kTooFast;
@@ -100,6 +107,13 @@ WheelCounterTracker::Update WheelCounterTracker::update(uint16_t left_raw, uint1
       ++resyncs_;
       u.status = Status::kResynced;
     }
+    return u;
+  }
+  if (travelLimit(u.dt) >= kCounterRange / 2) {
+    // The wheels may have wrapped any number of times: resynchronise, do not guess.
+    anchor();
+    ++gaps_;
+    u.status = Status::kGap;
     return u;
   }
   const WheelDelta left =

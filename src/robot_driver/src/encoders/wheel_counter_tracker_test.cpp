@@ -115,19 +115,74 @@ TEST(WheelCounterTracker, MotorShaftEncoderWrapsEveryFewReadingsAtMaximumSpeed) 
   EXPECT_EQ(tracker.glitches(), 0u);
 }
 
-TEST(WheelCounterTracker, LostSamplesAtMaximumSpeedAreBridgedByTheDynamo) {
-  // Five readings lost: 99500 counts of motion, more than a full counter revolution.
+TEST(WheelCounterTracker, UnambiguousIntervalIsHalfTheCounterAtTheGlitchLimit) {
+  // Thesis robot: 32764 counts at 1.5 m/s x 3183 counts/m: 6.86 s; motor shaft: 69 ms.
+  EXPECT_NEAR(WheelCounterTracker(thesisRobot()).unambiguousInterval(),
+              (32768.0 - 4.0) / (1.5 * thesisRobot().counts_per_metre), 1e-12);
+  EXPECT_NEAR(WheelCounterTracker(thesisRobot()).unambiguousInterval(), 6.862, 1e-3);
+  EXPECT_NEAR(WheelCounterTracker(motorShaftEncoder()).unambiguousInterval(), 0.0686, 1e-4);
+}
+
+TEST(WheelCounterTracker, IntervalsUpToTheUnambiguousTravelKeepEveryCount) {
+  // Just inside the limit, the fastest possible motion in either direction is still exact.
+  const CounterLimits l = thesisRobot();
+  for (double v : {1.5, -1.5}) {
+    WheelCounterTracker tracker(l);
+    const double dt = 0.99 * tracker.unambiguousInterval();
+    const double motion = v * l.counts_per_metre * dt;  // +-32436 counts
+    tracker.update(rawOf(65000), rawOf(65000), 0.0, v, v);
+    const auto u = tracker.update(rawOf(65000 + motion), rawOf(65000 + motion), dt, v, v);
+    ASSERT_EQ(u.status, Status::kOk) << v;
+    EXPECT_EQ(tracker.left(), std::llround(65000 + motion) - 65000) << v;
+    EXPECT_EQ(tracker.gaps(), 0u);
+  }
+}
+
+TEST(WheelCounterTracker, AGapLongerThanTheUnambiguousTravelResynchronisesWithoutGuessing) {
+  // Five readings lost on the motor-shaft encoder: 99500 counts of motion at full speed,
+  // more than a counter revolution. The raw counters cannot tell how many wraps happened.
   const CounterLimits l = motorShaftEncoder();
-  for (double v : {l.max_speed, -l.max_speed}) {
+  for (double v : {l.max_speed, -l.max_speed, 0.0}) {
     WheelCounterTracker tracker(l);
     tracker.update(0, 0, 0.0, v, v);
     const double dt = 6.0 / 16.0;
     const double motion = v * l.counts_per_metre * dt;
     const auto u = tracker.update(rawOf(motion), rawOf(motion), dt, v, v);
-    ASSERT_EQ(u.status, Status::kOk) << v;
-    EXPECT_EQ(tracker.left(), std::llround(motion)) << v;
-    EXPECT_GT(std::llabs(tracker.left()), 65536);
+    ASSERT_EQ(u.status, Status::kGap) << v;
+    EXPECT_NEAR(u.dt, dt, 1e-12);
+    EXPECT_EQ(u.left_delta, 0);
+    EXPECT_EQ(u.right_delta, 0);
+    EXPECT_EQ(tracker.left(), 0) << v;  // no counts invented
+    EXPECT_EQ(tracker.gaps(), 1u);
+    EXPECT_EQ(tracker.glitches(), 0u);
+    // Re-anchored on the gap's sample: the next reading continues from it.
+    const double next = motion + v * l.counts_per_metre / 16.0;
+    const auto after = tracker.update(rawOf(next), rawOf(next), dt + 1.0 / 16.0, v, v);
+    ASSERT_EQ(after.status, Status::kOk) << v;
+    EXPECT_EQ(tracker.left(), std::llround(next) - std::llround(motion)) << v;
   }
+}
+
+TEST(WheelCounterTracker, AStalledThesisRobotLinkIsAGapEvenAtRest) {
+  // 10 s without samples: the robot could have driven 15 m; the counters cannot say.
+  WheelCounterTracker tracker(thesisRobot());
+  tracker.update(100, 100, 0.0, 0.0, 0.0);
+  EXPECT_EQ(tracker.update(100, 100, 10.0, 0.0, 0.0).status, Status::kGap);
+  EXPECT_EQ(tracker.update(110, 110, 10.05, 0.3, 0.3).status, Status::kOk);
+  EXPECT_EQ(tracker.left(), 10);
+}
+
+TEST(WheelCounterTracker, ResetStartsFromTheNextSampleAndKeepsTheCounts) {
+  WheelCounterTracker tracker(thesisRobot());
+  tracker.update(0, 0, 0.0, 0.2, 0.2);
+  ASSERT_EQ(tracker.update(30, 30, 0.05, 0.2, 0.2).status, Status::kOk);
+  tracker.reset();  // the link was reconnected; the board restarted its counters and clock
+  EXPECT_EQ(tracker.update(40000, 7, 0.01, 0.2, 0.2).status, Status::kFirst);
+  EXPECT_EQ(tracker.update(40010, 17, 0.06, 0.2, 0.2).status, Status::kOk);
+  EXPECT_EQ(tracker.left(), 40);
+  EXPECT_EQ(tracker.right(), 40);
+  EXPECT_EQ(tracker.glitches(), 0u);
+  EXPECT_EQ(tracker.resyncs(), 0u);
 }
 
 TEST(WheelCounterTracker, ByteReadGlitchIsRejectedAndTheMotionKept) {

@@ -71,6 +71,10 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : params_(readDriverParams(pnh)) {
   const config::RobotDescription& r = params_.robot;
   encoders_.name = "encoders";
+  encoders_.present = params_.boards.encoders;
+  compass_.present = params_.boards.compass;
+  sonar_.present = params_.boards.sonar;
+  beacons_.present = params_.boards.beacons;
   encoders_.period = 1.0 / r.encoders.read_rate;
   compass_.name = "compass";
   compass_.period = 1.0 / r.compass.rate;
@@ -85,9 +89,11 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
   setUpBoards();
   if (params_.publish_sensor_tf) publishStaticTransforms();
 
-  cmd_vel_sub_ = nh.subscribe("cmd_vel", 10, &Driver::onCmdVel, this);
-  command_timer_ =
-      nh.createTimer(ros::Duration(1.0 / params_.command_rate), &Driver::sendWheelSpeeds, this);
+  if (encoders_.present) {
+    cmd_vel_sub_ = nh.subscribe("cmd_vel", 10, &Driver::onCmdVel, this);
+    command_timer_ =
+        nh.createTimer(ros::Duration(1.0 / params_.command_rate), &Driver::sendWheelSpeeds, this);
+  }
   if (params_.publish_sensor_tf) {
     turret_tf_timer_ = nh.createTimer(ros::Duration(0.1), &Driver::republishTurretTransforms, this);
   }
@@ -100,10 +106,10 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
   diagnostics_ = std::make_unique<diagnostic_updater::Updater>(
       nh, pnh, !name.empty() && name[0] == '/' ? name : "/" + name);
   diagnostics_->setHardwareID("robot_driver");
-  diagnostics_->add("encoders", this, &Driver::diagnoseEncoders);
-  diagnostics_->add("compass", this, &Driver::diagnoseCompass);
-  diagnostics_->add("sonar", this, &Driver::diagnoseSonar);
-  diagnostics_->add("beacons", this, &Driver::diagnoseBeacons);
+  addDiagnostics(encoders_, &Driver::diagnoseEncoders);
+  addDiagnostics(compass_, &Driver::diagnoseCompass);
+  addDiagnostics(sonar_, &Driver::diagnoseSonar);
+  addDiagnostics(beacons_, &Driver::diagnoseBeacons);
   diagnostics_timer_ = nh.createTimer(ros::Duration(0.1),
                                       [this](const ros::TimerEvent&) { diagnostics_->update(); });
 
@@ -123,13 +129,20 @@ Driver::~Driver() {
 }
 
 void Driver::setUpPublishers(ros::NodeHandle& nh) {
+  // An absent board advertises nothing: no topic stands for a sensor the robot lacks.
   const config::RobotDescription& r = params_.robot;
-  ticks_pub_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
-  wheel_joints_pub_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
-  increment_pub_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
-  imu_pub_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
-  heading_pub_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
+  if (encoders_.present) {
+    ticks_pub_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
+    wheel_joints_pub_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
+    increment_pub_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);
+    odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
+  }
+  if (compass_.present) {
+    imu_pub_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
+    heading_pub_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
+  }
+  if (beacons_.present) beacon_pub_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
+  if (!sonar_.present) return;
   for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
     char topic[32];
     std::snprintf(topic, sizeof(topic), "sonar/belt_%02zu", i);
@@ -147,23 +160,30 @@ void Driver::setUpPublishers(ros::NodeHandle& nh) {
     }
   }
   turret_joints_pub_ = nh.advertise<sensor_msgs::JointState>("sonar/turrets/joint_states", 20);
-  beacon_pub_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
 }
 
 void Driver::setUpBoards() {
-  encoder_board_ = std::make_unique<boards::EncoderBoard>(
-      params_.encoders,
-      boards::EncoderBoard::Outputs{[this](const boards::WheelState& w) { onWheels(w); },
-                                    [this](const boards::OdometryStep& o) { onOdometry(o); }});
-  compass_device_ = std::make_unique<boards::CompassDevice>(
-      params_.compass, [this](const boards::CompassOutput& h) { onHeading(h); });
-  sonar_board_ = std::make_unique<boards::SonarBoard>(
-      params_.sonar, boards::SonarBoard::Outputs{
-                         [this](const boards::BeltEcho& e) { onBelt(e); },
-                         [this](const boards::TurretEcho& e) { onTurret(e); },
-                         [this](const boards::TurretPosition& e) { onTurretPosition(e); }});
-  beacon_board_ = std::make_unique<boards::BeaconBoard>(
-      params_.beacons_board, [this](const boards::BeaconRangeOutput& r) { onBeaconRange(r); });
+  if (encoders_.present) {
+    encoder_board_ = std::make_unique<boards::EncoderBoard>(
+        params_.encoders,
+        boards::EncoderBoard::Outputs{[this](const boards::WheelState& w) { onWheels(w); },
+                                      [this](const boards::OdometryStep& o) { onOdometry(o); }});
+  }
+  if (compass_.present) {
+    compass_device_ = std::make_unique<boards::CompassDevice>(
+        params_.compass, [this](const boards::CompassOutput& h) { onHeading(h); });
+  }
+  if (sonar_.present) {
+    sonar_board_ = std::make_unique<boards::SonarBoard>(
+        params_.sonar, boards::SonarBoard::Outputs{
+                           [this](const boards::BeltEcho& e) { onBelt(e); },
+                           [this](const boards::TurretEcho& e) { onTurret(e); },
+                           [this](const boards::TurretPosition& e) { onTurretPosition(e); }});
+  }
+  if (beacons_.present) {
+    beacon_board_ = std::make_unique<boards::BeaconBoard>(
+        params_.beacons_board, [this](const boards::BeaconRangeOutput& r) { onBeaconRange(r); });
+  }
 }
 
 bool Driver::clockRunning(Device& device, std::size_t bytes) {
@@ -176,6 +196,7 @@ bool Driver::clockRunning(Device& device, std::size_t bytes) {
 void Driver::startTransports() {
   const auto clock = [] { return ros::Time::now().toSec(); };
   const auto make = [&](Device& d, const transport::SerialSettings& s, auto&& feed) {
+    if (!d.present) return;
     d.transport = std::make_unique<transport::SerialTransport>(
         io_.context(), s, clock, [this, &d, feed](const uint8_t* data, std::size_t n, double t) {
           std::lock_guard<std::mutex> lock(d.mutex);
@@ -191,29 +212,39 @@ void Driver::startTransports() {
   make(beacons_, params_.beacon_port,
        [this](const uint8_t* b, std::size_t n, double t) { beacon_board_->onBytes(b, n, t); });
 
-  encoders_.transport->setConnectedHandler([this] {
-    std::lock_guard<std::mutex> lock(encoders_.mutex);
-    encoders_.transport->write(encoder_board_->identRequest());
-  });
-  sonar_.transport->setConnectedHandler([this] { onSonarConnected(); });
-  beacons_.transport->setConnectedHandler([this] {
-    std::lock_guard<std::mutex> lock(beacons_.mutex);
-    beacons_.transport->write(beacon_board_->identRequest());
-  });
-  for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) d->transport->start();
+  if (encoders_.present) {
+    encoders_.transport->setConnectedHandler([this] {
+      std::lock_guard<std::mutex> lock(encoders_.mutex);
+      // The board may have restarted while the link was down: follow its counters afresh.
+      encoder_board_->resetCounters();
+      encoders_.transport->write(encoder_board_->identRequest());
+    });
+  }
+  if (sonar_.present) sonar_.transport->setConnectedHandler([this] { onSonarConnected(); });
+  if (beacons_.present) {
+    beacons_.transport->setConnectedHandler([this] {
+      std::lock_guard<std::mutex> lock(beacons_.mutex);
+      beacons_.transport->write(beacon_board_->identRequest());
+    });
+  }
+  for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) {
+    if (d->transport) d->transport->start();
+  }
 }
 
 void Driver::requestIdents(const ros::TimerEvent&) {
-  {
+  if (encoders_.present) {
     std::lock_guard<std::mutex> lock(encoders_.mutex);
     encoders_.transport->write(encoder_board_->identRequest());
   }
-  {
+  if (sonar_.present) {
     std::lock_guard<std::mutex> lock(sonar_.mutex);
     sonar_.transport->write(sonar_board_->identRequest());
   }
-  std::lock_guard<std::mutex> lock(beacons_.mutex);
-  beacons_.transport->write(beacon_board_->identRequest());
+  if (beacons_.present) {
+    std::lock_guard<std::mutex> lock(beacons_.mutex);
+    beacons_.transport->write(beacon_board_->identRequest());
+  }
 }
 
 void Driver::publishStaticTransforms() {

@@ -38,6 +38,7 @@ class Driver {
   // What every device has: its transport, a lock serialising its handler, activity.
   struct Device {
     std::string name;
+    bool present = true;  // <name>/enabled: false for a robot without this board
     double period = 1.0;  // s between readings (robot.yaml rates)
     std::mutex mutex;
     std::unique_ptr<transport::SerialTransport> transport;
@@ -80,6 +81,9 @@ class Driver {
                         std::string* message);
 
   void diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s, const boards::LinkStats& link);
+  // Adds `diagnose` for the device, or a "not configured" status when it is absent.
+  void addDiagnostics(Device& device,
+                      void (Driver::*diagnose)(diagnostic_updater::DiagnosticStatusWrapper&));
   void diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s);
   void diagnoseCompass(diagnostic_updater::DiagnosticStatusWrapper& s);
   void diagnoseSonar(diagnostic_updater::DiagnosticStatusWrapper& s);

@@ -71,8 +71,19 @@ bool Driver::sendSonarCommand(const std::vector<uint8_t>& bytes, uint8_t type, u
   return true;
 }
 
+namespace {
+
+constexpr const char* kNoSonar = "this robot has no sonar board (sonar/enabled is false)";
+
+}  // namespace
+
 bool Driver::setSonarMode(fusion_msgs::SetSonarMode::Request& req,
                           fusion_msgs::SetSonarMode::Response& res) {
+  if (!sonar_.present) {
+    res.success = false;
+    res.message = kNoSonar;
+    return true;
+  }
   const auto& belt = params_.robot.sonar_belt;
   if (req.pattern > fusion_msgs::SetSonarMode::Request::PATTERN_ALTERNATING) {
     res.success = false;
@@ -104,6 +115,11 @@ bool Driver::setSonarMode(fusion_msgs::SetSonarMode::Request& req,
 
 bool Driver::turretCommand(fusion_msgs::TurretCommand::Request& req,
                            fusion_msgs::TurretCommand::Response& res) {
+  if (!sonar_.present) {
+    res.success = false;
+    res.message = kNoSonar;
+    return true;
+  }
   if (req.turret > fusion_msgs::TurretCommand::Request::TURRET_REAR) {
     res.success = false;
     res.message = "turret must be 0 (front) or 1 (rear)";

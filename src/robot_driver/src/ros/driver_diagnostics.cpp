@@ -67,6 +67,19 @@ static void summarise(diagnostic_updater::DiagnosticStatusWrapper& s,
   *reported = rejected;
 }
 
+void Driver::addDiagnostics(Device& device,
+                            void (Driver::*diagnose)(diagnostic_updater::DiagnosticStatusWrapper&)) {
+  if (device.present) {
+    diagnostics_->add(device.name, this, diagnose);
+    return;
+  }
+  // A robot without this board: said once per report, so a missing board is never silent.
+  diagnostics_->add(device.name, [name = device.name](diagnostic_updater::DiagnosticStatusWrapper& s) {
+    s.summary(diagnostic_msgs::DiagnosticStatus::OK, "not configured (" + name + "/enabled: false)");
+    s.add("configured", false);
+  });
+}
+
 void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {
   std::lock_guard<std::mutex> lock(encoders_.mutex);
   const boards::LinkStats link = encoder_board_->stats();
@@ -74,6 +87,8 @@ void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {
   diagnoseLink(s, link);
   s.add("glitches", encoder_board_->tracker().glitches());
   s.add("counter re-anchorings", encoder_board_->tracker().resyncs());
+  s.add("counter gaps (beyond the unambiguous travel)", encoder_board_->tracker().gaps());
+  s.add("counter resets (link reconnected)", encoder_board_->counterResets());
   s.add("dynamo trusted", encoder_board_->tracker().dynamoTrusted());
   addCounts(s, "rejected", link.rejected);
   summarise(s, *encoders_.transport, encoders_.last_output,

@@ -1,53 +1,97 @@
 #include "driver_params.h"
 
-#include <XmlRpcValue.h>
+#include <ros/console.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
+#include "robot_driver/compass/deviation_table.h"
+#include "robot_driver/config/yaml_reader.h"
 #include "robot_driver/encoders/wheel_counter_tracker.h"
 
 namespace robot_driver {
 namespace ros_adapter {
 namespace {
 
+// Typed access by slash-separated key ("encoders/speed_margin") that remembers every key
+// it was asked for, so that what is left in the tree is unknown.
 class Params {
  public:
-  explicit Params(const ros::NodeHandle& nh) : nh_(nh) {}
+  Params(const YAML::Node& tree, const std::string& ns) : root_(tree, "", ns, '/') {}
 
   template <typename T>
   T get(const std::string& key, const T& fallback) const {
-    T value;
-    return nh_.getParam(key, value) ? value : fallback;
+    const auto [r, leaf] = locate(key);
+    return r.template get<T>(leaf, fallback);
   }
   double positive(const std::string& key, double fallback) const {
-    const double v = get(key, fallback);
-    if (!(v > 0.0) || !std::isfinite(v)) fail(key, "must be a positive number");
-    return v;
+    const auto [r, leaf] = locate(key);
+    return r.positive(leaf, fallback);
   }
   double nonNegative(const std::string& key, double fallback) const {
-    const double v = get(key, fallback);
-    if (!(v >= 0.0) || !std::isfinite(v)) fail(key, "must be zero or positive");
-    return v;
+    const auto [r, leaf] = locate(key);
+    return r.nonNegative(leaf, fallback);
   }
   std::string required(const std::string& key) const {
-    std::string v;
-    if (!nh_.getParam(key, v) || v.empty()) fail(key, "is required");
+    const std::string v = get<std::string>(key, "");
+    if (v.empty()) fail(key, "is required");
     return v;
   }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error("parameter " + nh_.resolveName(key) + " " + what);
+  compass::DeviationTable deviationTable(const std::string& key) const {
+    const auto [r, leaf] = locate(key);
+    return compass::readDeviationTable(r, leaf);
   }
-  const ros::NodeHandle& handle() const { return nh_; }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    const auto [r, leaf] = locate(key);
+    r.fail(leaf, what);
+  }
+  std::string name(const std::string& key) const { return root_.name(key); }
+
+  // Keys of the tree (leaves: scalars and lists) that nothing asked for.
+  std::vector<std::string> unknownKeys() const {
+    std::vector<std::string> unknown;
+    collectUnknown(root_.node(), "", &unknown);
+    return unknown;
+  }
 
  private:
-  ros::NodeHandle nh_;
+  // The map holding `key` and the key's last component. An intermediate key that is not a
+  // map is an error: its children would otherwise all silently take their defaults.
+  std::pair<config::YamlReader, std::string> locate(const std::string& key) const {
+    used_.insert(key);
+    config::YamlReader r = root_;
+    std::string rest = key;
+    for (auto slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/')) {
+      const std::string part = rest.substr(0, slash);
+      if (r.has(part) && !r.node()[part].IsMap()) r.fail(part, "must be a map of parameters");
+      r = r.childOrEmpty(part);
+      rest = rest.substr(slash + 1);
+    }
+    return {r, rest};
+  }
+  void collectUnknown(const YAML::Node& node, const std::string& prefix,
+                      std::vector<std::string>* unknown) const {
+    for (const auto& kv : node) {
+      const std::string key = prefix + kv.first.as<std::string>();
+      if (used_.count(key)) continue;
+      if (kv.second.IsMap()) {
+        collectUnknown(kv.second, key + "/", unknown);
+      } else {
+        unknown->push_back(key);
+      }
+    }
+  }
+
+  config::YamlReader root_;
+  mutable std::set<std::string> used_;
 };
 
-transport::SerialSettings readPort(const Params& p, const std::string& ns, unsigned baud,
-                                   double reconnect_period) {
+// The port of a board; required when the board is enabled.
+transport::SerialSettings readPort(const Params& p, const std::string& ns, bool enabled,
+                                   unsigned baud, double reconnect_period) {
   transport::SerialSettings s;
-  s.device = p.required(ns + "/port");
+  s.device = enabled ? p.required(ns + "/port") : p.get<std::string>(ns + "/port", "");
   const int b = p.get(ns + "/baud", static_cast<int>(baud));
   if (b <= 0) p.fail(ns + "/baud", "must be positive");
   s.baud = static_cast<unsigned>(b);
@@ -68,37 +112,6 @@ compass::CorrectionSource readSource(const Params& p, const std::string& key) {
   p.fail(key, "must be auto, configuration or sentence (got '" + v + "')");
 }
 
-double toDouble(XmlRpc::XmlRpcValue& v) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
-  throw std::runtime_error("not a number");
-}
-
-compass::DeviationTable readDeviationTable(const Params& p, const std::string& key) {
-  XmlRpc::XmlRpcValue table;
-  if (!p.handle().getParam(key, table)) return {};
-  if (table.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-    p.fail(key, "must be a list of [sensor_heading_deg, deviation_deg] pairs");
-  }
-  std::vector<std::pair<double, double>> points;
-  for (int i = 0; i < table.size(); ++i) {
-    XmlRpc::XmlRpcValue& row = table[i];
-    try {
-      if (row.getType() != XmlRpc::XmlRpcValue::TypeArray || row.size() != 2) {
-        throw std::runtime_error("not a pair");
-      }
-      points.emplace_back(toDouble(row[0]), toDouble(row[1]));
-    } catch (const std::exception&) {
-      p.fail(key, "entry " + std::to_string(i) + " must be [sensor_heading_deg, deviation_deg]");
-    }
-  }
-  try {
-    return compass::DeviationTable(points);
-  } catch (const std::invalid_argument& e) {
-    p.fail(key, e.what());
-  }
-}
-
 std::set<nmea::HeadingKind> readSentences(const Params& p, const std::string& key) {
   const auto names = p.get<std::vector<std::string>>(key, {"HDG", "HDM", "HDT"});
   std::set<nmea::HeadingKind> kinds;
@@ -113,14 +126,48 @@ std::set<nmea::HeadingKind> readSentences(const Params& p, const std::string& ke
 
 }  // namespace
 
-DriverParams readDriverParams(const ros::NodeHandle& pnh) {
-  const Params p(pnh);
+YAML::Node toYaml(XmlRpc::XmlRpcValue value) {
+  switch (value.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return YAML::Node(static_cast<bool>(value));
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return YAML::Node(static_cast<int>(value));
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return YAML::Node(static_cast<double>(value));
+    case XmlRpc::XmlRpcValue::TypeString:
+      return YAML::Node(static_cast<std::string>(value));
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      YAML::Node list(YAML::NodeType::Sequence);
+      for (int i = 0; i < value.size(); ++i) list.push_back(toYaml(value[i]));
+      return list;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      YAML::Node map(YAML::NodeType::Map);
+      for (auto& kv : value) map[kv.first] = toYaml(kv.second);
+      return map;
+    }
+    default:  // invalid, date-time, binary: nothing the driver reads
+      return YAML::Node(YAML::NodeType::Null);
+  }
+}
+
+DriverParams readDriverParams(const YAML::Node& tree, const std::string& ns,
+                              std::vector<std::string>* warnings) {
+  const Params p(tree, ns);
   DriverParams d;
-  try {
-    d.robot = config::loadRobotDescription(p.required("robot_file"));
-    d.beacons = config::loadBeaconMap(p.required("beacons_file"));
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("robot_driver: ") + e.what());
+  BoardPresence& boards = d.boards;
+  boards.encoders = p.get("encoders/enabled", true);
+  boards.compass = p.get("compass/enabled", true);
+  boards.sonar = p.get("sonar/enabled", true);
+  boards.beacons = p.get("beacons/enabled", true);
+  {
+    const std::string robot_file = p.required("robot_file");
+    d.robot = config::loadRobotDescription(robot_file);
+    // The beacon map only matters to the beacon board.
+    const std::string beacons_file = p.get<std::string>("beacons_file", "");
+    if (boards.beacons || !beacons_file.empty()) {
+      d.beacons = config::loadBeaconMap(p.required("beacons_file"));
+    }
   }
   d.odom_frame = p.get<std::string>("odom_frame", "odom");
   d.publish_odom_tf = p.get("publish_odom_tf", true);
@@ -130,6 +177,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   d.stale_periods = p.positive("stale_periods", 5.0);
   d.command_timeout = p.positive("command_timeout", 1.0);
   d.clock_sync_period = p.positive("clock_sync_period", 2.0);
+  p.positive("diagnostic_period", 1.0);  // read by diagnostic_updater; checked here
 
   boards::BoardLinkConfig link;
   link.use_board_time = p.get("use_board_time", true);
@@ -138,7 +186,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
 
   // Motor / encoder board.
   const config::RobotDescription& r = d.robot;
-  d.encoder_port = readPort(p, "encoders", 115200, reconnect);
+  d.encoder_port = readPort(p, "encoders", boards.encoders, 115200, reconnect);
   boards::EncoderBoardConfig& e = d.encoders;
   e.counts_per_revolution = r.encoders.counts_per_revolution * r.encoders.gear_ratio;
   e.wheel_radius = r.wheels.radius;
@@ -155,8 +203,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   e.limits.resync_after = p.get("encoders/resync_after", 3);
   if (e.limits.resync_after < 1) p.fail("encoders/resync_after", "must be at least 1");
   if (const auto error = encoders::checkReadRate(e.limits, r.encoders.read_rate)) {
-    throw std::runtime_error("robot_driver: encoders.read_rate in " + p.required("robot_file") +
-                             ": " + *error);
+    throw std::runtime_error("encoders.read_rate in " + p.required("robot_file") + ": " + *error);
   }
   e.noise.variance_per_metre = p.nonNegative("encoders/variance_per_metre", 1e-4);
   const double metres_per_count = 1.0 / e.limits.counts_per_metre;
@@ -168,7 +215,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   d.cmd_vel_timeout = p.positive("encoders/cmd_vel_timeout", 0.5);
 
   // Compass (NMEA 0183).
-  d.compass_port = readPort(p, "compass", 4800, reconnect);
+  d.compass_port = readPort(p, "compass", boards.compass, 4800, reconnect);
   boards::CompassConfig& c = d.compass;
   const auto talkers = p.get<std::vector<std::string>>("compass/talkers", {"HC"});
   c.talkers = std::set<std::string>(talkers.begin(), talkers.end());
@@ -183,11 +230,11 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   c.conversion.variation_source = readSource(p, "compass/variation_source");
   c.conversion.hdm_is_deviation_corrected = p.get("compass/hdm_is_deviation_corrected", false);
   c.conversion.yaw_stddev = p.positive("compass/yaw_stddev", 0.0175);
-  c.conversion.deviation = readDeviationTable(p, "compass/deviation_table");
+  c.conversion.deviation = p.deviationTable("compass/deviation_table");
   d.roll_pitch_variance = p.positive("compass/roll_pitch_variance", 1e6);
 
   // Sonar board.
-  d.sonar_port = readPort(p, "sonar", 115200, reconnect);
+  d.sonar_port = readPort(p, "sonar", boards.sonar, 115200, reconnect);
   d.sonar.turret_step_deg = r.turrets.step_deg;
   d.sonar.link = link;
   const std::string pattern = p.get<std::string>("sonar/pattern", "circular");
@@ -207,11 +254,33 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   }
 
   // Beacon board.
-  d.beacon_port = readPort(p, "beacons", 115200, reconnect);
+  d.beacon_port = readPort(p, "beacons", boards.beacons, 115200, reconnect);
   d.beacons_board.emitters = d.beacons.emitters.size();
   d.beacons_board.max_range = p.positive("beacons/max_range", 30.0);
   d.beacons_board.link = link;
+
+  if (warnings) {
+    for (const auto& key : p.unknownKeys()) {
+      warnings->push_back("unknown parameter " + p.name(key) + " (ignored; misspelt?)");
+    }
+  }
   return d;
+}
+
+DriverParams readDriverParams(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue tree;
+  if (!pnh.getParam(pnh.getNamespace(), tree)) {
+    throw std::runtime_error("robot_driver: no parameters in " + pnh.getNamespace() +
+                             " (load config/driver.yaml)");
+  }
+  std::vector<std::string> warnings;
+  try {
+    DriverParams d = readDriverParams(toYaml(tree), pnh.getNamespace(), &warnings);
+    for (const auto& w : warnings) ROS_WARN("robot_driver: %s", w.c_str());
+    return d;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("robot_driver: ") + e.what());
+  }
 }
 
 }  // namespace ros_adapter

@@ -1,10 +1,15 @@
 #pragma once
 // Reads the driver's parameters (config/driver.yaml, config/compass.yaml, documented there)
-// into the core configurations. A bad value is an std::runtime_error naming the parameter.
+// into the core configurations. A missing, bad or wrong-typed value is an
+// std::runtime_error naming the parameter, never a silent default; an unknown key is a
+// warning naming it (a misspelt key would otherwise leave its default in place unnoticed).
 
+#include <XmlRpcValue.h>
 #include <ros/node_handle.h>
+#include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "robot_driver/boards/beacon_board.h"
 #include "robot_driver/boards/compass_device.h"
@@ -18,7 +23,14 @@
 namespace robot_driver {
 namespace ros_adapter {
 
+// Which boards the robot has (`<board>/enabled`): an absent board has no port, publishes
+// nothing and is reported on /diagnostics as not configured.
+struct BoardPresence {
+  bool encoders = true, compass = true, sonar = true, beacons = true;
+};
+
 struct DriverParams {
+  BoardPresence boards;
   config::RobotDescription robot;
   config::BeaconMap beacons;
   std::string odom_frame = "odom";
@@ -42,6 +54,16 @@ struct DriverParams {
   double clock_sync_period = 2.0;  // s between IDENT requests (clock synchronisation)
 };
 
+// The parameter tree of a namespace, as the parameter server returns it, as YAML (types
+// kept: booleans, integers, doubles, strings, lists, maps).
+YAML::Node toYaml(XmlRpc::XmlRpcValue value);
+
+// Reads the parameters from the tree of the private namespace `ns` (which names the keys in
+// errors: "/robot_driver/encoders/speed_margin"). `warnings` gets one line per unknown key.
+DriverParams readDriverParams(const YAML::Node& tree, const std::string& ns,
+                              std::vector<std::string>* warnings);
+
+// Fetches ~ from the parameter server, reads it and logs the warnings.
 DriverParams readDriverParams(const ros::NodeHandle& pnh);
 
 }  // namespace ros_adapter

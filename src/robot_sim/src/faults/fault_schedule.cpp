@@ -4,9 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robot_sim/common/yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 
 const char* toString(FaultType type) {
   switch (type) {
@@ -50,8 +52,10 @@ FaultSchedule::FaultSchedule(std::vector<Fault> faults) : faults_(std::move(faul
 
 FaultSchedule FaultSchedule::load(const std::string& path) {
   const YamlReader doc = YamlReader::loadFile(path);
+  doc.expectKeys({"faults"});
   std::vector<Fault> faults;
   for (const auto& item : doc.sequence("faults")) {
+    item.expectKeys({"sensor", "type", "start", "end", "value", "direction"});
     Fault f;
     f.sensor = item.get<std::string>("sensor");
     const std::string type = item.get<std::string>("type");

@@ -1,9 +1,11 @@
 #include "robot_sim/robot/robot_description.h"
 
 #include "robot_driver/config/robot_description.h"
-#include "robot_sim/common/yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 
 std::vector<Eigen::Vector2d> RobotDescription::footprint(const Pose2& pose) const {
   const double hl = length / 2, hw = width / 2;

@@ -15,12 +15,14 @@
 #include "direct_topics.h"
 #include "robot_driver/config/robot_description.h"
 #include "robot_driver/emulation/board_emulators.h"
-#include "robot_sim/common/yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 #include "robot_sim/sim/real_time_pacer.h"
 #include "robot_sim/sim/simulator.h"
 #include "sim_topics.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 namespace {
 
 namespace emu = robot_driver::emulation;

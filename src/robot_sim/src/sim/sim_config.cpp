@@ -1,8 +1,10 @@
 #include "robot_sim/sim/sim_config.h"
 
-#include "robot_sim/common/yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 
 SimConfig defaultSimConfig(const RobotDescription& robot) {
   SimConfig c;
@@ -32,20 +34,7 @@ void readSonar(const YamlReader& s, SonarParameters& p) {
 }  // namespace
 
 robot_driver::compass::DeviationTable loadDeviationTable(const std::string& path) {
-  const YamlReader doc = YamlReader::loadFile(path);
-  std::vector<std::pair<double, double>> points;
-  if (doc.has("deviation_table") && !doc.node()["deviation_table"].IsNull()) {
-    for (const auto& p : doc.get<std::vector<std::vector<double>>>("deviation_table")) {
-      if (p.size() != 2)
-        throw doc.error("deviation_table entries are [sensor_heading_deg, deviation_deg]");
-      points.emplace_back(p[0], p[1]);
-    }
-  }
-  try {
-    return robot_driver::compass::DeviationTable(points);
-  } catch (const std::invalid_argument& e) {
-    throw doc.error(std::string("deviation_table: ") + e.what());
-  }
+  return robot_driver::compass::readDeviationTable(YamlReader::loadFile(path), "deviation_table");
 }
 
 SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) {

@@ -1,10 +1,12 @@
 #include "robot_sim/world/world_description.h"
 
 #include "robot_driver/config/beacon_map.h"
-#include "robot_sim/common/yaml_reader.h"
+#include "robot_driver/config/yaml_reader.h"
 #include "robot_sim/grid/map_file.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 namespace {
 
 std::string folderOf(const std::string& path) {

@@ -2,6 +2,13 @@
 // The motor/encoder board: wheel samples in (HCTL-2020 counters and dynamo speeds), wheel
 // speed setpoints out. Turns samples into forward-positive wheel counts, wheel angles and
 // speeds, and odometry increments with covariance, integrated into the odom pose.
+//
+// Across a gap (an interval longer than the counters' unambiguous travel, see
+// WheelCounterTracker) the counts add nothing; the increment is the dynamos' estimate (the
+// mean of the two bounding readings times the interval; zero when the dynamos are off or
+// distrusted) with, per wheel, the variance of a uniform distribution over every distance
+// the wheel could have covered, (max_speed x speed_margin x dt)^2 / 3, added to the usual
+// noise: the covariance says the motion is essentially unknown.
 
 #include <cstdint>
 #include <functional>
@@ -61,6 +68,10 @@ class EncoderBoard {
   static std::pair<double, double> wheelSpeeds(double linear, double angular, double track);
 
   std::vector<uint8_t> identRequest();
+  // The serial link was (re)opened: the board may have restarted its counters meanwhile,
+  // so the counters are followed afresh from the next sample (no motion across the outage).
+  void resetCounters();
+  uint64_t counterResets() const { return counter_resets_; }  // that dropped a reference
   LinkStats stats() const { return link_.stats(); }
   const encoders::WheelCounterTracker& tracker() const { return tracker_; }
 
@@ -74,6 +85,8 @@ class EncoderBoard {
   double metres_per_count_;
   bool have_previous_ = false;
   double previous_stamp_ = 0.0;
+  double previous_left_speed_ = 0.0, previous_right_speed_ = 0.0;  // m/s, dynamos
+  uint64_t counter_resets_ = 0;
   encoders::Pose2D pose_;
 };
 

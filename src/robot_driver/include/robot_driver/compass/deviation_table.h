@@ -3,10 +3,14 @@
 // calibration (the robot turned through known headings), east positive, interpolated
 // linearly and periodically over 360 degrees. magnetic = sensor + deviation(sensor).
 
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace robot_driver {
+namespace config {
+class YamlReader;
+}
 namespace compass {
 
 class DeviationTable {
@@ -27,6 +31,10 @@ class DeviationTable {
  private:
   std::vector<std::pair<double, double>> points_;  // sorted by heading
 };
+
+// The table under `key` (compass.yaml's deviation_table; absent or null: no deviation), a
+// list of [sensor_heading_deg, deviation_deg]. Throws std::runtime_error naming the key.
+DeviationTable readDeviationTable(const config::YamlReader& reader, const std::string& key);
 
 // Wraps degrees into [0, 360).
 double wrap360(double deg);

@@ -17,10 +17,16 @@
 // accepted (with its whole motion) and so are the following ones, flagged as dynamo
 // disagreements, until the dynamo agrees with the counts again.
 //
-// Wrap-around: between two samples the counter is ambiguous modulo 2^16. When the robot
-// cannot move half the counter range (32768 counts) in the elapsed time, the shortest
-// signed difference is the motion; otherwise (lost samples at high speed) the dynamo speed
-// picks the candidate nearest to the motion it predicts.
+// Wrap-around: between two samples the counter is ambiguous modulo 2^16. While the robot
+// cannot move half the counter range (32768 counts) in the elapsed time, even at max_speed
+// times the margin, the shortest signed difference is the motion. A longer interval (lost
+// samples, a stalled link) is a gap: the number of wraps cannot be known, so the tracker
+// does not guess it. It re-anchors on the sample, reports kGap with the interval, and adds
+// no counts; the caller decides what motion to report (EncoderBoard: the dynamos' estimate
+// with a covariance covering every reachable motion).
+//
+// reset() forgets the reference (a reconnected link: the board may have been reset while
+// the link was down); the next sample is a first sample again.
 
 #include <cstdint>
 #include <optional>
@@ -54,6 +60,7 @@ class WheelCounterTracker {
     kGlitch,    // rejected; the reference is kept
     kResynced,  // re-anchored after repeated glitches; no motion reported
     kBadStamp,  // stamp not after the last accepted one; rejected
+    kGap,       // interval beyond the unambiguous travel: re-anchored, no counts reported
   };
   struct Update {
     Status status = Status::kFirst;
@@ -72,10 +79,18 @@ class WheelCounterTracker {
   Update update(uint16_t left_raw, uint16_t right_raw, double stamp, double left_speed,
                 double right_speed);
 
+  // Forgets the reference sample; the cumulative counts and the statistics are kept.
+  void reset();
+
+  // s: the longest interval over which the wrap count is unambiguous (half the counter
+  // range at max_speed x speed_margin, less the slack).
+  double unambiguousInterval() const;
+
   int64_t left() const { return left_; }  // forward-positive cumulative counts
   int64_t right() const { return right_; }
   uint64_t glitches() const { return glitches_; }
   uint64_t resyncs() const { return resyncs_; }
+  uint64_t gaps() const { return gaps_; }
   uint64_t dynamoDisagreements() const { return dynamo_disagreements_; }
   bool dynamoTrusted() const { return dynamo_trusted_; }
   const CounterLimits& limits() const { return limits_; }
@@ -88,6 +103,7 @@ class WheelCounterTracker {
   };
   WheelDelta wheelDelta(uint16_t previous, uint16_t current, double dt, double speed,
                         double previous_speed, int direction) const;
+  double travelLimit(double dt) const;  // counts a wheel can move in dt, with the margin
 
   CounterLimits limits_;
   bool initialised_ = false;
@@ -98,6 +114,7 @@ class WheelCounterTracker {
   int consecutive_glitches_ = 0;
   uint64_t glitches_ = 0;
   uint64_t resyncs_ = 0;
+  uint64_t gaps_ = 0;
   bool dynamo_trusted_ = true;
   uint64_t dynamo_disagreements_ = 0;
 };
