@@ -192,9 +192,8 @@ TEST(EncoderBoard, AReconnectResetsTheCountersWithoutGlitchOrMotion) {
   EXPECT_EQ(board.tracker().gaps(), 0u);
   driveStraight(board, seq, t, counts, 0.3, 2);
   ASSERT_EQ(rec.odometry.size(), steps + 2);
-  EXPECT_EQ(rec.wheels.back().left - before, std::llround(40000.0 + 2 * 0.3 * 0.05 *
-                                                           thesisRobot().limits.counts_per_metre) -
-                                                 40000);
+  EXPECT_EQ(rec.wheels.back().left - before,
+            std::llround(40000.0 + 2 * 0.3 * 0.05 * thesisRobot().limits.counts_per_metre) - 40000);
   EXPECT_NEAR(rec.odometry.back().pose.x - pose.x, 2 * 0.3 * 0.05, 2e-3);
 }
 

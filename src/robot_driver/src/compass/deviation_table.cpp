@@ -92,7 +92,8 @@ DeviationTable readDeviationTable(const config::YamlReader& reader, const std::s
       if (!row.IsSequence() || row.size() != 2) throw YAML::Exception(YAML::Mark(), "");
       points.emplace_back(row[0].as<double>(), row[1].as<double>());
     } catch (const YAML::Exception&) {
-      reader.fail(key, "entry " + std::to_string(i) + " must be [sensor_heading_deg, deviation_deg]");
+      reader.fail(key,
+                  "entry " + std::to_string(i) + " must be [sensor_heading_deg, deviation_deg]");
     }
   }
   try {

@@ -79,14 +79,14 @@ TEST(YamlReader, ErrorsNameTheFileTheKeyAndTheRule) {
             path + ": wheels.count = 3 is outside [0, 2]");
   EXPECT_EQ(errorOf([&] { r.sequence("units")[1].finite("x"); }),
             path + ": units[1].x must be a finite number");
-  EXPECT_EQ(errorOf([&] { r.sequence("units", 3); }),
-            path + ": units must list exactly 3 entries");
+  EXPECT_EQ(errorOf([&] { r.sequence("units", 3); }), path + ": units must list exactly 3 entries");
   EXPECT_EQ(errorOf([&] { r.sequence("wheels"); }), path + ": wheels must be a list");
   EXPECT_EQ(std::string(w.error("radius and track disagree").what()),
             path + ": wheels: radius and track disagree");
   EXPECT_EQ(std::string(r.error("empty").what()), path + ": empty");
-  EXPECT_NE(errorOf([] { YamlReader::loadFile("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { YamlReader::loadFile("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml"),
+      std::string::npos);
   EXPECT_NE(errorOf([] { YamlReader::parse("a: [", "the map"); }).find("the map is not valid YAML"),
             std::string::npos);
 }
@@ -97,8 +97,7 @@ TEST(YamlReader, UnknownKeysAreListedAndRejected) {
   EXPECT_EQ(w.unknownKeys({"radius", "count", "name", "enabled"}),
             (std::vector<std::string>{"empty", "list"}));
   EXPECT_NO_THROW(w.expectKeys({"radius", "count", "name", "enabled", "empty", "list"}));
-  EXPECT_EQ(errorOf([&] { r.expectKeys({"wheels"}); }),
-            "units is not a known key (known: wheels)");
+  EXPECT_EQ(errorOf([&] { r.expectKeys({"wheels"}); }), "units is not a known key (known: wheels)");
   EXPECT_EQ(errorOf([&] { r.child("units").expectKeys({"x"}); }), "units: must be a map of keys");
   EXPECT_NO_THROW(w.childOrEmpty("empty").expectKeys({}));
 }

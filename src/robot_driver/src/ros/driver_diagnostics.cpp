@@ -67,17 +67,19 @@ static void summarise(diagnostic_updater::DiagnosticStatusWrapper& s,
   *reported = rejected;
 }
 
-void Driver::addDiagnostics(Device& device,
-                            void (Driver::*diagnose)(diagnostic_updater::DiagnosticStatusWrapper&)) {
+void Driver::addDiagnostics(
+    Device& device, void (Driver::*diagnose)(diagnostic_updater::DiagnosticStatusWrapper&)) {
   if (device.present) {
     diagnostics_->add(device.name, this, diagnose);
     return;
   }
   // A robot without this board: said once per report, so a missing board is never silent.
-  diagnostics_->add(device.name, [name = device.name](diagnostic_updater::DiagnosticStatusWrapper& s) {
-    s.summary(diagnostic_msgs::DiagnosticStatus::OK, "not configured (" + name + "/enabled: false)");
-    s.add("configured", false);
-  });
+  diagnostics_->add(device.name,
+                    [name = device.name](diagnostic_updater::DiagnosticStatusWrapper& s) {
+                      s.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                                "not configured (" + name + "/enabled: false)");
+                      s.add("configured", false);
+                    });
 }
 
 void Driver::diagnoseEncoders(diagnostic_updater::DiagnosticStatusWrapper& s) {

@@ -57,8 +57,7 @@ TEST(DriverParams, AWrongTypeIsAnErrorNamingTheKey) {
        "/robot_driver/encoders/resync_after has the wrong type (expected an integer)"},
       {"", "publish_odom_tf", YAML::Node(1),
        "/robot_driver/publish_odom_tf has the wrong type (expected true or false)"},
-      {"compass", "talkers", YAML::Node("HC"),
-       "/robot_driver/compass/talkers has the wrong type"},
+      {"compass", "talkers", YAML::Node("HC"), "/robot_driver/compass/talkers has the wrong type"},
       {"sonar", "enabled", YAML::Node("no sonar"),
        "/robot_driver/sonar/enabled has the wrong type (expected true or false)"},
       {"", "odom_frame", YAML::Load("[odom]"),
@@ -72,8 +71,7 @@ TEST(DriverParams, AWrongTypeIsAnErrorNamingTheKey) {
     } else {
       tree[c.section][c.key] = c.value;
     }
-    EXPECT_NE(errorOf(tree).find(c.expected), std::string::npos)
-        << c.key << ": " << errorOf(tree);
+    EXPECT_NE(errorOf(tree).find(c.expected), std::string::npos) << c.key << ": " << errorOf(tree);
   }
 }
 

@@ -14,8 +14,8 @@
 
 #include "direct_topics.h"
 #include "robot_driver/config/robot_description.h"
-#include "robot_driver/emulation/board_emulators.h"
 #include "robot_driver/config/yaml_reader.h"
+#include "robot_driver/emulation/board_emulators.h"
 #include "robot_sim/sim/real_time_pacer.h"
 #include "robot_sim/sim/simulator.h"
 #include "sim_topics.h"
