@@ -165,10 +165,18 @@ TEST(WheelCounterTracker, AGapLongerThanTheUnambiguousTravelResynchronisesWithou
 
 TEST(WheelCounterTracker, AStalledThesisRobotLinkIsAGapEvenAtRest) {
   // 10 s without samples: the robot could have driven 15 m; the counters cannot say.
+  struct Sample {
+    uint16_t count;
+    double t, speed;
+    Status status;
+  };
+  const Sample samples[] = {{100, 0.0, 0.0, Status::kFirst},
+                            {100, 10.0, 0.0, Status::kGap},
+                            {110, 10.05, 0.3, Status::kOk}};
   WheelCounterTracker tracker(thesisRobot());
-  tracker.update(100, 100, 0.0, 0.0, 0.0);
-  EXPECT_EQ(tracker.update(100, 100, 10.0, 0.0, 0.0).status, Status::kGap);
-  EXPECT_EQ(tracker.update(110, 110, 10.05, 0.3, 0.3).status, Status::kOk);
+  for (const Sample& s : samples) {
+    EXPECT_EQ(tracker.update(s.count, s.count, s.t, s.speed, s.speed).status, s.status) << s.t;
+  }
   EXPECT_EQ(tracker.left(), 10);
 }
 
