@@ -3,7 +3,7 @@ project(robot_sim)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 set(ROBOT_SIM_CATKIN_COMPONENTS
-  robot_driver fusion_msgs roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
+  robot_driver fusion_core fusion_msgs roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
   visualization_msgs diagnostic_msgs diagnostic_updater tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${ROBOT_SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -43,8 +43,12 @@ foreach(_area ${ROBOT_SIM_CORE_AREAS})
   list(APPEND ROBOT_SIM_CORE_TESTS ${_tests})
 endforeach()
 add_library(robot_sim_core ${ROBOT_SIM_CORE_SOURCES})
-target_include_directories(robot_sim_core SYSTEM PUBLIC ${robot_driver_INCLUDE_DIRS})
-target_link_libraries(robot_sim_core ${ROBOT_DRIVER_CORE_LIBRARY} Eigen3::Eigen yaml-cpp)
+# fusion_core (plain C++17 + Eigen) is the one home of the grid geometry, the cone walk and the
+# map_server loader; robot_driver's core of the robot description and the board conventions.
+target_include_directories(robot_sim_core SYSTEM PUBLIC ${robot_driver_INCLUDE_DIRS}
+  ${fusion_core_INCLUDE_DIRS})
+target_link_libraries(robot_sim_core ${ROBOT_DRIVER_CORE_LIBRARY} ${fusion_core_LIBRARIES}
+  Eigen3::Eigen yaml-cpp)
 set_target_properties(robot_sim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The ROS node: a thin adapter around the core.
@@ -56,7 +60,8 @@ add_dependencies(robot_sim ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   fusion_add_gtest(robot_sim_core_test ${ROBOT_SIM_CORE_TESTS})
-  target_link_libraries(robot_sim_core_test robot_sim_core)
+  # The emulators too: the dead-zone test follows a reading through the board's bytes.
+  target_link_libraries(robot_sim_core_test robot_sim_core ${ROBOT_DRIVER_EMULATION_LIBRARY})
   target_compile_definitions(robot_sim_core_test PRIVATE
     ROBOT_SIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     ROBOT_DESCRIPTION_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../robot_driver/config/robot.yaml")

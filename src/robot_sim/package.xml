@@ -15,6 +15,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>robot_driver</depend>
+  <depend>fusion_core</depend>
   <depend>fusion_msgs</depend>
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>

@@ -19,8 +19,17 @@ motion:
   slip_mean: 0.0                  # fraction of the rim speed lost on the ground (choice)
   slip_stddev: 0.01               # 1 % slip noise per wheel (choice)
   slip_correlation_time: 2.0      # s
-  radius_scale_left: 1.0          # true / nominal effective wheel radius: systematic
-  radius_scale_right: 1.0         #   odometry error when not 1 (choice: none)
+  # Systematic odometry error: the true robot differs from robot.yaml's geometry, which the
+  # driver's dead reckoning uses, so odometry drifts as on a real robot (1.0: none). A wheel's
+  # effective radius is off by tenths of a percent to a percent (tyre wear, load, tolerance),
+  # the contact points' spacing by one or two (tyre width); Borenstein's UMBmark measures such
+  # errors on real robots (choice within those ranges).
+  radius_scale_left: 0.995        # true / nominal effective radius of the left wheel
+  radius_scale_right: 1.007       # of the right wheel
+  track_scale: 1.015              # true / nominal distance between the contact points
+  blocked_wheel_spin: 0.5         # pushing against an obstacle, the wheels spin on the floor
+                                  #   at this fraction of their driven speed: the encoders
+                                  #   count, the robot does not move (0: stall; choice)
   command_timeout: 1.0            # s without a command stops the wheels (6.2.2 watchdog)
 
 wheel_board:                # HCTL-2020 counters and dynamos, one frame
@@ -47,11 +56,23 @@ sonar:                      # belt and turrets; cones, ranges and rates from rob
   belt_phase: 0.05
   pattern: circular         # circular, front_only or alternating; the driver may change it
   # dead_zone: 0.6          # m; default robot.yaml sonar_belt.min_range (0.30); 0.6 is the
-                            #   long-range mode of 6.3.3.2
+                            #   long-range mode of 6.3.3.2. An obstacle nearer than it is
+                            #   reported "too close" (echo, range 0; the driver: -Inf)
   critical_angle_deg: 20.0  # a plane seen further off its normal reflects away (Leonard; choice)
+  # Echo amplitude, dB above the receiver's threshold (docs/simulator.md "Sonar"): an echo is
+  # heard when echo_snr_1m_db - spreading_db_per_decade log10(r) - absorption_db_per_m 2 (r - 1)
+  # - beam_edge_loss_db (off-axis / half cone)^2 (- diffuse_loss_db) + N(0, fluctuation) > 0.
+  echo_snr_1m_db: 30.0          # a plane on the axis at normal incidence, 1 m (choice: a wall
+                                #   on the axis is heard to 5 m, 97 % at 5 m)
+  spreading_db_per_decade: 20.0 # geometric spreading, dB per decade of range (a plane mirror)
+  absorption_db_per_m: 1.3      # air at 40 kHz, 20 C, 50 % humidity, per metre of path
+  beam_edge_loss_db: 20.0       # two-way beam pattern loss at the nominal cone's edge
+                                #   (robot.yaml field_of_view / 2), Gaussian in the angle
+  diffuse_loss_db: 6.0          # corners, edges and posts return less than a plane (choice)
+  amplitude_fluctuation_db: 3.0 # pulse-to-pulse standard deviation (air turbulence; choice)
   range_stddev: 0.01        # m (choice)
   range_stddev_per_metre: 0.01  # extra m per m of range (choice)
-  miss_probability: 0.01    # weak echo not detected (choice)
+  miss_probability: 0.01    # echo lost to interference, beyond the amplitude model (choice)
   spurious_probability: 0.02  # false echo, uniform over the range (choice; 6.3.3.1)
   surface_window_cells: 2   # half-size of the window that fits wall directions (5 x 5 cells)
   corner_eigen_ratio: 0.4   # fits less elongated than this reflect diffusely (corners, posts)

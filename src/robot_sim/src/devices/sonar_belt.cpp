@@ -56,9 +56,10 @@ std::optional<robot_driver::emulation::SonarReading> SonarBelt::fire(uint8_t tra
                                                                      const DeviceContext& c) {
   if (transducer >= transducers_.size()) return std::nullopt;
   const FaultEffect f = c.effect(names_[transducer]);
-  const Echo echo = traceEcho(c.world, transducerPose(transducer, c.drive.pose()), parameters_);
+  const Echo echo = firePulse(c.world, transducerPose(transducer, c.drive.pose()), parameters_,
+                              random_);
   SonarMeasurement m = measureSonar(echo, echo.range, parameters_, random_);
-  if (m.echo) {
+  if (m.echo && !m.too_close) {  // a too-close reading carries no range to bias
     m.range += f.bias;
     if (f.noise_stddev > 0) m.range += fault_random_.gaussian(f.noise_stddev);
   }
@@ -67,6 +68,8 @@ std::optional<robot_driver::emulation::SonarReading> SonarBelt::fire(uint8_t tra
   robot_driver::emulation::SonarReading r;
   r.stamp = c.t;
   r.transducer = transducer;
+  // Too close goes out as an echo at range 0 (board protocol), which the driver publishes
+  // as -Inf (REP-117); a biased range below the dead zone reads the same.
   r.echo = held.second;
   r.range = held.second ? std::max(0.0, held.first) : 0.0;
   return r;

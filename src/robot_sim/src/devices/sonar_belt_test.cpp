@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../testing/test_worlds.h"
+#include "robot_driver/boards/sonar_board.h"
+#include "robot_driver/emulation/reading_encoding.h"
+#include "robot_driver/protocol/frame.h"
+#include "robot_driver/sonar/range_limits.h"
 
 namespace robot_sim {
 namespace {
@@ -44,6 +50,52 @@ TEST(SonarBelt, EachTransducerLooksOutwardsFromItsMount) {
   EXPECT_NEAR(left->range, 5.9 - 3.325, 0.05);
   EXPECT_NEAR(rear->range, 3.0 - 0.325 - 0.1, 0.05);
   EXPECT_FALSE(belt.fire(12, c));
+}
+
+// End to end: an obstacle in the dead zone, through the belt, the board emulator's frame and
+// the driver's sonar board handler, reaches the published Range as -Inf (REP-117 "too close"),
+// never +Inf ("nothing there").
+TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
+  const RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
+  SonarParameters p;
+  p.half_angle = robot.belt_field_of_view / 2;
+  p.min_range = robot.belt_min_range;
+  p.spurious_probability = 0.5;  // a false echo never hides the near one
+  SonarBelt belt(robot, p, Pattern::kCircular, 1);
+  OccupancyGrid g = testing::room(6.0);
+  testing::fillBox(g, 3.5, 2.5, 3.6, 3.5);  // a box 0.175 m ahead of the front transducer
+  World world(g, SurfaceParameters{}, {});
+  DiffDrive drive(robot, MotionParameters{}, {3.0, 3.0, 0.0}, 1);
+  FaultSchedule none;
+
+  namespace rd = robot_driver;
+  std::vector<rd::boards::BeltEcho> decoded;
+  rd::boards::SonarBoard board({}, {[&](const rd::boards::BeltEcho& e) { decoded.push_back(e); },
+                                    nullptr, nullptr});
+  for (int k = 0; k < 20; ++k) {
+    const DeviceContext c{1.0 + k, world, drive, none};
+    const auto reading = belt.fire(0, c);
+    ASSERT_TRUE(reading);
+    EXPECT_TRUE(reading->echo);
+    EXPECT_EQ(reading->range, 0.0);
+    const auto bytes = rd::protocol::encodeFrame(
+        rd::protocol::BoardId::kSonar, rd::protocol::msg::kBeltEcho, static_cast<uint8_t>(k),
+        rd::protocol::encode(rd::emulation::toBeltEcho(*reading, 0.0)));
+    board.onBytes(bytes.data(), bytes.size(), c.t);
+  }
+  ASSERT_EQ(decoded.size(), 20u);
+  for (const auto& e : decoded) {
+    const auto kind = rd::sonar::classifyRange(e.echo, e.range, robot.belt_min_range,
+                                               robot.belt_max_range);
+    EXPECT_EQ(kind, rd::sonar::RangeClass::kTooClose);
+    const float published = rd::sonar::rep117Range(kind, e.range);
+    EXPECT_TRUE(std::isinf(published) && published < 0.0f);
+  }
+  // Moved back out of the dead zone the same box is timed.
+  DiffDrive back(robot, MotionParameters{}, {2.7, 3.0, 0.0}, 1);
+  const auto timed = belt.fire(0, {30.0, world, back, none});
+  ASSERT_TRUE(timed && timed->echo);
+  EXPECT_NEAR(timed->range, 3.5 - 2.7 - 0.325, 0.05);
 }
 
 }  // namespace

@@ -32,22 +32,20 @@ Eigen::Vector2d SonarTurret::receiverPosition(std::size_t receiver, const Pose2&
 std::optional<robot_driver::emulation::TurretReading> SonarTurret::fire(const DeviceContext& c) {
   const FaultEffect unit = c.effect(names_);
   const Pose2 emitter = emitterPose(c.drive.pose());
-  const Echo echo = traceEcho(c.world, emitter, sonar_);
+  const Echo echo = firePulse(c.world, emitter, sonar_, random_);
   robot_driver::emulation::TurretReading r;
   r.stamp = c.t;
   r.turret = index_;
   r.angle = mechanism_.angle();
-  // echo.range is measured to the reflecting cell's near face, echo.point is its centre.
-  const double face = echo.found ? (echo.point - emitter.position()).norm() - echo.range : 0.0;
   for (std::size_t i = 0; i < 3; ++i) {
     const FaultEffect f = c.effect(receiver_names_[i]);  // includes the turret's own faults
     const Eigen::Vector2d rx = receiverPosition(i, c.drive.pose());
+    // echo.point is the reflecting point on the surface: half the path emitter -> it -> rx.
     const double path =
-        echo.found
-            ? ((echo.point - emitter.position()).norm() + (echo.point - rx).norm()) / 2 - face
-            : 0.0;
+        echo.found ? ((echo.point - emitter.position()).norm() + (echo.point - rx).norm()) / 2
+                   : 0.0;
     SonarMeasurement m = measureSonar(echo, path, sonar_, random_);
-    if (m.echo) {
+    if (m.echo && !m.too_close) {
       m.range += f.bias;
       if (f.noise_stddev > 0) m.range += fault_random_.gaussian(f.noise_stddev);
     }

@@ -4,6 +4,9 @@
 
 #include <vector>
 
+#include "fusion_core/environment/ray_iterator.h"
+#include "robot_sim/common/random_stream.h"
+
 namespace robot_sim {
 namespace {
 
@@ -62,6 +65,37 @@ TEST(GridLineIterator, ZeroLengthAndNonFiniteSegments) {
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0], (CellIndex{3, 3}));
   EXPECT_TRUE(walk(kGrid, {NAN, 0.3}, {0.5, 0.5}).empty());
+}
+
+// The simulator's ground-truth walk and the fusion's RayIterator are separate code on purpose
+// (grid_line_iterator.h); they must still agree on every cell and every entry distance, for
+// segments inside the grid and for segments that leave it (where the simulator clips).
+TEST(GridLineIterator, AgreesWithTheFusionsRayIterator) {
+  const GridGeometry g(0.05, {-1.3, 0.7}, 120, 80);
+  RandomStream random(3, "line_cross_check");
+  int compared = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const bool leaves = n % 4 == 0;
+    auto point = [&](bool outside) {
+      const double margin = outside ? 2.0 : 0.0;
+      return Eigen::Vector2d(random.uniform(-1.3 - margin, 4.7 + margin),
+                             random.uniform(0.7 - margin, 4.7 + margin));
+    };
+    const Eigen::Vector2d a = point(false), b = point(leaves);
+    std::vector<std::pair<CellIndex, double>> ours, theirs;
+    for (GridLineIterator it(g, a, b); !it.isPastEnd(); ++it) ours.push_back({*it, it.distance()});
+    for (fusion_core::environment::RayIterator it(g.cells(), a.x(), a.y(), b.x(), b.y());
+         !it.isPastEnd(); ++it) {
+      if (g.contains(*it)) theirs.push_back({*it, it.entryDistance()});
+    }
+    ASSERT_EQ(ours.size(), theirs.size()) << "segment " << n;
+    for (std::size_t i = 0; i < ours.size(); ++i) {
+      ASSERT_EQ(ours[i].first, theirs[i].first) << "segment " << n << " cell " << i;
+      ASSERT_NEAR(ours[i].second, theirs[i].second, 1e-9) << "segment " << n << " cell " << i;
+    }
+    compared += static_cast<int>(ours.size());
+  }
+  EXPECT_GT(compared, 50000);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 namespace robot_sim {
 namespace {
 
+// The PGM and YAML parsing itself is fusion_core's (map_server_io_test.cpp); these tests check
+// what the simulator makes of it: cell states, rows and geometry.
 class MapFile : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -17,14 +19,15 @@ class MapFile : public ::testing::Test {
   }
   void TearDown() override { (void)std::system(("rm -rf " + dir_).c_str()); }
   void write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ + "/" + name) << text;
+    std::ofstream(dir_ + "/" + name, std::ios::binary) << text;
   }
   std::string dir_;
 };
 
 TEST_F(MapFile, ReadsMapServerMapsWithTheFirstRowAtTheTop) {
-  GrayImage image{3, 2, {0, 254, 205, 254, 254, 0}};  // top row: occupied, free, unknown
-  writePgm(dir_ + "/m.pgm", image);
+  // Top row: occupied, free, unknown; bottom row: free, free, occupied.
+  write("m.pgm", std::string("P5\n3 2\n255\n") + '\x00' + '\xfe' + '\xcd' + '\xfe' + '\xfe' +
+                     '\x00');
   write("m.yaml",
         "image: m.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
         "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
@@ -35,20 +38,26 @@ TEST_F(MapFile, ReadsMapServerMapsWithTheFirstRowAtTheTop) {
   EXPECT_EQ(g.at({0, 1}), CellState::kOccupied);  // top-left pixel = highest row
   EXPECT_EQ(g.at({1, 1}), CellState::kFree);
   EXPECT_EQ(g.at({2, 1}), CellState::kUnknown);
+  EXPECT_EQ(g.at({0, 0}), CellState::kFree);
   EXPECT_EQ(g.at({2, 0}), CellState::kOccupied);
   EXPECT_EQ(g.geometry().cellAt({1.1, 2.9}), (CellIndex{0, 1}));
+  EXPECT_EQ(g.count(CellState::kOccupied), 2u);
 }
 
 TEST_F(MapFile, NegateAndAsciiPgm) {
   write("a.pgm", "P2\n# comment\n2 1\n255\n0 255\n");
-  write("a.yaml", "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n");
+  write("a.yaml",
+        "image: a.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   const OccupancyGrid g = loadMapYaml(dir_ + "/a.yaml");
   EXPECT_EQ(g.at({0, 0}), CellState::kFree);
   EXPECT_EQ(g.at({1, 0}), CellState::kOccupied);
 }
 
 TEST_F(MapFile, RejectsBadFilesWithTheirName) {
-  write("bad.yaml", "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n");
+  write("bad.yaml",
+        "image: nothere.pgm\nresolution: 0.1\norigin: [0, 0, 0]\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   try {
     loadMapYaml(dir_ + "/bad.yaml");
     FAIL();
@@ -57,14 +66,10 @@ TEST_F(MapFile, RejectsBadFilesWithTheirName) {
   }
   write("nores.yaml", "image: x.pgm\norigin: [0, 0, 0]\n");
   EXPECT_THROW(loadMapYaml(dir_ + "/nores.yaml"), std::runtime_error);
-  write("rot.yaml", "image: x.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n");
+  write("rot.yaml",
+        "image: x.pgm\nresolution: 0.1\norigin: [0, 0, 0.5]\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   EXPECT_THROW(loadMapYaml(dir_ + "/rot.yaml"), std::runtime_error);
-  write("short.pgm", "P5\n4 4\n255\nab");
-  EXPECT_THROW(readPgm(dir_ + "/short.pgm"), std::runtime_error);
-  write("notpgm.pgm", "P6\n1 1\n255\nabc");
-  EXPECT_THROW(readPgm(dir_ + "/notpgm.pgm"), std::runtime_error);
-  write("big.pgm", "P5\n1 1\n65535\nab");
-  EXPECT_THROW(readPgm(dir_ + "/big.pgm"), std::runtime_error);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ DiffDrive::DiffDrive(const RobotDescription& robot, const MotionParameters& para
                      const Pose2& start, uint64_t seed)
     : robot_(robot),
       parameters_(parameters),
+      true_track_(robot.track * parameters.track_scale),
       pose_(start),
       random_(seed, "motion"),
       speed_noise_{{parameters.speed_noise_stddev, parameters.speed_noise_correlation_time},
@@ -62,13 +63,17 @@ void DiffDrive::tick(double dt, const World& world) {
         std::clamp(lagged_[i] + noise * turning, -robot_.max_speed * 1.1, robot_.max_speed * 1.1);
     ground_[i] = rim_[i] * scale[i] * (1.0 - slip);
   }
-  // Contact: a move that would put the footprint into an obstacle stalls the wheels while
-  // the motors keep pushing. A robot that something moved into may still drive away.
+  // Contact: a move that would put the footprint into an obstacle stops the robot while the
+  // motors keep pushing and the wheels spin on the floor. A robot that something moved into
+  // may still drive away.
   const Pose2 next = integrateArc(pose_, linearVelocity(), angularVelocity(), dt);
   const bool was_blocked = blocked_;
   blocked_ = world.collides(robot_.footprint(next)) && !world.collides(robot_.footprint(pose_));
   if (blocked_) {
-    for (int i = 0; i < 2; ++i) rim_[i] = ground_[i] = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      rim_[i] *= parameters_.blocked_wheel_spin;
+      ground_[i] = 0.0;
+    }
     if (!was_blocked) ++collisions_;
   }
 }

@@ -12,11 +12,23 @@ class DiffDriveTest : public ::testing::Test {
   RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
   World world{testing::room(20.0), SurfaceParameters{}, {}};
 
+  // No noise and the true robot exactly robot.yaml's.
   MotionParameters noiseless() const {
+    MotionParameters p = systematicOnly();
+    p.radius_scale_left = p.radius_scale_right = p.track_scale = 1.0;
+    return p;
+  }
+  // No noise, the default systematic errors.
+  MotionParameters systematicOnly() const {
     MotionParameters p;
     p.speed_noise_stddev = 0.0;
     p.slip_stddev = 0.0;
     return p;
+  }
+  // Dead reckoning from the wheel rotations with robot.yaml's radius and track: (distance, yaw).
+  std::pair<double, double> odometry(const DiffDrive& d) const {
+    const double l = d.leftAngle() * robot.wheel_radius, r = d.rightAngle() * robot.wheel_radius;
+    return {(l + r) / 2, (r - l) / robot.track};
   }
   void run(DiffDrive& d, double seconds, double dt = 0.01) {
     for (int i = 0; i < static_cast<int>(std::lround(seconds / dt)); ++i) {
@@ -95,6 +107,61 @@ TEST_F(DiffDriveTest, NoiseIsReproducibleForASeed) {
   EXPECT_DOUBLE_EQ(a.pose().x, b.pose().x);
   EXPECT_DOUBLE_EQ(a.pose().yaw, b.pose().yaw);
   EXPECT_NE(a.pose().x, c.pose().x);
+}
+
+TEST_F(DiffDriveTest, SystematicErrorsAreOnByDefaultAndMakeDeadReckoningDrift) {
+  const MotionParameters p = systematicOnly();
+  EXPECT_NE(p.radius_scale_left, 1.0);
+  EXPECT_NE(p.radius_scale_right, 1.0);
+  EXPECT_NE(p.track_scale, 1.0);
+  // Straight: the wheels turn alike, so odometry says straight on; the right wheel's larger
+  // effective radius turns the robot left.
+  DiffDrive d(robot, p, {2, 10, 0}, 1);
+  d.command(0.4, 0.4);
+  run(d, 10.0);
+  const auto [distance, odometry_yaw] = odometry(d);
+  EXPECT_NEAR(odometry_yaw, 0.0, 1e-9);
+  const double true_yaw = distance * (p.radius_scale_right - p.radius_scale_left) /
+                          (robot.track * p.track_scale);
+  EXPECT_NEAR(d.pose().yaw, true_yaw, 1e-6);
+  EXPECT_GT(d.pose().yaw, 0.01);  // 0.6 degrees over 4 m
+  // Turning in place: odometry with robot.yaml's narrower track overestimates the rotation.
+  DiffDrive t(robot, p, {10, 10, 0}, 1);
+  t.command(-0.2, 0.2);
+  run(t, 3.0);
+  const double truth = t.pose().yaw;
+  const double expected_ratio = 2.0 * p.track_scale / (p.radius_scale_left + p.radius_scale_right);
+  EXPECT_NEAR(odometry(t).second / truth, expected_ratio, 1e-6);
+  EXPECT_GT(odometry(t).second - truth, 0.01);
+}
+
+TEST_F(DiffDriveTest, WheelsSpinAgainstAnObstacle) {
+  MotionParameters p = noiseless();
+  p.blocked_wheel_spin = 0.5;
+  DiffDrive d(robot, p, {18, 10, 0}, 1);
+  d.command(0.5, 0.5);
+  run(d, 5.0);
+  ASSERT_TRUE(d.blocked());
+  const Pose2 stuck = d.pose();
+  const double left = d.leftAngle(), right = d.rightAngle();
+  run(d, 2.0);
+  EXPECT_TRUE(d.blocked());
+  EXPECT_EQ(d.pose().x, stuck.x);  // the robot does not move ...
+  EXPECT_EQ(d.pose().yaw, stuck.yaw);
+  EXPECT_NEAR(d.linearVelocity(), 0.0, 1e-12);
+  // ... while its wheels turn at half the driven speed: the encoders and dynamos see it.
+  EXPECT_NEAR((d.leftAngle() - left) * robot.wheel_radius, 0.5 * 0.5 * 2.0, 1e-3);
+  EXPECT_NEAR((d.rightAngle() - right) * robot.wheel_radius, 0.5 * 0.5 * 2.0, 1e-3);
+  EXPECT_NEAR(d.leftRimSpeed(), 0.25, 1e-3);
+  EXPECT_GT(odometry(d).first, (d.pose().x - 18) + 0.7);  // odometry runs ahead of the truth
+  // Stalling wheels instead: nothing counts.
+  p.blocked_wheel_spin = 0.0;
+  DiffDrive s(robot, p, {18, 10, 0}, 1);
+  s.command(0.5, 0.5);
+  run(s, 5.0);
+  const double stalled = s.leftAngle();
+  run(s, 1.0);
+  EXPECT_EQ(s.leftAngle(), stalled);
 }
 
 TEST(IntegrateArc, MatchesTheCircle) {

@@ -15,6 +15,7 @@
 #include <limits>
 
 #include "robot_driver/compass/heading_converter.h"
+#include "robot_driver/sonar/range_limits.h"
 #include "ros_helpers.h"
 
 namespace robot_sim {
@@ -42,8 +43,10 @@ sensor_msgs::Range range(const std::string& frame, double fov, double min, doubl
   m.field_of_view = static_cast<float>(fov);
   m.min_range = static_cast<float>(min);
   m.max_range = static_cast<float>(max);
-  // REP-117: no echo within the maximum range is +Inf.
-  m.range = echo ? static_cast<float>(value) : std::numeric_limits<float>::infinity();
+  // REP-117 as the driver publishes it: +Inf for no echo within the range, -Inf for an echo
+  // inside the dead zone (the boards report those at range 0).
+  namespace sonar = robot_driver::sonar;
+  m.range = sonar::rep117Range(sonar::classifyRange(echo, value, min, max), value);
   return m;
 }
 

@@ -23,6 +23,14 @@ namespace {
 void readSonar(const YamlReader& s, SonarParameters& p) {
   p.critical_angle =
       degToRad(s.number("critical_angle_deg", radToDeg(p.critical_angle), 0.0, 90.0));
+  p.echo_snr_1m_db = s.number("echo_snr_1m_db", p.echo_snr_1m_db, -100.0, 200.0);
+  p.spreading_db_per_decade =
+      s.number("spreading_db_per_decade", p.spreading_db_per_decade, 0.0, 100.0);
+  p.absorption_db_per_m = s.number("absorption_db_per_m", p.absorption_db_per_m, 0.0, 50.0);
+  p.beam_edge_loss_db = s.number("beam_edge_loss_db", p.beam_edge_loss_db, 0.0, 200.0);
+  p.diffuse_loss_db = s.number("diffuse_loss_db", p.diffuse_loss_db, 0.0, 100.0);
+  p.amplitude_fluctuation_db =
+      s.number("amplitude_fluctuation_db", p.amplitude_fluctuation_db, 0.0, 50.0);
   p.range_stddev = s.number("range_stddev", p.range_stddev, 0.0, 10.0);
   p.range_stddev_per_metre = s.number("range_stddev_per_metre", p.range_stddev_per_metre, 0.0, 1.0);
   p.miss_probability = s.number("miss_probability", p.miss_probability, 0.0, 1.0);
@@ -60,7 +68,7 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   const YamlReader m = doc.childOrEmpty("motion");
   m.expectKeys({"motor_time_constant", "speed_noise_stddev", "speed_noise_correlation_time",
                 "slip_mean", "slip_stddev", "slip_correlation_time", "radius_scale_left",
-                "radius_scale_right", "command_timeout"});
+                "radius_scale_right", "track_scale", "blocked_wheel_spin", "command_timeout"});
   auto& mp = c.motion;
   mp.motor_time_constant = m.number("motor_time_constant", mp.motor_time_constant, 0.0, 10.0);
   mp.speed_noise_stddev = m.number("speed_noise_stddev", mp.speed_noise_stddev, 0.0, 1.0);
@@ -72,6 +80,8 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       m.number("slip_correlation_time", mp.slip_correlation_time, 0.0, 100.0);
   mp.radius_scale_left = m.number("radius_scale_left", mp.radius_scale_left, 0.5, 1.5);
   mp.radius_scale_right = m.number("radius_scale_right", mp.radius_scale_right, 0.5, 1.5);
+  mp.track_scale = m.number("track_scale", mp.track_scale, 0.5, 1.5);
+  mp.blocked_wheel_spin = m.number("blocked_wheel_spin", mp.blocked_wheel_spin, 0.0, 1.0);
   c.command_timeout = m.number("command_timeout", c.command_timeout, 0.0, 1e6);
 
   const YamlReader w = doc.childOrEmpty("wheel_board");
@@ -105,7 +115,9 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       b.number("emitter_clearance", c.beacons.emitter_clearance, 0.0, 5.0);
 
   const YamlReader s = doc.childOrEmpty("sonar");
-  s.expectKeys({"belt_phase", "pattern", "dead_zone", "critical_angle_deg", "range_stddev",
+  s.expectKeys({"belt_phase", "pattern", "dead_zone", "critical_angle_deg", "echo_snr_1m_db",
+                "spreading_db_per_decade", "absorption_db_per_m", "beam_edge_loss_db",
+                "diffuse_loss_db", "amplitude_fluctuation_db", "range_stddev",
                 "range_stddev_per_metre", "miss_probability", "spurious_probability",
                 "surface_window_cells", "corner_eigen_ratio"});
   readSonar(s, c.belt);

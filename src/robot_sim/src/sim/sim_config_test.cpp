@@ -29,6 +29,17 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
   EXPECT_NEAR(c.cameras[0].field_of_view, M_PI / 4, 1e-12);  // 4.7.3
   EXPECT_TRUE(c.route_enabled);
   EXPECT_EQ(c.links.size(), 7u);
+  // Odometry's systematic error is on: radius 0.5-1 %, track 1-2 % off robot.yaml's.
+  EXPECT_GE(std::abs(c.motion.radius_scale_left - 1.0), 0.005);
+  EXPECT_LE(std::abs(c.motion.radius_scale_left - 1.0), 0.01);
+  EXPECT_GE(std::abs(c.motion.radius_scale_right - 1.0), 0.005);
+  EXPECT_LE(std::abs(c.motion.radius_scale_right - 1.0), 0.01);
+  EXPECT_GE(std::abs(c.motion.track_scale - 1.0), 0.01);
+  EXPECT_LE(std::abs(c.motion.track_scale - 1.0), 0.02);
+  EXPECT_GT(c.motion.blocked_wheel_spin, 0.0);
+  // The sonar's amplitude model, the same for the belt and the turrets.
+  EXPECT_DOUBLE_EQ(c.belt.beam_edge_loss_db, 20.0);
+  EXPECT_DOUBLE_EQ(c.turret.amplitude_fluctuation_db, 3.0);
 }
 
 TEST_F(SimConfigTest, DefaultsComeFromTheRobot) {

@@ -1,27 +1,29 @@
 #pragma once
-// The geometry of a 2-D grid in the map_server / nav_msgs convention: cell (0, 0) is the
-// cell whose lower-left corner is the origin; x grows with the column, y with the row.
+// The simulator's grids (the true world, the a-priori map) are bounded images in the
+// map_server / nav_msgs convention. The cell arithmetic is fusion_core's GridGeometry (cell
+// (0, 0) has its lower-left corner at the origin; x grows with the column, y with the row), so
+// the simulator and the fusion index every cell the same way; this class adds the image's
+// width and height and a linear index for the simulator's dense storage.
 
 #include <Eigen/Core>
 #include <cstddef>
 
+#include "fusion_core/environment/grid_geometry.h"
+
 namespace robot_sim {
 
-struct CellIndex {
-  int x = 0;
-  int y = 0;
-  bool operator==(const CellIndex& o) const { return x == o.x && y == o.y; }
-  bool operator!=(const CellIndex& o) const { return !(*this == o); }
-};
+using CellIndex = fusion_core::environment::CellIndex;
 
 class GridGeometry {
  public:
   GridGeometry() = default;
-  // Throws std::invalid_argument for a non-positive resolution or size.
+  // Throws std::invalid_argument for a non-positive resolution or size, or a non-finite origin.
   GridGeometry(double resolution, const Eigen::Vector2d& origin, int width, int height);
 
-  double resolution() const { return resolution_; }
-  const Eigen::Vector2d& origin() const { return origin_; }
+  // The unbounded geometry the fusion's maps use.
+  const fusion_core::environment::GridGeometry& cells() const { return cells_; }
+  double resolution() const { return cells_.resolution(); }
+  Eigen::Vector2d origin() const { return {cells_.originX(), cells_.originY()}; }
   int width() const { return width_; }
   int height() const { return height_; }
   std::size_t size() const { return static_cast<std::size_t>(width_) * height_; }
@@ -30,22 +32,23 @@ class GridGeometry {
     return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
   }
   // The cell that holds a point (it may lie outside the grid).
-  CellIndex cellAt(const Eigen::Vector2d& p) const;
+  CellIndex cellAt(const Eigen::Vector2d& p) const { return cells_.cellOf(p.x(), p.y()); }
   Eigen::Vector2d centre(const CellIndex& c) const {
-    return origin_ + resolution_ * Eigen::Vector2d(c.x + 0.5, c.y + 0.5);
+    return {cells_.centerX(c.x), cells_.centerY(c.y)};
   }
   std::size_t linear(const CellIndex& c) const {
     return static_cast<std::size_t>(c.y) * width_ + c.x;
   }
   // Position in cell units relative to the origin (the grid's own continuous coordinates).
-  Eigen::Vector2d toGrid(const Eigen::Vector2d& p) const { return (p - origin_) / resolution_; }
+  Eigen::Vector2d toGrid(const Eigen::Vector2d& p) const {
+    return (p - origin()) / resolution();
+  }
   Eigen::Vector2d extentMax() const {
-    return origin_ + resolution_ * Eigen::Vector2d(width_, height_);
+    return origin() + resolution() * Eigen::Vector2d(width_, height_);
   }
 
  private:
-  double resolution_ = 1.0;
-  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  fusion_core::environment::GridGeometry cells_{1.0};
   int width_ = 0;
   int height_ = 0;
 };

@@ -3,6 +3,12 @@
 // grid_map's LineIterator but exact for any start and end point, not only cell centres. The
 // segment is clipped to the grid first, so every cell it yields is inside the grid.
 //
+// Kept apart from fusion_core's RayIterator on purpose: this is the simulator's ground truth
+// (the camera's and the beacons' rays against the true world), and the fusion's vision
+// evidence walks its rays with RayIterator. Were both the same code, a cell the walk skipped
+// would be skipped on both sides and no test against the truth could see it.
+// grid_line_iterator_test.cpp cross-checks the two walks cell by cell.
+//
 //   for (GridLineIterator it(geometry, from, to); !it.isPastEnd(); ++it)
 //     if (grid.occupied(*it)) { hit at it.distance(); break; }
 

@@ -2,8 +2,11 @@
 // The differential-drive base: two speed-controlled wheels (150 W motors with dynamos and
 // speed stabilisation, App. C). Each wheel's rotation follows its command with a first-order
 // lag and some speed noise; the ground moves under it less than the rotation says, by the
-// wheel's slip and effective-radius error. The encoders and dynamos measure the rotation,
-// the ground truth is the motion, so odometry drifts as on the real robot.
+// wheel's slip and effective-radius error, and the true distance between the wheels' contact
+// points differs from robot.yaml's track. The encoders and dynamos measure the rotation, the
+// ground truth is the motion, so dead reckoning with robot.yaml's geometry drifts
+// systematically, as on the real robot. Against an obstacle the wheels spin on the floor:
+// the encoders count while the robot does not move.
 
 #include <cstdint>
 
@@ -21,8 +24,13 @@ struct MotionParameters {
   double slip_mean = 0.0;                     // fraction of the rim speed lost on the ground
   double slip_stddev = 0.01;
   double slip_correlation_time = 2.0;  // s
-  double radius_scale_left = 1.0;      // effective / nominal wheel radius
-  double radius_scale_right = 1.0;
+  // Systematic odometry error (config/sim.yaml; 1.0 for none): true / robot.yaml.
+  double radius_scale_left = 0.995;  // effective wheel radius
+  double radius_scale_right = 1.007;
+  double track_scale = 1.015;  // distance between the wheels' contact points
+  // While the robot pushes against an obstacle its wheels turn at this fraction of the speed
+  // the motors drive them at (0: they stall, 1: they spin freely on the floor).
+  double blocked_wheel_spin = 0.5;
 };
 
 class DiffDrive {
@@ -46,7 +54,7 @@ class DiffDrive {
   double rightAngle() const { return angle_[1]; }
   // Body velocity over the ground: forward (m/s) and yaw rate (rad/s).
   double linearVelocity() const { return (ground_[0] + ground_[1]) / 2; }
-  double angularVelocity() const { return (ground_[1] - ground_[0]) / robot_.track; }
+  double angularVelocity() const { return (ground_[1] - ground_[0]) / true_track_; }
   double commandedLeft() const { return command_[0]; }
   double commandedRight() const { return command_[1]; }
   bool blocked() const { return blocked_; }
@@ -55,6 +63,7 @@ class DiffDrive {
  private:
   RobotDescription robot_;
   MotionParameters parameters_;
+  double true_track_;
   Pose2 pose_;
   RandomStream random_;
   GaussMarkov speed_noise_[2];
