@@ -2,7 +2,12 @@
 """Runs the simulator (with the driver over ptys, or in direct mode) for a stretch of
 simulated time and checks, from the driver's topics and the ground truth:
   - every sensor's rate against robot.yaml (and the camera's against sim.yaml);
-  - the noise of compass, beacons, dynamos and sonar against sim.yaml / robot.yaml;
+  - the published compass yaw (after the driver's deviation correction, the variation and
+    the conversion to REP-103) against the lagged true heading, and against the true yaw at
+    rest;
+  - the noise of beacons, dynamos and sonar against sim.yaml / robot.yaml;
+  - the sonar belt's ranges against the true map: each echo comes from a surface the beam
+    can see (rays cast in the true map, test/sim_sensor_check.py's own geometry);
   - that the encoders follow the true motion;
   - that each scheduled fault (test/sim_sensor_faults.yaml) happens when scheduled;
   - the real-time factor.
@@ -43,6 +48,85 @@ def mean_std(values):
     n = len(values)
     m = sum(values) / n
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / max(1, n - 1))
+
+
+def segment_distance(px, py, ax, ay, bx, by):
+    dx, dy = bx - ax, by - ay
+    n = dx * dx + dy * dy
+    u = 0.0 if n == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / n))
+    return math.hypot(px - ax - u * dx, py - ay - u * dy)
+
+
+class OccupancyMap:
+    """The true world's map_server files, read here (not with the simulator's loader), and
+    rays cast in it cell by cell."""
+
+    def __init__(self, yaml_path):
+        meta = load(yaml_path)
+        image = meta['image']
+        if not image.startswith('/'):
+            image = os.path.join(os.path.dirname(yaml_path), image)
+        with open(image, 'rb') as f:
+            data = f.read()
+        fields, pos = [], 0
+        while len(fields) < 4:  # magic, width, height, maxval; '#' comments between
+            while data[pos:pos + 1].isspace():
+                pos += 1
+            if data[pos:pos + 1] == b'#':
+                pos = data.index(b'\n', pos)
+                continue
+            end = pos
+            while not data[end:end + 1].isspace():
+                end += 1
+            fields.append(data[pos:end])
+            pos = end
+        assert fields[0] == b'P5', 'expected a binary PGM'
+        self.width, self.height, maxval = int(fields[1]), int(fields[2]), int(fields[3])
+        pixels = data[pos + 1:pos + 1 + self.width * self.height]
+        self.resolution = float(meta['resolution'])
+        self.origin = meta['origin'][:2]
+        threshold = float(meta['occupied_thresh'])
+        negate = int(meta.get('negate', 0))
+        self.occupied = set()
+        for row in range(self.height):
+            for col in range(self.width):
+                v = pixels[row * self.width + col] * 255.0 / maxval
+                occ = v / 255.0 if negate else (255.0 - v) / 255.0
+                if occ > threshold:
+                    self.occupied.add((col, self.height - 1 - row))
+
+    def first_hit(self, x, y, angle, reach):
+        """Distance along the ray to the first occupied cell's boundary (Amanatides & Woo)."""
+        res = self.resolution
+        gx, gy = (x - self.origin[0]) / res, (y - self.origin[1]) / res
+        cx, cy = int(math.floor(gx)), int(math.floor(gy))
+        dx, dy = math.cos(angle), math.sin(angle)
+        sx, sy = (1 if dx > 0 else -1), (1 if dy > 0 else -1)
+        tx = ((cx + (sx > 0)) - gx) / dx * res if dx != 0 else math.inf
+        ty = ((cy + (sy > 0)) - gy) / dy * res if dy != 0 else math.inf
+        ddx = res / abs(dx) if dx != 0 else math.inf
+        ddy = res / abs(dy) if dy != 0 else math.inf
+        t = 0.0
+        while t <= reach:
+            if (cx, cy) in self.occupied:
+                return t
+            if tx < ty:
+                t, tx, cx = tx, tx + ddx, cx + sx
+            else:
+                t, ty, cy = ty, ty + ddy, cy + sy
+        return None
+
+    def fan(self, pose, field_of_view, reach, step_deg=0.25):
+        """(off-axis angle, first-hit distance) of rays every step_deg over twice the field of
+        view."""
+        x, y, yaw = pose
+        n = int(field_of_view / math.radians(step_deg))
+        hits = []
+        for k in range(-n, n + 1):
+            d = self.first_hit(x, y, yaw + k * math.radians(step_deg), reach)
+            if d is not None:
+                hits.append((abs(k) * math.radians(step_deg), d))
+        return hits
 
 
 class DeviationTable:
@@ -87,6 +171,7 @@ class SimSensorCheck(unittest.TestCase):
             cls.deviation = []
         world_dir = rospy.get_param('~world_dir')
         cls.world = load(world_dir + '/world.yaml')
+        cls.true_map = OccupancyMap(world_dir + '/' + cls.world.get('map', 'map.yaml'))
         cls.emitters = load(world_dir + '/beacons.yaml')['emitters']
         cls.faults = load(rospy.get_param('~faults'))['faults']
         cls.cameras = rospy.get_param('~cameras', True)
@@ -109,7 +194,7 @@ class SimSensorCheck(unittest.TestCase):
         subs.append(rospy.Subscriber('wheels/joint_states', JointState, keep('joints', lambda m: (
             stamp(m), m.velocity[0], m.velocity[1]))))
         subs.append(rospy.Subscriber('compass/heading', CompassHeading, keep('compass', lambda m: (
-            stamp(m), m.sensor_heading_deg, m.true_heading_deg))))
+            stamp(m), m.sensor_heading_deg, m.true_heading_deg, m.yaw))))
         subs.append(rospy.Subscriber('beacons/ranges', BeaconRange, keep('beacons', lambda m: (
             stamp(m), m.receiver, m.emitter, m.range))))
         subs.append(rospy.Subscriber('sim/faults', FaultState, keep('faults', lambda m: (
@@ -276,13 +361,47 @@ class SimSensorCheck(unittest.TestCase):
             i = bisect.bisect_left(lag_t, t)
             return lagged[i][1] if 0 < i < len(lagged) else None
 
+        def published_yaw_deg(sensor):
+            # What the driver publishes for a sensor heading: the deviation table corrects it to
+            # magnetic, the variation to true north, and REP-103 turns a clockwise heading from
+            # north into a counter-clockwise yaw from east.
+            true = sensor + table.deviation(sensor) + variation
+            return wrap180(90.0 - true)
+
         residuals = []
-        for t, sensor, _ in self.clean(self.data['compass'], self.fault_windows(['compass'])):
+        for t, _, _, yaw in self.clean(self.data['compass'], self.fault_windows(['compass'])):
             e, lo, hi = expected(t), expected(t - self.tolerance), expected(t + self.tolerance)
             if None in (e, lo, hi) or max(abs(wrap180(lo - e)), abs(wrap180(hi - e))) > sigma / 3:
                 continue  # the heading changes too fast for the stamp's accuracy
-            residuals.append(wrap180(sensor - e))
-        self.check_noise('compass', residuals, sigma, 'deg', bias_margin=0.1)
+            residuals.append(wrap180(math.degrees(yaw) - published_yaw_deg(e)))
+        self.check_noise('compass yaw', residuals, sigma, 'deg', bias_margin=0.15)
+
+    def test_compass_yaw_at_rest_is_the_true_yaw(self):
+        """Where no disturbance zone reaches and the lag has settled (or the robot has not moved
+        since the start), the published yaw is the true yaw plus noise: deviation, variation and
+        the REP-103 conversion undo exactly what the simulated compass senses."""
+        zones = self.world.get('magnetic', {}).get('disturbances', [])
+        tau = self.robot['compass']['time_constant']
+        sigma = self.sim['compass']['noise_stddev_deg']
+        moving = [s[0] for s in self.truth if abs(s[4]) > 1e-6 or abs(s[5]) > 1e-6]
+        errors = []
+        for t, _, _, yaw in self.clean(self.data['compass'], self.fault_windows(['compass'])):
+            pose = self.pose_at(t)
+            if pose is None or not self.at_rest(t):
+                continue
+            last_move = max([m for m in moving if m <= t + self.tolerance], default=None)
+            if last_move is not None and t - last_move < 5 * tau:
+                continue  # the lag has not settled
+            if any(math.hypot(pose[0] - z['x'], pose[1] - z['y']) < z['radius'] for z in zones):
+                continue
+            errors.append(wrap180(math.degrees(yaw - pose[2])))
+        self.assertGreaterEqual(len(errors), 8, 'only %d compass readings at rest' % len(errors))
+        m, s = mean_std(errors)
+        rospy.loginfo('compass yaw at rest - true yaw: %.3f +- %.3f deg over %d', m, s,
+                      len(errors))
+        # A wrong variation sign alone would be off by twice the variation (5 degrees here).
+        self.assertLess(abs(m), 4 * sigma / math.sqrt(len(errors)) + 0.15)
+        self.assertLess(s, 2 * sigma)
 
     def true_range(self, t, rx, em):
         pose = self.pose_at(t)
@@ -354,6 +473,79 @@ class SimSensorCheck(unittest.TestCase):
         rospy.loginfo('sonar at rest: normalised residual %.3f +- %.3f over %d readings',
                       m, s, len(z))
         self.assertAlmostEqual(s, 1.0, delta=max(0.2, 2.5 / math.sqrt(2 * (len(z) - 1))))
+
+    def belt_pose(self, index, t):
+        pose = self.pose_at(t)
+        if pose is None:
+            return None
+        x, y, yaw = pose
+        u = self.robot['sonar_belt']['transducers'][index]
+        return (x + math.cos(yaw) * u['x'] - math.sin(yaw) * u['y'],
+                y + math.sin(yaw) * u['x'] + math.cos(yaw) * u['y'],
+                yaw + math.radians(u['yaw_deg']))
+
+    def near_moving_obstacle(self, px, py, reach):
+        """True when a moving obstacle's path (any time) comes within reach of (px, py)."""
+        for o in self.world.get('moving_obstacles', []):
+            size = o.get('radius', 0.5 * math.hypot(o.get('length', 0.0), o.get('width', 0.0)))
+            path = o['path'] if len(o['path']) > 1 else o['path'] * 2
+            for (ax, ay), (bx, by) in zip(path, path[1:] + ([path[0]] if o.get('mode') == 'loop'
+                                                           else [])):
+                if segment_distance(px, py, ax, ay, bx, by) < reach + size:
+                    return True
+        return False
+
+    def test_sonar_belt_against_the_true_geometry(self):
+        """Every finite belt range, taken at rest away from moving obstacles, is the distance
+        to a surface the beam reaches: a ray cast in the true map within the beam (out to twice
+        the nominal half-angle, where the echo model's weakest echoes may come from) first hits
+        an occupied cell at that distance, within 4 standard deviations of the range noise.
+        Only the configured spurious echoes may fall elsewhere. The ranges that come from the
+        nearest surface inside the nominal cone (most of them) are unbiased: the range is the
+        distance to the surface, not to a cell centre. A -Inf (too close) reading needs a surface
+        within the dead zone."""
+        sonar = self.sim['sonar']
+        belt = self.robot['sonar_belt']
+        base, per_m = sonar['range_stddev'], sonar['range_stddev_per_metre']
+        min_range = sonar.get('dead_zone', belt['min_range'])
+        max_range, fan = belt['max_range'], belt['field_of_view']
+        surfaces = {}
+        checked, consistent, nearest_residuals, too_close = 0, 0, [], []
+        for i, name in enumerate(self.belt_names):
+            windows = self.fault_windows(['sonar', 'sonar_belt', 'sonar_' + name])
+            for t, r in self.clean(self.data[name], windows):
+                if math.isinf(r) and r > 0 or not self.at_rest(t):
+                    continue
+                pose = self.belt_pose(i, t)
+                if pose is None or self.near_moving_obstacle(pose[0], pose[1], max_range + 0.3):
+                    continue
+                key = tuple(round(v, 4) for v in pose)
+                if key not in surfaces:
+                    surfaces[key] = self.true_map.fan(pose, fan, max_range + 0.3)
+                hits = [d for _, d in surfaces[key]]
+                if math.isinf(r):
+                    too_close.append(min(hits, default=math.inf) < min_range + 0.05)
+                    continue
+                checked += 1
+                tolerance = 4 * (base + per_m * r) + 0.01
+                if abs(min(hits, key=lambda d: abs(d - r), default=math.inf) - r) <= tolerance:
+                    consistent += 1
+                first = min((d for a, d in surfaces[key] if a <= fan / 2), default=math.inf)
+                if abs(r - first) <= tolerance:
+                    nearest_residuals.append(r - first)
+        rospy.loginfo('sonar belt vs true map: %d of %d ranges on a visible surface, %d too close',
+                      consistent, checked, len(too_close))
+        self.assertGreater(checked, 100)
+        self.assertTrue(all(too_close), 'a too-close reading with no surface in the dead zone')
+        allowed = 2 * sonar['spurious_probability'] + 0.02
+        self.assertGreaterEqual(consistent, (1.0 - allowed) * checked,
+                                '%d of %d belt ranges match no surface' % (checked - consistent,
+                                                                            checked))
+        self.assertGreater(len(nearest_residuals), 0.5 * checked)
+        m, sd = mean_std(nearest_residuals)
+        rospy.loginfo('sonar belt: %d ranges from the nearest surface in the cone, %.4f +- %.4f m',
+                      len(nearest_residuals), m, sd)
+        self.assertLess(abs(m), 0.015, 'belt ranges biased by %.3f m' % m)
 
     def test_encoders_follow_the_motion(self):
         ticks = self.data['ticks']
