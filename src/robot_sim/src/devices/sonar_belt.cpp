@@ -56,8 +56,8 @@ std::optional<robot_driver::emulation::SonarReading> SonarBelt::fire(uint8_t tra
                                                                      const DeviceContext& c) {
   if (transducer >= transducers_.size()) return std::nullopt;
   const FaultEffect f = c.effect(names_[transducer]);
-  const Echo echo = firePulse(c.world, transducerPose(transducer, c.drive.pose()), parameters_,
-                              random_);
+  const Echo echo =
+      firePulse(c.world, transducerPose(transducer, c.drive.pose()), parameters_, random_);
   SonarMeasurement m = measureSonar(echo, echo.range, parameters_, random_);
   if (m.echo && !m.too_close) {  // a too-close reading carries no range to bias
     m.range += f.bias;

@@ -70,8 +70,8 @@ TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
 
   namespace rd = robot_driver;
   std::vector<rd::boards::BeltEcho> decoded;
-  rd::boards::SonarBoard board({}, {[&](const rd::boards::BeltEcho& e) { decoded.push_back(e); },
-                                    nullptr, nullptr});
+  rd::boards::SonarBoard board(
+      {}, {[&](const rd::boards::BeltEcho& e) { decoded.push_back(e); }, nullptr, nullptr});
   for (int k = 0; k < 20; ++k) {
     const DeviceContext c{1.0 + k, world, drive, none};
     const auto reading = belt.fire(0, c);
@@ -85,8 +85,8 @@ TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
   }
   ASSERT_EQ(decoded.size(), 20u);
   for (const auto& e : decoded) {
-    const auto kind = rd::sonar::classifyRange(e.echo, e.range, robot.belt_min_range,
-                                               robot.belt_max_range);
+    const auto kind =
+        rd::sonar::classifyRange(e.echo, e.range, robot.belt_min_range, robot.belt_max_range);
     EXPECT_EQ(kind, rd::sonar::RangeClass::kTooClose);
     const float published = rd::sonar::rep117Range(kind, e.range);
     EXPECT_TRUE(std::isinf(published) && published < 0.0f);

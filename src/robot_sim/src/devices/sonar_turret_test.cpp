@@ -29,13 +29,34 @@ TEST_F(SonarTurretTest, ReceiversHearTheEchoByTheirOwnPath) {
   const auto r = front.fire({0.0, world, drive, none});
   ASSERT_TRUE(r);
   ASSERT_TRUE(r->echo[0] && r->echo[1] && r->echo[2]);
-  // The turret sits at x = 5.0; the post's near face about 1.95 m ahead, 0.35 m to the left.
-  EXPECT_NEAR(r->ranges[1], std::hypot(1.95, 0.35), 0.06);
+  // The turret sits at (5.0, 5.0); the post's nearest point is its corner (6.95, 5.30), the
+  // reflecting point of every receiver's path.
+  EXPECT_NEAR(r->ranges[1], std::hypot(1.95, 0.30), 1e-9);
+  EXPECT_NEAR(r->ranges[0], (std::hypot(1.95, 0.30) + std::hypot(1.95, 0.24)) / 2, 1e-9);
   // The left receiver is nearer the post than the right one: triaural bearing.
   EXPECT_LT(r->ranges[0], r->ranges[1]);
   EXPECT_LT(r->ranges[1], r->ranges[2]);
   // Each range is half the path, so the receivers 0.12 m apart differ by 0.06 sin(bearing).
   EXPECT_NEAR(r->ranges[2] - r->ranges[0], 0.06 * std::sin(std::atan2(0.35, 1.95)), 0.004);
+}
+
+TEST_F(SonarTurretTest, AnObstacleInTheDeadZoneIsTooCloseAtEveryReceiver) {
+  OccupancyGrid g = testing::room(10.0);
+  testing::fillBox(g, 5.2, 4.5, 5.3, 5.5);  // 0.2 m ahead of the front turret
+  World world(g, SurfaceParameters{}, {});
+  DiffDrive drive(robot, MotionParameters{}, {4.8, 5.0, 0.0}, 1);
+  SonarParameters p = exact();
+  p.min_range = robot.turret_min_range;
+  p.spurious_probability = 0.3;
+  SonarTurret front(robot, 0, p, TurretParameters{}, 1);
+  for (int k = 0; k < 10; ++k) {
+    const auto r = front.fire({0.6 * k, world, drive, none});
+    ASSERT_TRUE(r);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_TRUE(r->echo[i]) << i;  // an echo at range 0: "too close", not "nothing"
+      EXPECT_EQ(r->ranges[i], 0.0) << i;
+    }
+  }
 }
 
 TEST_F(SonarTurretTest, PointsWhereItIsToldAndTheRearOneLooksBack) {

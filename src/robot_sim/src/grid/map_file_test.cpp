@@ -26,8 +26,8 @@ class MapFile : public ::testing::Test {
 
 TEST_F(MapFile, ReadsMapServerMapsWithTheFirstRowAtTheTop) {
   // Top row: occupied, free, unknown; bottom row: free, free, occupied.
-  write("m.pgm", std::string("P5\n3 2\n255\n") + '\x00' + '\xfe' + '\xcd' + '\xfe' + '\xfe' +
-                     '\x00');
+  write("m.pgm",
+        std::string("P5\n3 2\n255\n") + '\x00' + '\xfe' + '\xcd' + '\xfe' + '\xfe' + '\x00');
   write("m.yaml",
         "image: m.pgm\nresolution: 0.5\norigin: [1.0, 2.0, 0.0]\nnegate: 0\n"
         "occupied_thresh: 0.65\nfree_thresh: 0.196\n");

@@ -121,8 +121,8 @@ std::vector<BeamCell> beamCells(const GridGeometry& g, const Pose2& pose, double
     b.range = nearest.norm();
     if (b.range > max_range) continue;
     b.off_axis = std::atan2(nearest.y(), nearest.x());
-    b.point = pose.position() + Eigen::Vector2d(nearest.x() * c - nearest.y() * s,
-                                                nearest.x() * s + nearest.y() * c);
+    b.point = pose.position() +
+              Eigen::Vector2d(nearest.x() * c - nearest.y() * s, nearest.x() * s + nearest.y() * c);
     b.low = std::max(b.low, -half_angle);
     b.high = std::min(b.high, half_angle);
     cells.push_back(b);

@@ -195,8 +195,8 @@ TEST(BeamCells, HoldsExactlyTheSquaresThatMeetTheSectorByTheirNearestPoint) {
       double nearest = 1e9;
       for (int i = 0; i <= k; ++i) {
         for (int j = 0; j <= k; ++j) {
-          const Eigen::Vector2d q = g.origin() + g.resolution() * Eigen::Vector2d(x + i / double(k),
-                                                                                   y + j / double(k));
+          const Eigen::Vector2d q =
+              g.origin() + g.resolution() * Eigen::Vector2d(x + i / double(k), y + j / double(k));
           const Eigen::Vector2d v = q - pose.position();
           if (v.norm() <= range && std::abs(wrapAngle(std::atan2(v.y(), v.x()) - pose.yaw)) <= half)
             nearest = std::min(nearest, v.norm());

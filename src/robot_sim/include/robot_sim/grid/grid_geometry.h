@@ -40,9 +40,7 @@ class GridGeometry {
     return static_cast<std::size_t>(c.y) * width_ + c.x;
   }
   // Position in cell units relative to the origin (the grid's own continuous coordinates).
-  Eigen::Vector2d toGrid(const Eigen::Vector2d& p) const {
-    return (p - origin()) / resolution();
-  }
+  Eigen::Vector2d toGrid(const Eigen::Vector2d& p) const { return (p - origin()) / resolution(); }
   Eigen::Vector2d extentMax() const {
     return origin() + resolution() * Eigen::Vector2d(width_, height_);
   }

@@ -67,8 +67,8 @@ struct BeamCell {
   CellIndex cell;
   double range = 0.0;  // m, transducer to the nearest point
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
-  double off_axis = 0.0;            // rad, of that point, counter-clockwise positive
-  double low = 0.0, high = 0.0;     // rad, the angular extent of the square inside the beam
+  double off_axis = 0.0;         // rad, of that point, counter-clockwise positive
+  double low = 0.0, high = 0.0;  // rad, the angular extent of the square inside the beam
 };
 
 // The cells whose square meets the sector (apex and axis `pose`, half_angle, max_range) and for
