@@ -53,8 +53,9 @@
         args="--clock --quiet $(arg bag) /map:=/recorded/map /map_updates:=/recorded/map_updates /octomap_binary:=/recorded/octomap_binary /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
 
   <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. It
-       leaves out /clock: a replay publishes its own (the player's clock option). -->
+       leaves out /clock: a replay publishes its own (the player's clock option); and the
+       simulator's measurement record (sim/measured/*, the driver's topics again). -->
   <node if="$(eval mode != 'bag' and record)" pkg="rosbag" type="record" name="recorder"
-        args="$(eval '--all --exclude=/clock --output-name=' + arg('output_dir') + '/mission.bag --duration=' + str(arg('duration') + arg('record_margin')))"
+        args="$(eval '--all --exclude=/clock|/sim/measured/.* --output-name=' + arg('output_dir') + '/mission.bag --duration=' + str(arg('duration') + arg('record_margin')))"
         required="true" output="screen"/>
 </launch>

@@ -43,6 +43,10 @@
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="$(arg start_manager)"/>
   </include>
-  <!-- The ptys appear when the simulator starts: retry opening them quickly. -->
-  <rosparam ns="robot_driver">reconnect_period: 0.2</rosparam>
+  <!-- The ptys appear when the simulator starts: retry opening them quickly. The emulated
+       boards' clocks count simulated time: stamps are their board times, no estimate. -->
+  <rosparam ns="robot_driver">
+    reconnect_period: 0.2
+    board_clock_is_ros_time: true
+  </rosparam>
 </launch>

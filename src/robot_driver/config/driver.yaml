@@ -16,10 +16,16 @@ clock_sync_period: 2.0  # s between IDENT requests; their prompt answers synchro
 diagnostic_period: 1.0  # s between /diagnostics reports (diagnostic_updater)
 
 # Board time: every board frame carries its measurement time on the board's clock. With
-# use_board_time the driver maps it to ROS time (minimum-delay offset over clock_window s),
-# so stamps are measurement times, not arrival times. Off: stamp = arrival - receive_latency.
+# use_board_time the driver maps it to ROS time (docs/robot_driver.md "Time"): the offset of
+# the IDENT round trip with the smallest error bound, capped by the minimum (arrival - board
+# time) over clock_window s, so stamps are measurement times, not arrival times.
+# Off: stamp = arrival - receive_latency.
 use_board_time: true
-clock_window: 30.0      # s
+clock_window: 30.0      # s of one-way samples (arrival - board time) whose minimum bounds the offset
+clock_max_round_trip: 0.05  # s; an IDENT answered later than this is a late sample, rejected
+board_clock_is_ros_time: false  # true: the board clock counts ROS time (the simulator's
+                        #   emulated boards, launch/simulated_robot.launch): stamps are the
+                        #   board times, unwrapped near ros::Time::now(), with no estimate
 receive_latency: 0.0    # s, only used when use_board_time is false
 
 encoders:               # motor / encoder board: HCTL-2020 counters, dynamos, wheel speeds
@@ -43,7 +49,8 @@ compass:                # Azimuth 314AC, NMEA 0183; calibration in config/compas
   talkers: [HC]         # accepted talker IDs (HC: magnetic compass); others are ignored, counted
   sentences: [HDG, HDM, HDT]   # accepted heading sentences; others are ignored, counted
   require_checksum: true       # NMEA 0183 v2+ makes it mandatory; false accepts sentences without
-  latency: 0.0          # s between the heading's measurement and its sentence's first byte
+  latency: 0.0          # s between the heading's measurement and its sentence's '$' (the
+                        #   compass has no clock: stamp = '$' arrival - latency); 0 in simulation
   yaw_stddev: 0.0175    # rad (1 deg): Table 6-1's compass R; the tenths of a degree are unreliable
   roll_pitch_variance: 1.0e6   # rad^2 in compass/imu: the compass does not measure them
 

@@ -41,9 +41,7 @@ void BeaconBoard::onFrame(const p::Frame& f, double receive_time) {
   if (on_range_) on_range_(out);
 }
 
-std::vector<uint8_t> BeaconBoard::identRequest() {
-  return link_.command(p::msg::kRequestIdent, {}, false);
-}
+std::vector<uint8_t> BeaconBoard::identRequest() { return link_.identRequest(); }
 
 }  // namespace boards
 }  // namespace robot_driver

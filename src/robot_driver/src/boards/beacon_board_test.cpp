@@ -50,18 +50,25 @@ TEST(BeaconBoard, RangesAreStampedWithTheirMeasurementTime) {
 TEST(BeaconBoard, IdentAnswersSynchroniseTheClockForLateMeasurements) {
   // Every range reaches the host 0.3 s after its measurement (time of flight, processing);
   // only the prompt IDENT answer shows the true offset.
+  // The request leaves at 70.0010 and is answered (board time 1 ms) at 70.0011: the offset is
+  // 70.00005 s +- 50 us.
   std::vector<BeaconRangeOutput> out;
-  BeaconBoard board({}, [&](const BeaconRangeOutput& r) { out.push_back(r); });
+  BeaconBoardConfig config;
+  config.link.host_clock = [] { return 70.0010; };
+  BeaconBoard board(config, [&](const BeaconRangeOutput& r) { out.push_back(r); });
+  board.identRequest();
   feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kIdent, 0, p::encode(p::Ident{1, 2, 1000})),
        70.0011);
   p::BeaconRange m;
-  m.time_us = 2000000;  // measured at host time 72.0001
+  m.time_us = 2000000;  // measured at host time 72.00005
   m.valid = true;
   m.range_mm = 3000;
   feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 1, p::encode(m)), 72.3001);
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_NEAR(out[0].stamp, 72.0001, 1e-6);
+  EXPECT_NEAR(out[0].stamp, 72.00005, 1e-6);
   EXPECT_EQ(board.stats().time_syncs, 1u);
+  // Aged by 100 ppm over the 2.299 s since the answer.
+  EXPECT_NEAR(board.stats().clock_error_bound, 0.00005 + 1e-4 * 2.299, 1e-9);
   ASSERT_TRUE(board.stats().ident);
   EXPECT_EQ(board.stats().ident->firmware_minor, 2);
 }

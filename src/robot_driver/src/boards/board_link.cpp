@@ -11,7 +11,7 @@ BoardLink::BoardLink(p::BoardId board, const BoardLinkConfig& config, FrameHandl
       on_frame_(std::move(on_frame)),
       decoder_([this](const p::Frame& f) { onFrame(f); },
                [this](p::FrameError e) { stats_.rejected.add(p::frameErrorName(e)); }),
-      clock_(config.clock_window) {}
+      clock_(config.clock) {}
 
 void BoardLink::onBytes(const uint8_t* data, std::size_t size, double receive_time) {
   receive_time_ = receive_time;
@@ -19,8 +19,17 @@ void BoardLink::onBytes(const uint8_t* data, std::size_t size, double receive_ti
 }
 
 double BoardLink::stamp(uint32_t board_us, double receive) {
-  const double host = clock_.toHost(board_us, receive);  // also unwraps the board time
-  return config_.use_board_time ? host : receive - config_.latency;
+  double host = clock_.toHost(board_us, receive);  // also unwraps the board time
+  if (config_.board_clock_is_host_time) host = timing::unwrapNear(board_us, receive);
+  if (!config_.use_board_time) host = receive - config_.latency;
+  if (host >= 0.0) return host;
+  ++stats_.early_stamps;
+  return 0.0;
+}
+
+std::vector<uint8_t> BoardLink::identRequest() {
+  if (config_.host_clock) ident_sent_ = config_.host_clock();
+  return command(p::msg::kRequestIdent, {}, false);
 }
 
 std::vector<uint8_t> BoardLink::command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,
@@ -37,6 +46,7 @@ LinkStats BoardLink::stats() const {
   s.clock_resets = clock_.resets();
   s.clock_offset = clock_.offset();
   s.last_delay = clock_.lastDelay();
+  s.clock_error_bound = clock_.errorBound();
   return s;
 }
 
@@ -58,8 +68,13 @@ void BoardLink::onFrame(const p::Frame& f) {
     const auto d = p::decodeIdent(f.payload);
     if (!d.ok()) return reject(std::string("IDENT: ") + p::payloadErrorName(d.error));
     stats_.ident = *d.value;
-    ++stats_.time_syncs;
-    clock_.toHost(d.value->time_us, receive_time_);  // a prompt answer: a good offset sample
+    if (ident_sent_ && clock_.onRoundTrip(d.value->time_us, *ident_sent_, receive_time_)) {
+      ++stats_.time_syncs;
+    } else {
+      ++stats_.late_time_syncs;
+      if (!ident_sent_) clock_.toHost(d.value->time_us, receive_time_);  // still a bound
+    }
+    ident_sent_.reset();
     return;
   }
   if (f.type == p::msg::kAck) {

@@ -39,6 +39,8 @@ void CompassDevice::onLine(const std::string& line, double stamp) {
   }
   CompassOutput out;
   out.stamp = stamp - config_.latency;
+  // Under simulated time the clock starts near 0: a latency larger than it has no stamp.
+  if (out.stamp < 0.0) return stats_.rejected.add("latency larger than the arrival time");
   out.heading = compass::convert(*h.heading, config_.conversion);
   ++stats_.headings;
   if (on_heading_) on_heading_(out);

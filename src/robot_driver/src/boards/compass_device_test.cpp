@@ -53,6 +53,18 @@ TEST(CompassDevice, PublishesHeadingsAndCountsEverythingElse) {
   EXPECT_EQ(s.headings, 2u);
 }
 
+TEST(CompassDevice, LatencyLargerThanTheClockIsACountedRejection) {
+  CompassConfig c;
+  c.latency = 0.25;
+  Harness h(c);
+  // Simulated time has just started: the '$' arrives at 0.1 s, before the latency elapsed.
+  h.feed("$HCHDM,172.5,M*28\r\n", 0.1);
+  h.feed("$HCHDM,172.5,M*28\r\n", 1.1);
+  ASSERT_EQ(h.out.size(), 1u);
+  EXPECT_NEAR(h.out[0].stamp, 0.85, 1e-12);  // the '$' arrival minus the latency
+  EXPECT_EQ(h.device.stats().rejected.count("latency larger than the arrival time"), 1u);
+}
+
 TEST(CompassDevice, AcceptedTalkersAndSentencesAreConfigurable) {
   CompassConfig c;
   c.talkers = {};  // any talker

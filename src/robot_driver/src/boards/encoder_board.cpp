@@ -105,9 +105,7 @@ std::vector<uint8_t> EncoderBoard::wheelSpeedCommand(double left, double right) 
                        false);
 }
 
-std::vector<uint8_t> EncoderBoard::identRequest() {
-  return link_.command(p::msg::kRequestIdent, {}, false);
-}
+std::vector<uint8_t> EncoderBoard::identRequest() { return link_.identRequest(); }
 
 }  // namespace boards
 }  // namespace robot_driver

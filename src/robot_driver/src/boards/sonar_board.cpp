@@ -90,9 +90,7 @@ std::vector<uint8_t> SonarBoard::turretPointCommand(uint8_t turret, double angle
                        sequence);
 }
 
-std::vector<uint8_t> SonarBoard::identRequest() {
-  return link_.command(p::msg::kRequestIdent, {}, false);
-}
+std::vector<uint8_t> SonarBoard::identRequest() { return link_.identRequest(); }
 
 }  // namespace boards
 }  // namespace robot_driver

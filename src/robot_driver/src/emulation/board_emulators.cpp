@@ -271,5 +271,10 @@ BoardStats BoardEmulators::stats(Board board) const {
   return s;
 }
 
+std::size_t BoardEmulators::unreadBytes(Board board) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->channels[static_cast<std::size_t>(board)].pty->unread();
+}
+
 }  // namespace emulation
 }  // namespace robot_driver

@@ -134,6 +134,24 @@ TEST(BoardEmulators, CompassSpeaksNmea) {
   EXPECT_EQ(parsed.sentence->formatter, "HDG");
 }
 
+TEST(BoardEmulators, UnreadBytesCountWhatTheDriverHasNotReadYet) {
+  BoardEmulators e;
+  DriverEnd driver(e.devicePath(Board::kCompass));
+  ASSERT_TRUE(driver.ok());
+  e.onCompass(CompassReading{1.0, 45.04});
+  const std::size_t sentence = std::string("$HCHDG,45.0,,,,*73\r\n").size();
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), sentence);  // queued
+  e.poll();
+  // In the pty, once the kernel has moved it to the line discipline (asynchronously).
+  for (int i = 0; i < 1000 && e.unreadBytes(Board::kCompass) != sentence; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), sentence);
+  EXPECT_EQ(driver.read(sentence, e).size(), sentence);
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), 0u);
+  EXPECT_EQ(e.unreadBytes(Board::kSonar), 0u);
+}
+
 TEST(BoardEmulators, SonarCommandsReachTheListenerAndAreAcknowledged) {
   Recorder rec;
   BoardEmulators e(&rec);

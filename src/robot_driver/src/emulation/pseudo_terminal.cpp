@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -85,6 +86,13 @@ void PseudoTerminal::flush() {
     pending_.erase(pending_.begin(), pending_.begin() + written);
     bytes_written_ += static_cast<uint64_t>(written);
   }
+}
+
+std::size_t PseudoTerminal::unread() const {
+  // The kept-open slave shares the input queue the driver reads from, and never reads.
+  int queued = 0;
+  if (::ioctl(keeper_->port.native_handle(), FIONREAD, &queued) != 0) queued = 0;
+  return pending_.size() + static_cast<std::size_t>(std::max(queued, 0));
 }
 
 std::vector<uint8_t> PseudoTerminal::readAvailable() {

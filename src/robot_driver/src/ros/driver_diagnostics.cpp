@@ -12,7 +12,10 @@ void Driver::diagnoseLink(diagnostic_updater::DiagnosticStatusWrapper& s,
   s.add("board clock offset (s)", link.clock_offset);
   s.add("last frame delay (s)", link.last_delay);
   s.add("board clock resets", link.clock_resets);
-  s.add("clock synchronisations (IDENT)", link.time_syncs);
+  s.add("clock synchronisations (IDENT round trips)", link.time_syncs);
+  s.add("rejected IDENT answers (late, stale, unrequested)", link.late_time_syncs);
+  s.add("board clock error bound (s)", link.clock_error_bound);
+  s.add("stamps before ROS time 0 (published as 0)", link.early_stamps);
   s.add("firmware", link.ident ? std::to_string(link.ident->firmware_major) + "." +
                                      std::to_string(link.ident->firmware_minor)
                                : std::string("unknown"));

@@ -133,7 +133,10 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
 
   boards::BoardLinkConfig link;
   link.use_board_time = p.get("use_board_time", true);
-  link.clock_window = p.positive("clock_window", 30.0);
+  link.board_clock_is_host_time = p.get("board_clock_is_ros_time", false);
+  link.clock.window = p.positive("clock_window", 30.0);
+  link.clock.max_round_trip = p.positive("clock_max_round_trip", 0.05);
+  link.host_clock = [] { return ros::Time::now().toSec(); };
   link.latency = p.nonNegative("receive_latency", 0.0);
 
   // Motor / encoder board.

@@ -74,6 +74,7 @@ DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::Robo
   }
   turret_joints_ = nh.advertise<sensor_msgs::JointState>("sonar/turrets/joint_states", 20);
   beacons_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
+  if (options_.record_only) return;
   cmd_vel_ = nh.subscribe("cmd_vel", 10, &DirectTopics::onCmdVel, this);
   set_mode_ =
       nh.advertiseService<fusion_msgs::SetSonarMode::Request, fusion_msgs::SetSonarMode::Response>(
@@ -197,6 +198,7 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
   odom.twist.twist.linear.x = (r.left_speed + r.right_speed) / 2;
   odom.twist.twist.angular.z = (r.right_speed - r.left_speed) / robot_.wheels.track;
   odometry_pub_.publish(odom);
+  if (options_.record_only) return;
   tf_.sendTransform(ros_helpers::transform("odom", robot_.base_frame, odometry_.x, odometry_.y, 0.0,
                                            odometry_.yaw, now));
 }
@@ -247,6 +249,7 @@ void DirectTopics::onTurret(const emu::TurretReading& r) {
   joints.name = {unit.name + "_joint"};
   joints.position = {r.angle};
   turret_joints_.publish(joints);
+  if (options_.record_only) return;
   tf_.sendTransform(ros_helpers::transform(robot_.base_frame, robot_.turretFrame(r.turret), unit.x,
                                            unit.y, unit.z, unit.zero_yaw + r.angle,
                                            stamp(r.stamp)));

@@ -3,6 +3,8 @@
 // (docs/INTERFACES.md) from the device readings, with the driver's own ROS-free code for
 // counter tracking, odometry and heading conversion, so both modes give the same data.
 // It also offers the driver's sonar services and publishes the sensor frames' transforms.
+// In pty mode a record-only instance publishes the same topics under sim/measured/, stamped
+// with each reading's measurement instant: the ground truth the driver's stamps are tested on.
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
@@ -26,6 +28,9 @@ struct DirectTopicsOptions {
   double variation_deg = 0.0;
   double yaw_stddev = 0.0175;  // rad, Table 6-1
   robot_driver::encoders::OdometryNoise odometry_noise;
+  // A record of what was measured when (pty mode's sim/measured/...): the topics only, no
+  // cmd_vel, services or transforms, which belong to the driver then.
+  bool record_only = false;
 };
 
 class DirectTopics : public robot_driver::emulation::ReadingSink {

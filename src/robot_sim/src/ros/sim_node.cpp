@@ -10,7 +10,9 @@
 #include <sys/stat.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "direct_topics.h"
 #include "robot_driver/config/robot_description.h"
@@ -31,30 +33,79 @@ struct NodeOptions {
   double clock_step = 0.01;
   double duration = 0.0;
   std::string device_dir = "/tmp/robot_sim";
+  double compass_handoff = 0.05;  // s of wall time, see sim.yaml
 };
+
+// Hands every reading to two sinks: the board emulators and the measurement record.
+class TeeSink : public emu::ReadingSink {
+ public:
+  TeeSink(emu::ReadingSink& a, emu::ReadingSink& b) : a_(a), b_(b) {}
+  void onWheels(const emu::WheelReading& r) override { a_.onWheels(r), b_.onWheels(r); }
+  void onCompass(const emu::CompassReading& r) override { a_.onCompass(r), b_.onCompass(r); }
+  void onSonar(const emu::SonarReading& r) override { a_.onSonar(r), b_.onSonar(r); }
+  void onTurret(const emu::TurretReading& r) override { a_.onTurret(r), b_.onTurret(r); }
+  void onBeacon(const emu::BeaconReading& r) override { a_.onBeacon(r), b_.onBeacon(r); }
+
+ private:
+  emu::ReadingSink& a_;
+  emu::ReadingSink& b_;
+};
+
+// The compass has no board clock: the driver stamps a sentence with its view of /clock when
+// the '$' arrives. So that this view is the measurement instant, the node lets the driver
+// take the new /clock before it writes the sentence, and holds the clock until the driver
+// has read it (at most `timeout` of wall time). Returns false on a timeout.
+bool handOffCompass(emu::BoardEmulators& emulators, double timeout) {
+  using Clock = std::chrono::steady_clock;
+  const auto elapsed = [](Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  };
+  constexpr double kSettle = 0.002;  // s: /clock reaches the driver (two threads) first
+  std::this_thread::sleep_for(std::chrono::duration<double>(std::min(kSettle, timeout)));
+  emulators.poll();
+  // The pty hands written bytes to its reader asynchronously: unread bytes that never showed
+  // within kSettle were taken at once.
+  const auto written = Clock::now();
+  bool seen = false;
+  while (elapsed(written) < timeout) {
+    if (emulators.unreadBytes(emu::Board::kCompass) > 0) {
+      seen = true;
+    } else if (seen || elapsed(written) > kSettle) {
+      return true;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    emulators.poll();
+  }
+  return false;
+}
 
 // sim.yaml's node section, then the node's private parameters on top.
 NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& pnh) {
   NodeOptions o;
   if (!config_file.empty()) {
     const YamlReader node = YamlReader::loadFile(config_file).childOrEmpty("node");
-    node.expectKeys({"output", "real_time_factor", "clock_step", "duration", "device_dir"});
+    node.expectKeys(
+        {"output", "real_time_factor", "clock_step", "duration", "device_dir", "compass_handoff"});
     o.output = node.get<std::string>("output", o.output);
     o.real_time_factor = node.number("real_time_factor", o.real_time_factor, 0.0, 1e6);
     o.clock_step = node.number("clock_step", o.clock_step, 1e-4, 1.0);
     o.duration = node.number("duration", o.duration, 0.0, 1e9);
     o.device_dir = node.get<std::string>("device_dir", o.device_dir);
+    o.compass_handoff = node.number("compass_handoff", o.compass_handoff, 0.0, 1.0);
   }
   pnh.param("output", o.output, o.output);
   pnh.param("real_time_factor", o.real_time_factor, o.real_time_factor);
   pnh.param("clock_step", o.clock_step, o.clock_step);
   pnh.param("duration", o.duration, o.duration);
   pnh.param("device_dir", o.device_dir, o.device_dir);
+  pnh.param("compass_handoff", o.compass_handoff, o.compass_handoff);
   if (o.output != "direct" && o.output != "pty")
     throw std::runtime_error("~output must be direct or pty, not '" + o.output + "'");
-  if (!(o.real_time_factor >= 0.0) || !(o.clock_step > 0.0) || !(o.duration >= 0.0))
+  if (!(o.real_time_factor >= 0.0) || !(o.clock_step > 0.0) || !(o.duration >= 0.0) ||
+      !(o.compass_handoff >= 0.0 && o.compass_handoff <= 1.0))
     throw std::runtime_error(
-        "~real_time_factor, ~clock_step and ~duration must be >= 0 (step > 0)");
+        "~real_time_factor, ~clock_step and ~duration must be >= 0 (step > 0), "
+        "~compass_handoff within [0, 1] s");
   return o;
 }
 
@@ -92,7 +143,12 @@ int run() {
 
   tf2_ros::StaticTransformBroadcaster static_tf;
   std::unique_ptr<emu::BoardEmulators> emulators;
-  std::unique_ptr<DirectTopics> direct;
+  std::unique_ptr<DirectTopics> direct, measured;
+  std::unique_ptr<TeeSink> tee;
+  DirectTopicsOptions d;
+  d.deviation = config.compass.deviation;  // a perfectly calibrated "driver"
+  d.variation_deg = variation;
+  d.yaw_stddev = degToRad(config.compass.noise_stddev_deg);
   if (options.output == "pty") {
     emu::EmulatorOptions eo;
     ::mkdir(options.device_dir.c_str(), 0755);
@@ -104,15 +160,18 @@ int run() {
     eo.turret_step_deg = driver_robot.turrets.step_deg;
     eo.clock = [&sim] { return sim.time(); };  // board time for IDENT answers
     emulators = std::make_unique<emu::BoardEmulators>(&sim, eo);
-    sim.setReadingSink(emulators.get());
+    // The ground truth of every reading, in the driver's topics stamped with the instant it
+    // was taken: sim/measured/<topic> (docs/simulator.md).
+    DirectTopicsOptions record = d;
+    record.record_only = true;
+    ros::NodeHandle record_nh(nh, "sim/measured");
+    measured = std::make_unique<DirectTopics>(record_nh, driver_robot, sim, record, static_tf);
+    tee = std::make_unique<TeeSink>(*emulators, *measured);
+    sim.setReadingSink(tee.get());
     for (emu::Board b : emu::kAllBoards)
       ROS_INFO("robot_sim: %s board on %s (%s)", emu::boardName(b), eo.links[b].c_str(),
                emulators->devicePath(b).c_str());
   } else {
-    DirectTopicsOptions d;
-    d.deviation = config.compass.deviation;  // a perfectly calibrated "driver"
-    d.variation_deg = variation;
-    d.yaw_stddev = degToRad(config.compass.noise_stddev_deg);
     direct = std::make_unique<DirectTopics>(nh, driver_robot, sim, d, static_tf);
     sim.setReadingSink(direct.get());
   }
@@ -167,6 +226,17 @@ int run() {
            options.output.c_str(), options.real_time_factor,
            static_cast<unsigned long long>(config.seed));
   pacer.start(sim.time());
+  // Steps end on a grid (no accumulated rounding); a reading due within a nanosecond of a
+  // step's end (phase + k x period in floating point) belongs to that step.
+  const double step_origin = sim.time();
+  uint64_t steps = 0;
+  uint64_t compass_handoff_timeouts = 0;
+  updater.add("compass handoff", [&](diagnostic_updater::DiagnosticStatusWrapper& s) {
+    s.summary(compass_handoff_timeouts == 0 ? diagnostic_msgs::DiagnosticStatus::OK
+                                            : diagnostic_msgs::DiagnosticStatus::WARN,
+              "the driver read each compass sentence at its measurement instant");
+    s.add("timeouts (a sentence read later)", compass_handoff_timeouts);
+  });
   while (ros::ok()) {
     if (paused) {
       rosgraph_msgs::Clock c;
@@ -178,15 +248,25 @@ int run() {
       if (!paused) pacer.start(sim.time());
       continue;
     }
-    const double t = sim.time() + options.clock_step;
-    sim.advanceTo(t);
+    const double t = step_origin + static_cast<double>(++steps) * options.clock_step;
+    const uint64_t compass_sent =
+        emulators ? emulators->stats(emu::Board::kCompass).messages_sent : 0;
+    // Bytes left from before: no driver reads the compass (yet); do not wait for one.
+    const bool compass_reader = emulators && emulators->unreadBytes(emu::Board::kCompass) == 0;
+    sim.advanceTo(t + 1e-9);
     // The clock first, then the bytes of the readings up to it: a driver that stamps on
     // arrival is then never shown a reading from its future.
     rosgraph_msgs::Clock c;
     c.clock = ros::Time(t);
     clock.publish(c);
     ros::spinOnce();
-    if (emulators) emulators->poll();
+    if (emulators) {
+      const bool compass = emulators->stats(emu::Board::kCompass).messages_sent != compass_sent;
+      if (compass && compass_reader && options.compass_handoff > 0.0 &&
+          !handOffCompass(*emulators, options.compass_handoff))
+        ++compass_handoff_timeouts;
+      emulators->poll();
+    }
     updater.update();
     if (!pacer.wait(t))
       ROS_WARN_THROTTLE(10.0, "robot_sim: cannot keep a real-time factor of %g",

@@ -93,6 +93,8 @@ class BoardEmulators : public ReadingSink {
   void injectBytes(Board board, const std::string& text);
 
   BoardStats stats(Board board) const;
+  // Bytes of `board` the driver has not read yet (queued, or waiting in the pty).
+  std::size_t unreadBytes(Board board) const;
 
  private:
   struct Impl;

@@ -38,6 +38,8 @@ class PseudoTerminal {
   uint64_t bytesWritten() const { return bytes_written_; }
   uint64_t bytesDropped() const { return bytes_dropped_; }
   std::size_t pending() const { return pending_.size(); }
+  // Bytes the driver has not read yet: still queued here or in the pty's input buffer.
+  std::size_t unread() const;
 
  private:
   struct Keeper;

@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Checks that every reading the driver publishes is stamped with its measurement instant.
+
+The simulator (pty mode) records every reading it hands to the board emulators on
+sim/measured/<topic>: the driver's own topics and message types, stamped with the simulated
+instant the reading was taken. This node pairs each driver message with its record, stream by
+stream: in order (a pty is a FIFO, the driver keeps the boards' order) and by content (counts,
+ranges, headings, speeds as the device's encoding rounds them), skipping a few records the
+driver rejected or lost. A stamp off by a whole period therefore pairs with the right record
+and fails; it cannot pass by pairing with a neighbour.
+
+~duration: simulated seconds to record; ~max_error: the bound (s) on |stamp - measurement
+instant|; ~min_real_time_factor: the run must also be this much faster than the wall.
+"""
+import math
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+import yaml
+from fusion_msgs.msg import BeaconRange, CompassHeading, OdometryIncrement, WheelTicks
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Imu, JointState, Range
+from std_srvs.srv import Empty
+
+MAX_SKIP = 3  # records the driver may drop between two of its messages (rejections, losses)
+
+
+def stamp(m):
+    return m.header.stamp.to_sec()
+
+
+def yaw(q):
+    return 2.0 * math.atan2(q.z, q.w)
+
+
+def near_angle(a, b, tol):
+    return abs((a - b + math.pi) % (2 * math.pi) - math.pi) <= tol
+
+
+def same_range(limits):
+    """Ranges as the board encodes them (mm) and the driver classifies them (REP-117)."""
+    lo, hi = limits
+
+    def match(driver, truth):
+        if math.isinf(driver):
+            # +Inf: no echo (or beyond max_range); -Inf: an echo inside the dead zone.
+            return (math.isinf(truth) and truth > 0) or (
+                driver < 0 and truth < lo) or (driver > 0 and truth > hi)
+        return not math.isinf(truth) and abs(driver - truth) <= 0.0011
+    return match
+
+
+class SimStampsCheck(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.duration = rospy.get_param('~duration', 20.0)
+        cls.max_error = rospy.get_param('~max_error', 0.02)
+        cls.min_rtf = rospy.get_param('~min_real_time_factor', 0.0)
+        robot = yaml.safe_load(open(rospy.get_param('~robot_description_file')))
+        radius = robot['wheels']['radius']
+        track = robot['wheels']['track']
+        belt = robot['sonar_belt']
+        turrets = robot['turrets']
+
+        # stream name -> (topic, type, content of a message, do a driver and a record match)
+        streams = {
+            'wheels/ticks': (WheelTicks, lambda m: (m.left_raw, m.right_raw),
+                             lambda a, b: a == b),
+            # The dynamos: mm/s on the wire.
+            'wheels/joint_states': (JointState, lambda m: tuple(m.velocity),
+                                    lambda a, b: all(abs(x - y) * radius <= 0.0006
+                                                     for x, y in zip(a, b))),
+            'odometry/increment': (OdometryIncrement, lambda m: (m.dx, m.dy, m.dtheta),
+                                   lambda a, b: all(abs(x - y) < 1e-9 for x, y in zip(a, b))),
+            'odometry/wheel': (Odometry, lambda m: (m.twist.twist.linear.x,
+                                                    m.twist.twist.angular.z),
+                               lambda a, b: abs(a[0] - b[0]) <= 0.0006
+                               and abs(a[1] - b[1]) * track <= 0.0012),
+            # NMEA prints tenths of a degree.
+            'compass/heading': (CompassHeading, lambda m: m.sensor_heading_deg,
+                                lambda a, b: abs((a - b + 180.0) % 360.0 - 180.0) <= 0.051),
+            'compass/imu': (Imu, lambda m: yaw(m.orientation),
+                            lambda a, b: near_angle(a, b, math.radians(0.08))),
+            'beacons/ranges': (BeaconRange, lambda m: (m.receiver, m.emitter, m.range),
+                               lambda a, b: a[:2] == b[:2] and abs(a[2] - b[2]) <= 0.0011),
+        }
+        belt_match = same_range((belt['min_range'], belt['max_range']))
+        for t in belt['transducers']:
+            streams['sonar/' + t['name']] = (Range, lambda m: m.range, belt_match)
+        turret_match = same_range((turrets['min_range'], turrets['max_range']))
+        for unit in turrets['units']:
+            for rx in unit['receivers']:
+                streams['sonar/%s/%s' % (unit['name'], rx['name'])] = (
+                    Range, lambda m: m.range, turret_match)
+        cls.streams = streams
+
+        cls.lock = threading.Lock()
+        cls.data = {}
+        subs = []
+        for name, (kind, content, _) in streams.items():
+            for side, topic in (('driver', name), ('truth', 'sim/measured/' + name)):
+                cls.data[(side, name)] = []
+
+                def keep(m, key=(side, name), content=content):
+                    with cls.lock:
+                        cls.data[key].append((stamp(m), content(m)))
+                subs.append(rospy.Subscriber(topic, kind, keep, queue_size=1000))
+
+        # Start once every topic is connected and the driver had time to open the ptys.
+        deadline = time.time() + 60.0
+        while time.time() < deadline and not all(s.get_num_connections() > 0 for s in subs):
+            time.sleep(0.1)
+        cls.unconnected = [s.name for s in subs if s.get_num_connections() == 0]
+        rospy.wait_for_service('sim/unpause', timeout=30.0)
+        time.sleep(1.0)
+        rospy.ServiceProxy('sim/unpause', Empty)()
+        wall0 = time.time()
+        deadline = wall0 + 3.0 * cls.duration + 30.0
+        while rospy.get_rostime().to_sec() < cls.duration and time.time() < deadline:
+            time.sleep(0.01)
+        cls.real_time_factor = rospy.get_rostime().to_sec() / max(1e-3, time.time() - wall0)
+        time.sleep(0.5)  # the last readings' bytes and records
+        for s in subs:
+            s.unregister()
+
+    def pair(self, name):
+        """(driver stamp - record stamp) per driver message, and the unpaired count."""
+        match = self.streams[name][2]
+        with self.lock:
+            driver = list(self.data[('driver', name)])
+            truth = list(self.data[('truth', name)])
+        errors, unpaired, j = [], 0, 0
+        for t, content in driver:
+            for k in range(j, min(j + MAX_SKIP + 1, len(truth))):
+                if match(content, truth[k][1]):
+                    errors.append(t - truth[k][0])
+                    j = k + 1
+                    break
+            else:
+                unpaired += 1
+        return errors, unpaired, len(driver), len(truth)
+
+    def test_all_topics_connected(self):
+        self.assertEqual(self.unconnected, [])
+
+    def test_every_stamp_is_the_measurement_instant(self):
+        failures = []
+        for name in sorted(self.streams):
+            errors, unpaired, n_driver, n_truth = self.pair(name)
+            worst = max((abs(e) for e in errors), default=float('nan'))
+            rospy.loginfo('%-28s %4d messages, %4d records, %4d paired, worst |error| %.4f s',
+                          name, n_driver, n_truth, len(errors), worst)
+            if n_truth < 5 or len(errors) < 0.8 * n_truth - 10:
+                failures.append('%s: %d of %d readings paired' % (name, len(errors), n_truth))
+            if unpaired > max(2, 0.02 * n_driver):
+                failures.append('%s: %d messages match no record' % (name, unpaired))
+            if not worst <= self.max_error:
+                failures.append('%s: stamp off by %.4f s (mean %.4f)' % (
+                    name, worst, sum(errors) / max(1, len(errors))))
+        self.assertEqual(failures, [])
+
+    def test_real_time_factor(self):
+        rospy.loginfo('real-time factor %.1f', self.real_time_factor)
+        self.assertGreaterEqual(self.real_time_factor, self.min_rtf)
+
+
+if __name__ == '__main__':
+    rospy.init_node('sim_stamps_check')
+    rostest.rosrun('fusion_bringup', 'sim_stamps_check', SimStampsCheck)
