@@ -8,6 +8,9 @@
   <arg name="min_real_time_factor" default="0"/>
   <arg name="max_error" default="0.02"/>
   <arg name="test_name"/>
+  <!-- To see the test fail: the board-clock estimate instead of the known clock, no handoff. -->
+  <arg name="board_clock_is_ros_time" default="true"/>
+  <arg name="compass_handoff" default="0.05"/>
   <include file="$(dirname)/../launch/simulated_robot.launch">
     <arg name="world" value="lab"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
@@ -15,6 +18,8 @@
     <arg name="paused" value="true"/>
     <arg name="duration" value="$(eval arg('duration') + 10)"/>
   </include>
+  <param name="robot_driver/board_clock_is_ros_time" value="$(arg board_clock_is_ros_time)"/>
+  <param name="robot_sim/compass_handoff" value="$(arg compass_handoff)"/>
   <test test-name="$(arg test_name)" pkg="fusion_bringup" type="sim_stamps_check.py"
         time-limit="120">
     <param name="duration" value="$(arg duration)"/>

@@ -26,6 +26,9 @@ from sensor_msgs.msg import Imu, JointState, Range
 from std_srvs.srv import Empty
 
 MAX_SKIP = 3  # records the driver may drop between two of its messages (rejections, losses)
+# Streams of the encoder board whose content repeats at rest (counts, zero increments): they
+# are told apart by the dynamo speeds of the same sample (wheels/joint_states, same stamp).
+WITH_DYNAMOS = ('wheels/ticks',)
 
 
 def stamp(m):
@@ -61,7 +64,6 @@ class SimStampsCheck(unittest.TestCase):
         cls.min_rtf = rospy.get_param('~min_real_time_factor', 0.0)
         robot = yaml.safe_load(open(rospy.get_param('~robot_description_file')))
         radius = robot['wheels']['radius']
-        track = robot['wheels']['track']
         belt = robot['sonar_belt']
         turrets = robot['turrets']
 
@@ -73,12 +75,6 @@ class SimStampsCheck(unittest.TestCase):
             'wheels/joint_states': (JointState, lambda m: tuple(m.velocity),
                                     lambda a, b: all(abs(x - y) * radius <= 0.0006
                                                      for x, y in zip(a, b))),
-            'odometry/increment': (OdometryIncrement, lambda m: (m.dx, m.dy, m.dtheta),
-                                   lambda a, b: all(abs(x - y) < 1e-9 for x, y in zip(a, b))),
-            'odometry/wheel': (Odometry, lambda m: (m.twist.twist.linear.x,
-                                                    m.twist.twist.angular.z),
-                               lambda a, b: abs(a[0] - b[0]) <= 0.0006
-                               and abs(a[1] - b[1]) * track <= 0.0012),
             # NMEA prints tenths of a degree.
             'compass/heading': (CompassHeading, lambda m: m.sensor_heading_deg,
                                 lambda a, b: abs((a - b + 180.0) % 360.0 - 180.0) <= 0.051),
@@ -96,10 +92,22 @@ class SimStampsCheck(unittest.TestCase):
                 streams['sonar/%s/%s' % (unit['name'], rx['name'])] = (
                     Range, lambda m: m.range, turret_match)
         cls.streams = streams
+        # The odometry comes from the same samples as the ticks (the driver's topics only, to
+        # keep this node's load down at a factor of 20): its stamps must be ticks' stamps.
+        derived = {'odometry/increment': (OdometryIncrement, lambda m: m.start.to_sec()),
+                   'odometry/wheel': (Odometry, lambda m: None)}
+        cls.derived = derived
 
         cls.lock = threading.Lock()
         cls.data = {}
         subs = []
+        for name, (kind, extra) in derived.items():
+            cls.data[('driver', name)] = []
+
+            def keep_derived(m, key=('driver', name), extra=extra):
+                with cls.lock:
+                    cls.data[key].append((stamp(m), extra(m)))
+            subs.append(rospy.Subscriber(name, kind, keep_derived, queue_size=1000))
         for name, (kind, content, _) in streams.items():
             for side, topic in (('driver', name), ('truth', 'sim/measured/' + name)):
                 cls.data[(side, name)] = []
@@ -127,21 +135,35 @@ class SimStampsCheck(unittest.TestCase):
             s.unregister()
 
     def pair(self, name):
-        """(driver stamp - record stamp) per driver message, and the unpaired count."""
+        """(driver stamp - record stamp) and record stamp per paired driver message, the
+        unpaired count, the message and record counts."""
         match = self.streams[name][2]
         with self.lock:
             driver = list(self.data[('driver', name)])
             truth = list(self.data[('truth', name)])
-        errors, unpaired, j = [], 0, 0
+        if name in WITH_DYNAMOS:
+            same = self.streams['wheels/joint_states'][2]
+            with self.lock:
+                speeds = {side: dict(self.data[(side, 'wheels/joint_states')])
+                          for side in ('driver', 'truth')}
+            driver = [(t, (c, speeds['driver'].get(t))) for t, c in driver]
+            truth = [(t, (c, speeds['truth'].get(t))) for t, c in truth]
+            plain = match
+            match = lambda a, b: (plain(a[0], b[0]) and a[1] is not None
+                                  and b[1] is not None and same(a[1], b[1]))
+        errors, stamps, unpaired, j = [], [], 0, 0
         for t, content in driver:
+            if j >= len(truth):
+                break  # the record stopped first
             for k in range(j, min(j + MAX_SKIP + 1, len(truth))):
                 if match(content, truth[k][1]):
                     errors.append(t - truth[k][0])
+                    stamps.append(truth[k][0])
                     j = k + 1
                     break
             else:
                 unpaired += 1
-        return errors, unpaired, len(driver), len(truth)
+        return errors, stamps, unpaired, len(driver), len(truth)
 
     def test_all_topics_connected(self):
         self.assertEqual(self.unconnected, [])
@@ -149,7 +171,7 @@ class SimStampsCheck(unittest.TestCase):
     def test_every_stamp_is_the_measurement_instant(self):
         failures = []
         for name in sorted(self.streams):
-            errors, unpaired, n_driver, n_truth = self.pair(name)
+            errors, paired_stamps, unpaired, n_driver, n_truth = self.pair(name)
             worst = max((abs(e) for e in errors), default=float('nan'))
             rospy.loginfo('%-28s %4d messages, %4d records, %4d paired, worst |error| %.4f s',
                           name, n_driver, n_truth, len(errors), worst)
@@ -158,9 +180,29 @@ class SimStampsCheck(unittest.TestCase):
             if unpaired > max(2, 0.02 * n_driver):
                 failures.append('%s: %d messages match no record' % (name, unpaired))
             if not worst <= self.max_error:
-                failures.append('%s: stamp off by %.4f s (mean %.4f)' % (
-                    name, worst, sum(errors) / max(1, len(errors))))
+                failures.append('%s: stamp off by %.4f s (mean %.4f; %d beyond %.3f s: %s)' % (
+                    name, worst, sum(errors) / max(1, len(errors)),
+                    sum(abs(e) > self.max_error for e in errors), self.max_error,
+                    ' '.join('%+.3f@%.2f' % (e, t) for e, t in zip(errors, paired_stamps)
+                             if abs(e) > self.max_error)[:300]))
         self.assertEqual(failures, [])
+
+    def test_odometry_is_stamped_like_its_samples(self):
+        """odometry/wheel and odometry/increment (stamp and start) carry the stamps of the
+        wheel samples they come from, which the pairing above checks."""
+        with self.lock:
+            ticks = [t for t, _ in self.data[('driver', 'wheels/ticks')]]
+            odometry = {name: list(self.data[('driver', name)]) for name in self.derived}
+        known = set(ticks)
+        last = max(ticks, default=0.0)
+        for name, entries in odometry.items():
+            entries = [e for e in entries if e[0] <= last]  # ticks stop first
+            self.assertGreater(len(entries), 0.8 * len(ticks), name)
+            foreign = [t for t, _ in entries if t not in known]
+            self.assertEqual(foreign, [], '%s: stamps of no wheel sample' % name)
+        starts = [s for _, s in odometry['odometry/increment']]
+        self.assertEqual([s for s in starts if s not in known], [],
+                         'odometry/increment: start of no wheel sample')
 
     def test_real_time_factor(self):
         rospy.loginfo('real-time factor %.1f', self.real_time_factor)

@@ -20,11 +20,19 @@ void BoardLink::onBytes(const uint8_t* data, std::size_t size, double receive_ti
 
 double BoardLink::stamp(uint32_t board_us, double receive) {
   double host = clock_.toHost(board_us, receive);  // also unwraps the board time
-  if (config_.board_clock_is_host_time) host = timing::unwrapNear(board_us, receive);
+  if (config_.board_clock_is_host_time) showed(host = timing::unwrapNear(board_us, receive));
   if (!config_.use_board_time) host = receive - config_.latency;
   if (host >= 0.0) return host;
   ++stats_.early_stamps;
   return 0.0;
+}
+
+void BoardLink::showed(double host_time) {
+  // A board time far behind the newest (a restarted simulation) starts the record anew.
+  const double newest = newest_host_time_.load();
+  if (host_time > newest || host_time < newest - config_.clock.max_backstep) {
+    newest_host_time_.store(host_time);
+  }
 }
 
 std::vector<uint8_t> BoardLink::identRequest() {
@@ -68,6 +76,9 @@ void BoardLink::onFrame(const p::Frame& f) {
     const auto d = p::decodeIdent(f.payload);
     if (!d.ok()) return reject(std::string("IDENT: ") + p::payloadErrorName(d.error));
     stats_.ident = *d.value;
+    if (config_.board_clock_is_host_time) {
+      showed(timing::unwrapNear(d.value->time_us, receive_time_));
+    }
     if (ident_sent_ && clock_.onRoundTrip(d.value->time_us, *ident_sent_, receive_time_)) {
       ++stats_.time_syncs;
     } else {

@@ -51,6 +51,27 @@ TEST(BoardLink, ABoardClockOnHostTimeIsTheStampWhateverTheArrival) {
   EXPECT_LT(estimated.stamps[1], 10.375 - 0.03);
 }
 
+TEST(BoardLink, ABoardClockOnHostTimeShowsHowFarHostTimeHasGot) {
+  BoardLinkConfig c;
+  c.board_clock_is_host_time = true;
+  Harness h(c);
+  h.echo(10.125, 10.09);
+  EXPECT_NEAR(h.link.newestHostTime(), 10.125, 1e-9);
+  h.echo(10.05, 10.2);  // an older measurement reported late does not lower it
+  EXPECT_NEAR(h.link.newestHostTime(), 10.125, 1e-9);
+  feed(h.link,
+       frameBytes(p::BoardId::kSonar, p::msg::kIdent, h.sequence++,
+                  p::encode(p::Ident{1, 0, timing::toBoardMicros(10.3)})),
+       10.2);  // an IDENT answer (announced time) raises it
+  EXPECT_NEAR(h.link.newestHostTime(), 10.3, 1e-9);
+  h.echo(2.0, 2.01);  // a new simulation: far behind, a new record
+  EXPECT_NEAR(h.link.newestHostTime(), 2.0, 1e-9);
+  // The estimate shows nothing.
+  Harness estimated({});
+  estimated.echo(10.125, 10.09);
+  EXPECT_EQ(estimated.link.newestHostTime(), 0.0);
+}
+
 TEST(BoardLink, AStampBeforeTimeZeroIsCountedAndClampedNotThrown) {
   BoardLinkConfig c;
   c.board_clock_is_host_time = true;

@@ -52,6 +52,7 @@ struct Channel {
   std::unique_ptr<PseudoTerminal> pty;
   std::unique_ptr<p::FrameDecoder> decoder;  // null for the compass (NMEA, nothing to decode)
   uint8_t sequence = 0;
+  bool held = false;
   BoardStats stats;
 };
 
@@ -250,7 +251,25 @@ void BoardEmulators::poll() {
     for (const Command& command : commands) command(*listener);
   }
   std::lock_guard<std::mutex> lock(impl_->mutex);
-  for (Channel& c : impl_->channels) c.pty->flush();
+  for (Channel& c : impl_->channels) {
+    if (!c.held) c.pty->flush();
+  }
+}
+
+void BoardEmulators::announceTime(Board board) {
+  if (board == Board::kCompass) return;  // NMEA: no clock to announce
+  const std::optional<double> now =
+      impl_->options.clock ? std::optional<double>(impl_->options.clock()) : std::nullopt;
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const double t = now.value_or(impl_->latest_stamp) + impl_->options.board_clock_offset;
+  impl_->send(impl_->channel(board), p::msg::kIdent,
+              p::encode(p::Ident{impl_->options.firmware_major, impl_->options.firmware_minor,
+                                 timing::toBoardMicros(t)}));
+}
+
+void BoardEmulators::hold(Board board, bool held) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->channel(board).held = held;
 }
 
 void BoardEmulators::injectBytes(Board board, const std::vector<uint8_t>& bytes) {

@@ -117,6 +117,27 @@ TEST(BoardEmulators, WheelReadingBecomesOneFrameOnTheEncoderPty) {
   EXPECT_EQ(e.stats(Board::kEncoders).messages_sent, 1u);
 }
 
+TEST(BoardEmulators, AnnouncesTheTimeAndHoldsABoardsOutput) {
+  EmulatorOptions o;
+  o.clock = [] { return 7.25; };
+  BoardEmulators e(nullptr, o);
+  DriverEnd encoders(e.devicePath(Board::kEncoders));
+  DriverEnd compass(e.devicePath(Board::kCompass));
+  ASSERT_TRUE(encoders.ok() && compass.ok());
+  e.hold(Board::kCompass, true);
+  e.onCompass(CompassReading{7.25, 45.04});
+  e.announceTime(Board::kEncoders);
+  const auto frames = decodeAll(encoders.read(9 + 6, e));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].type, p::msg::kIdent);
+  const auto ident = p::decodeIdent(frames[0].payload);
+  ASSERT_TRUE(ident.ok());
+  EXPECT_EQ(ident.value->time_us, 7250000u);
+  EXPECT_TRUE(compass.read(1, e, 50).empty());  // held
+  e.hold(Board::kCompass, false);
+  EXPECT_EQ(compass.read(20, e).size(), 20u);
+}
+
 TEST(BoardEmulators, CompassSpeaksNmea) {
   EmulatorOptions o;
   o.compass_sentence = CompassSentence::kHdg;

@@ -184,8 +184,9 @@ void Driver::startTransports() {
   };
   make(encoders_, params_.encoder_port,
        [this](const uint8_t* b, std::size_t n, double t) { encoder_board_->onBytes(b, n, t); });
-  make(compass_, params_.compass_port,
-       [this](const uint8_t* b, std::size_t n, double t) { compass_device_->onBytes(b, n, t); });
+  make(compass_, params_.compass_port, [this](const uint8_t* b, std::size_t n, double t) {
+    compass_device_->onBytes(b, n, compassArrival(t));
+  });
   make(sonar_, params_.sonar_port,
        [this](const uint8_t* b, std::size_t n, double t) { sonar_board_->onBytes(b, n, t); });
   make(beacons_, params_.beacon_port,
@@ -201,6 +202,15 @@ void Driver::startTransports() {
     beacons_.transport->write(beacon_board_->identRequest());
   });
   for (Device* d : {&encoders_, &compass_, &sonar_, &beacons_}) d->transport->start();
+}
+
+double Driver::compassArrival(double now) const {
+  // A board clock on ROS time shows how far ROS time has got even when this process has not
+  // yet seen that /clock (a busy machine, a fast simulation): the compass, which has no
+  // clock, is stamped with the later of the two. A board far ahead is another run's.
+  if (!params_.encoders.link.board_clock_is_host_time) return now;
+  const double shown = encoder_board_->newestHostTime();
+  return shown > now && shown < now + 1.0 ? shown : now;
 }
 
 void Driver::requestIdents(const ros::TimerEvent&) {

@@ -53,6 +53,8 @@ class Driver {
   void publishStaticTransforms();
   void startTransports();
   bool clockRunning(Device& device, std::size_t bytes);
+  // The arrival time of compass bytes received at ROS time `now`.
+  double compassArrival(double now) const;
 
   void onWheels(const boards::WheelState& w);
   void onOdometry(const boards::OdometryStep& o);

@@ -51,32 +51,40 @@ class TeeSink : public emu::ReadingSink {
   emu::ReadingSink& b_;
 };
 
-// The compass has no board clock: the driver stamps a sentence with its view of /clock when
-// the '$' arrives. So that this view is the measurement instant, the node lets the driver
-// take the new /clock before it writes the sentence, and holds the clock until the driver
-// has read it (at most `timeout` of wall time). Returns false on a timeout.
-bool handOffCompass(emu::BoardEmulators& emulators, double timeout) {
+// Waits (at most until `deadline`) until the driver has read what is queued for `board`.
+// The pty hands written bytes to its reader asynchronously: bytes that never showed as unread
+// within 5 ms were taken at once.
+bool waitUntilRead(emu::BoardEmulators& emulators, emu::Board board,
+                   std::chrono::steady_clock::time_point deadline) {
   using Clock = std::chrono::steady_clock;
-  const auto elapsed = [](Clock::time_point since) {
-    return std::chrono::duration<double>(Clock::now() - since).count();
-  };
-  constexpr double kSettle = 0.002;  // s: /clock reaches the driver (two threads) first
-  std::this_thread::sleep_for(std::chrono::duration<double>(std::min(kSettle, timeout)));
-  emulators.poll();
-  // The pty hands written bytes to its reader asynchronously: unread bytes that never showed
-  // within kSettle were taken at once.
   const auto written = Clock::now();
   bool seen = false;
-  while (elapsed(written) < timeout) {
-    if (emulators.unreadBytes(emu::Board::kCompass) > 0) {
+  while (Clock::now() < deadline) {
+    emulators.poll();
+    if (emulators.unreadBytes(board) > 0) {
       seen = true;
-    } else if (seen || elapsed(written) > kSettle) {
+    } else if (seen || Clock::now() - written > std::chrono::milliseconds(5)) {
       return true;
     }
     std::this_thread::sleep_for(std::chrono::microseconds(100));
-    emulators.poll();
   }
   return false;
+}
+
+// The compass has no board clock: the driver stamps a sentence with its ROS time when the '$'
+// arrives, and on a busy machine its view of /clock may lag by many steps. So the encoder
+// board first announces the time (an IDENT answer; the driver's board clocks run on ROS time
+// and it takes the later of the two), then the sentence is written, and the clock holds
+// until the driver has read it (at most `timeout` of wall time). False on a timeout.
+bool handOffCompass(emu::BoardEmulators& emulators, double timeout) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout));
+  emulators.hold(emu::Board::kCompass, true);
+  emulators.announceTime(emu::Board::kEncoders);
+  const bool announced = waitUntilRead(emulators, emu::Board::kEncoders, deadline);
+  emulators.hold(emu::Board::kCompass, false);
+  return waitUntilRead(emulators, emu::Board::kCompass, deadline) && announced;
 }
 
 // sim.yaml's node section, then the node's private parameters on top.
@@ -240,7 +248,9 @@ int run() {
   while (ros::ok()) {
     if (paused) {
       rosgraph_msgs::Clock c;
-      c.clock = ros::Time(sim.time());
+      // Not 0 at the start: ROS time 0 means "no clock yet", and a driver that has not seen a
+      // later /clock when the first readings come would drop them.
+      c.clock = std::max(ros::Time(sim.time()), ros::Time(0, 1));
       clock.publish(c);
       if (emulators) emulators->poll();
       ros::spinOnce();

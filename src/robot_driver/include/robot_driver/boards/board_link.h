@@ -7,6 +7,7 @@
 // boards whose measurements all reach the host late (the beacons' time of flight). Not thread-safe
 // except for the AckTracker; the ROS adapter serialises calls per board.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -63,6 +64,10 @@ class BoardLink {
   double stamp(uint32_t board_us, double receive);
   // Unwrapped board time (s) of the last stamp() call; restarts when the board resets.
   double boardSeconds() const { return clock_.boardSeconds(); }
+  // With board_clock_is_host_time: the latest host time a frame (a measurement or an IDENT
+  // answer) showed the board clock at; host time has got at least this far. Else 0. Any
+  // thread.
+  double newestHostTime() const { return newest_host_time_.load(); }
 
   // A command frame with the next sequence number. With expect_ack the tracker waits for it.
   std::vector<uint8_t> command(uint8_t type, std::vector<uint8_t> payload, bool expect_ack,
@@ -88,6 +93,8 @@ class BoardLink {
   uint8_t command_sequence_ = 0;
   double receive_time_ = 0.0;
   std::optional<double> ident_sent_;  // host time of the unanswered IDENT request
+  std::atomic<double> newest_host_time_{0.0};
+  void showed(double host_time);
 };
 
 }  // namespace boards

@@ -61,6 +61,8 @@ class EncoderBoard {
   static std::pair<double, double> wheelSpeeds(double linear, double angular, double track);
 
   std::vector<uint8_t> identRequest();
+  // See BoardLink::newestHostTime (any thread).
+  double newestHostTime() const { return link_.newestHostTime(); }
   LinkStats stats() const { return link_.stats(); }
   const encoders::WheelCounterTracker& tracker() const { return tracker_; }
 

@@ -95,6 +95,12 @@ class BoardEmulators : public ReadingSink {
   BoardStats stats(Board board) const;
   // Bytes of `board` the driver has not read yet (queued, or waiting in the pty).
   std::size_t unreadBytes(Board board) const;
+  // Queues an IDENT answer on a framed board with the board time now (options.clock), as a
+  // board that announces itself: a driver whose board clocks run on ROS time learns how far
+  // ROS time has got from it. The simulator sends one before each compass sentence.
+  void announceTime(Board board);
+  // While held, poll() leaves a board's bytes queued (to order the boards' output).
+  void hold(Board board, bool held);
 
  private:
   struct Impl;
