@@ -9,9 +9,8 @@ simulated time and checks, from the driver's topics and the ground truth:
 The simulator starts paused; this node unpauses it once every topic has a publisher.
 
 ~stamp_tolerance (s): how far a message's stamp may be from its measurement time. Direct
-mode stamps exactly (0); through the driver, stamps come from its estimate of the boards'
-clocks against a /clock that runs 20 times faster than the wall, and may be off by about a
-second. Noise is then measured only on readings whose true value does not change by more than
+mode stamps exactly (0); through the driver, stamps are within 20 ms of it
+(test/sim_stamps_rtf*.test). Noise is then measured only on readings whose true value does not change by more than
 a third of the noise within that tolerance, fault windows are shrunk by it, and message counts
 over a window may be off by the messages of that much time at each end.
 """

@@ -25,7 +25,8 @@ clock_window: 30.0      # s of one-way samples (arrival - board time) whose mini
 clock_max_round_trip: 0.05  # s; an IDENT answered later than this is a late sample, rejected
 board_clock_is_ros_time: false  # true: the board clock counts ROS time (the simulator's
                         #   emulated boards, launch/simulated_robot.launch): stamps are the
-                        #   board times, unwrapped near ros::Time::now(), with no estimate
+                        #   board times, unwrapped near ros::Time::now(), with no estimate;
+                        #   a compass '$' arrives no earlier than the encoder board's time
 receive_latency: 0.0    # s, only used when use_board_time is false
 
 encoders:               # motor / encoder board: HCTL-2020 counters, dynamos, wheel speeds

@@ -88,6 +88,7 @@ node:                       # the ROS node only
   clock_step: 0.01          # s of simulated time per /clock message and loop turn
   duration: 0.0             # s of simulated time, then the node exits; 0: until shut down
   device_dir: /tmp/robot_sim  # pty mode: links <device_dir>/<board> to the emulators' ptys
-  compass_handoff: 0.05     # s of wall time, pty mode: the clock waits (at most this) until the
-                            #   driver read each compass sentence, so that its '$' arrives at
-                            #   the measurement instant (the compass has no board clock); 0: off
+  compass_handoff: 0.05     # s of wall time, pty mode: before each compass sentence the encoder
+                            #   board announces the time and the clock waits (at most this)
+                            #   until the driver read both, so that the '$' is stamped with its
+                            #   measurement instant (the compass has no board clock); 0: off
