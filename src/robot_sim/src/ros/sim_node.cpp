@@ -16,13 +16,15 @@
 
 #include "direct_topics.h"
 #include "robot_driver/config/robot_description.h"
+#include "robot_driver/config/yaml_reader.h"
 #include "robot_driver/emulation/board_emulators.h"
-#include "robot_sim/common/yaml_reader.h"
 #include "robot_sim/sim/real_time_pacer.h"
 #include "robot_sim/sim/simulator.h"
 #include "sim_topics.h"
 
 namespace robot_sim {
+
+using robot_driver::config::YamlReader;
 namespace {
 
 namespace emu = robot_driver::emulation;
@@ -76,14 +78,18 @@ bool waitUntilRead(emu::BoardEmulators& emulators, emu::Board board,
 // board first announces the time (an IDENT answer; the driver's board clocks run on ROS time
 // and it takes the later of the two), then the sentence is written, and the clock holds
 // until the driver has read it (at most `timeout` of wall time). False on a timeout.
-bool handOffCompass(emu::BoardEmulators& emulators, double timeout) {
+// announce: someone reads the encoder board (a driver without it would not see the time).
+bool handOffCompass(emu::BoardEmulators& emulators, double timeout, bool announce) {
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(timeout));
-  emulators.hold(emu::Board::kCompass, true);
-  emulators.announceTime(emu::Board::kEncoders);
-  const bool announced = waitUntilRead(emulators, emu::Board::kEncoders, deadline);
-  emulators.hold(emu::Board::kCompass, false);
+  bool announced = true;
+  if (announce) {
+    emulators.hold(emu::Board::kCompass, true);
+    emulators.announceTime(emu::Board::kEncoders);
+    announced = waitUntilRead(emulators, emu::Board::kEncoders, deadline);
+    emulators.hold(emu::Board::kCompass, false);
+  }
   return waitUntilRead(emulators, emu::Board::kCompass, deadline) && announced;
 }
 
@@ -263,6 +269,8 @@ int run() {
         emulators ? emulators->stats(emu::Board::kCompass).messages_sent : 0;
     // Bytes left from before: no driver reads the compass (yet); do not wait for one.
     const bool compass_reader = emulators && emulators->unreadBytes(emu::Board::kCompass) == 0;
+    // A reader keeps the encoder board's output near empty; without one it fills up.
+    const bool encoder_reader = emulators && emulators->unreadBytes(emu::Board::kEncoders) < 1024;
     sim.advanceTo(t + 1e-9);
     // The clock first, then the bytes of the readings up to it: a driver that stamps on
     // arrival is then never shown a reading from its future.
@@ -273,7 +281,7 @@ int run() {
     if (emulators) {
       const bool compass = emulators->stats(emu::Board::kCompass).messages_sent != compass_sent;
       if (compass && compass_reader && options.compass_handoff > 0.0 &&
-          !handOffCompass(*emulators, options.compass_handoff))
+          !handOffCompass(*emulators, options.compass_handoff, encoder_reader))
         ++compass_handoff_timeouts;
       emulators->poll();
     }
