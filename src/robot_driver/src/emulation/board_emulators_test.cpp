@@ -117,6 +117,27 @@ TEST(BoardEmulators, WheelReadingBecomesOneFrameOnTheEncoderPty) {
   EXPECT_EQ(e.stats(Board::kEncoders).messages_sent, 1u);
 }
 
+TEST(BoardEmulators, AnnouncesTheTimeAndHoldsABoardsOutput) {
+  EmulatorOptions o;
+  o.clock = [] { return 7.25; };
+  BoardEmulators e(nullptr, o);
+  DriverEnd encoders(e.devicePath(Board::kEncoders));
+  DriverEnd compass(e.devicePath(Board::kCompass));
+  ASSERT_TRUE(encoders.ok() && compass.ok());
+  e.hold(Board::kCompass, true);
+  e.onCompass(CompassReading{7.25, 45.04});
+  e.announceTime(Board::kEncoders);
+  const auto frames = decodeAll(encoders.read(9 + 6, e));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].type, p::msg::kIdent);
+  const auto ident = p::decodeIdent(frames[0].payload);
+  ASSERT_TRUE(ident.ok());
+  EXPECT_EQ(ident.value->time_us, 7250000u);
+  EXPECT_TRUE(compass.read(1, e, 50).empty());  // held
+  e.hold(Board::kCompass, false);
+  EXPECT_EQ(compass.read(20, e).size(), 20u);
+}
+
 TEST(BoardEmulators, CompassSpeaksNmea) {
   EmulatorOptions o;
   o.compass_sentence = CompassSentence::kHdg;
@@ -132,6 +153,24 @@ TEST(BoardEmulators, CompassSpeaksNmea) {
   const auto parsed = nmea::parseSentence(text.substr(0, text.find('\n') + 1));
   ASSERT_TRUE(parsed.sentence);
   EXPECT_EQ(parsed.sentence->formatter, "HDG");
+}
+
+TEST(BoardEmulators, UnreadBytesCountWhatTheDriverHasNotReadYet) {
+  BoardEmulators e;
+  DriverEnd driver(e.devicePath(Board::kCompass));
+  ASSERT_TRUE(driver.ok());
+  e.onCompass(CompassReading{1.0, 45.04});
+  const std::size_t sentence = std::string("$HCHDG,45.0,,,,*73\r\n").size();
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), sentence);  // queued
+  e.poll();
+  // In the pty, once the kernel has moved it to the line discipline (asynchronously).
+  for (int i = 0; i < 1000 && e.unreadBytes(Board::kCompass) != sentence; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), sentence);
+  EXPECT_EQ(driver.read(sentence, e).size(), sentence);
+  EXPECT_EQ(e.unreadBytes(Board::kCompass), 0u);
+  EXPECT_EQ(e.unreadBytes(Board::kSonar), 0u);
 }
 
 TEST(BoardEmulators, SonarCommandsReachTheListenerAndAreAcknowledged) {

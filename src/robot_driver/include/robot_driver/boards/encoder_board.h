@@ -68,6 +68,8 @@ class EncoderBoard {
   static std::pair<double, double> wheelSpeeds(double linear, double angular, double track);
 
   std::vector<uint8_t> identRequest();
+  // See BoardLink::newestHostTime (any thread).
+  double newestHostTime() const { return link_.newestHostTime(); }
   // The serial link was (re)opened: the board may have restarted its counters meanwhile,
   // so the counters are followed afresh from the next sample (no motion across the outage).
   void resetCounters();
