@@ -8,7 +8,7 @@
        real_time_factor:=R  simulated seconds per wall second (sim)
        environment:=true    run the environment fusion (the fused map; sim and bag)
      scripts/mission.sh ends the mission: after `duration` it calls environment_fusion/save_map
-     (map.pgm, map.yaml, map.bt, map.png in output_dir) and stops the launch; the recorder's
+     (map.pgm + map.yaml, map_probability.png + .yaml, map.bt, map.ot, map.png in output_dir) and stops the launch; the recorder's
      own limit (`duration` + record_margin) is only a safety net. -->
 <launch>
   <arg name="mode" default="sim"/>
@@ -50,7 +50,7 @@
        recorded outputs of the environment fusion are replayed under /recorded, so that they
        do not mix with those computed now. -->
   <node if="$(eval mode == 'bag')" pkg="rosbag" type="play" name="player" output="screen"
-        args="--clock --quiet $(arg bag) /map:=/recorded/map /map_updates:=/recorded/map_updates /octomap_binary:=/recorded/octomap_binary /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
+        args="--clock --quiet $(arg bag) /environment_fusion/map:=/recorded/environment_fusion/map /environment_fusion/map_updates:=/recorded/environment_fusion/map_updates /environment_fusion/map_probability:=/recorded/environment_fusion/map_probability /environment_fusion/map_probability_updates:=/recorded/environment_fusion/map_probability_updates /environment_fusion/octomap_binary:=/recorded/environment_fusion/octomap_binary /environment_fusion/octomap_full:=/recorded/environment_fusion/octomap_full /environment/evidence:=/recorded/environment/evidence /environment/sensor_status:=/recorded/environment/sensor_status /environment_fusion/robot_path:=/recorded/environment_fusion/robot_path"/>
 
   <!-- The recorder ends the mission at the latest `record_margin` s after `duration`. It
        leaves out /clock: a replay publishes its own (the player's clock option). -->

@@ -6,7 +6,8 @@
 #   options: --duration S (default 75: the lab route to its end), --output DIR (default
 #            ./output), --world lab|corridor|hall, --real-time-factor R, --no-build
 # Outputs go to the output folder: mission.bag (sim, hardware) and the fused environment map
-# map.pgm + map.yaml (map_server), map.bt (OctoMap) and map.png, which scripts/mission_end.py
+# map.pgm + map.yaml (map_server), map_probability.png + .yaml (the beliefs, map_server scale
+# mode), map.bt and map.ot (OctoMap) and map.png, which scripts/mission_end.py
 # asks the environment fusion for at the end of the mission (sim and bag modes).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

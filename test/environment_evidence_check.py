@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Drives fusion_nodes/EnvironmentFusion alone with hand-made fusion_msgs/CellEvidence and
-checks its outputs and its handling of bad input: beliefs on `map` from two sensors' lambda
-messages, a sensor's reset, updates on `map_updates` at the right offsets, `octomap_binary`,
-rejected messages (wrong resolution or frame, arrays of different lengths, NaN) counted in
-/diagnostics and leaving the map unchanged, and ~save_map's errors and files."""
+checks its outputs and its handling of bad input: beliefs on `environment_fusion/
+map_probability` from two sensors' lambda messages, a sensor's reset, the same cells on the
+trinary map (`environment_fusion/map`, remapped to `map` by the .test as a user feeding amcl
+would) and from ~static_map (nav_msgs/GetMap), updates on `~map_probability_updates` at the
+right offsets, `~octomap_binary` and `~octomap_full`, rejected messages (wrong resolution or
+frame, arrays of different lengths, NaN) counted in /diagnostics and leaving the map
+unchanged, and ~save_map's errors and files."""
 import math
 import os
 import subprocess
@@ -18,6 +21,7 @@ from fusion_msgs.msg import CellEvidence
 from fusion_msgs.srv import SaveMap
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
+from nav_msgs.srv import GetMap
 from octomap_msgs.msg import Octomap
 
 RES = 0.1
@@ -38,10 +42,15 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('environment_evidence_check')
         cls.maps, cls.updates, cls.octomaps, cls.diagnostics = [], [], [], []
+        cls.trinary, cls.full_octomaps = [], []
         cls.subs = [
-            rospy.Subscriber('map', OccupancyGrid, cls.maps.append),
-            rospy.Subscriber('map_updates', OccupancyGridUpdate, cls.updates.append),
-            rospy.Subscriber('octomap_binary', Octomap, cls.octomaps.append),
+            rospy.Subscriber('environment_fusion/map_probability', OccupancyGrid,
+                             cls.maps.append),
+            rospy.Subscriber('environment_fusion/map_probability_updates', OccupancyGridUpdate,
+                             cls.updates.append),
+            rospy.Subscriber('map', OccupancyGrid, cls.trinary.append),
+            rospy.Subscriber('environment_fusion/octomap_binary', Octomap, cls.octomaps.append),
+            rospy.Subscriber('environment_fusion/octomap_full', Octomap, cls.full_octomaps.append),
             rospy.Subscriber('/diagnostics', DiagnosticArray, cls.keep_diagnostics),
         ]
         cls.pub = rospy.Publisher('environment/evidence', CellEvidence, queue_size=10)
@@ -70,12 +79,13 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
         m.log_ratio = ratios if ratios is not None else [c[2] for c in cells]
         self.pub.publish(m)
 
-    def wait_map(self, predicate, timeout=5.0):
+    def wait_map(self, predicate, timeout=5.0, maps=None):
         """The newest map after `predicate(value_of)` holds, value_of(i, j) = the cell's int8."""
+        maps = self.maps if maps is None else maps
         deadline = time.time() + timeout
         while time.time() < deadline:
-            if self.maps:
-                m = self.maps[-1]
+            if maps:
+                m = maps[-1]
 
                 def value_of(i, j, m=m):
                     col = int(round((i * RES - m.info.origin.position.x) / RES))
@@ -97,6 +107,15 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
         m, v = self.wait_map(lambda v: near(v(10, 20), 3.0) and near(v(11, 20), -3.0))
         self.assertEqual(m.header.frame_id, 'map')
         self.assertAlmostEqual(m.info.resolution, RES, places=6)
+        # The probability layer never reaches 100 (bounded evidence); the trinary map, as
+        # costmap_2d and amcl read it, has the obstacle at 100 and the free cell at 0.
+        t, tv = self.wait_map(lambda v: v(10, 20) == 100 and v(11, 20) == 0, maps=self.trinary)
+        self.assertEqual(t.header.frame_id, 'map')
+        self.assertTrue(set(t.data) <= {-1, 0, 100}, set(t.data))
+        got = rospy.ServiceProxy('environment_fusion/static_map', GetMap)().map
+        self.assertEqual((got.info.width, got.info.height), (t.info.width, t.info.height))
+        self.assertEqual(got.header.frame_id, 'map')
+        self.assertEqual(list(got.data), list(t.data))
         # Sensor b contradicts a on (10, 20): logit belief = 3 - 3 = 0.
         self.send('b', [(10, 20, -3.0)])
         self.wait_map(lambda v: v(10, 20) == 50)
@@ -153,6 +172,15 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
         self.assertAlmostEqual(o.resolution, RES, places=6)
         self.assertEqual(o.header.frame_id, 'map')
         self.assertGreater(len(o.data), 0)
+        deadline = time.time() + 10.0
+        while time.time() < deadline and not self.full_octomaps:
+            time.sleep(0.05)
+        self.assertTrue(self.full_octomaps, 'no octomap_full')
+        f = self.full_octomaps[-1]
+        self.assertFalse(f.binary)
+        self.assertEqual(f.id, 'OcTree')
+        self.assertAlmostEqual(f.resolution, RES, places=6)
+        self.assertGreater(len(f.data), len(o.data))  # a float log-odds per voxel, not 2 bits
 
     def test_5_save_map(self):
         self.assertFalse(self.save('').success)
@@ -162,8 +190,10 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
         prefix = os.path.join(self.dir, 'map')
         ok = self.save(prefix)
         self.assertTrue(ok.success, ok.message)
-        self.assertEqual(sorted(ok.files), sorted(prefix + e for e in ('.pgm', '.yaml', '.bt',
-                                                                       '.png')))
+        self.assertEqual(sorted(ok.files), sorted(prefix + e for e in (
+            '.pgm', '.yaml', '_probability.png', '_probability.yaml', '.bt', '.ot', '.png')))
+        for f in ok.files:
+            self.assertGreater(os.path.getsize(f), 0, f)
         from catkin.find_in_workspaces import find_in_workspaces
         tool = find_in_workspaces(['libexec'], project='fusion_core', path='fusion_core_bt_check',
                                   first_match_only=True)

@@ -5,8 +5,15 @@ true world, after the robot has driven the world's scripted route:
   - free space: at most ~max_free_occupied_fraction of the free cells it saw are occupied;
   - moving obstacles: the cells they covered, seen free after they left, are not occupied at
     the end (at most ~max_trail_occupied_fraction);
-  - ~save_map writes .pgm, .yaml, .bt and .png, and the .bt loads with the OctoMap library
-    and matches the grid (checked by fusion_core_bt_check, ~bt_check).
+  - the same three on the trinary map (`environment_fusion/map`) read the way costmap_2d's
+    static layer and amcl read it: only 100 is an obstacle (lethal / occupied), -1 unknown,
+    everything else free; and the probability layer's confident cells (>= 65 %, <= 35 %) are
+    100 / 0 there (map_server's trinary thresholds: occupied above 0.64, free below 0.36);
+  - ~save_map writes .pgm, .yaml, _probability.png + .yaml (the beliefs, map_server scale mode),
+    .bt, .ot and .png, and the .bt loads with the OctoMap library and matches the grid
+    (checked by fusion_core_bt_check, ~bt_check).
+The probability layer is `environment_fusion/map_probability` (a cell is occupied at
+>= ~occupied_value percent).
 The simulator starts paused; this node unpauses it once the fusion is up.
 
 "Seen" (the definition of the check, on the true map, at every ~pose_period of the true
@@ -37,6 +44,7 @@ import yaml
 from fusion_msgs.msg import SensorStatus
 from fusion_msgs.srv import SaveMap, SensorCommand, SensorCommandRequest
 from nav_msgs.msg import OccupancyGrid, Odometry
+from nav_msgs.srv import GetMap
 from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
 
@@ -109,7 +117,7 @@ class EnvironmentMapCheck(unittest.TestCase):
         cls.surface_window = sonar.get('surface_window_cells', 2)
         cls.corner_ratio = sonar.get('corner_eigen_ratio', 0.4)
 
-        cls.msgs = {'truth': [], 'obstacles': [], 'world': None, 'map': None}
+        cls.msgs = {'truth': [], 'obstacles': [], 'world': None, 'map': None, 'trinary': None}
 
         def keep_truth(m):
             q = m.pose.pose.orientation
@@ -129,7 +137,10 @@ class EnvironmentMapCheck(unittest.TestCase):
             rospy.Subscriber('sim/obstacles', MarkerArray, keep_obstacles, queue_size=20),
             rospy.Subscriber('sim/world_map', OccupancyGrid,
                              lambda m: cls.msgs.__setitem__('world', m)),
-            rospy.Subscriber('map', OccupancyGrid, lambda m: cls.msgs.__setitem__('map', m)),
+            rospy.Subscriber('environment_fusion/map_probability', OccupancyGrid,
+                             lambda m: cls.msgs.__setitem__('map', m)),
+            rospy.Subscriber('environment_fusion/map', OccupancyGrid,
+                             lambda m: cls.msgs.__setitem__('trinary', m)),
         ]
         save_service = p('save_service', 'environment_fusion/save_map')
         rospy.wait_for_service(save_service, timeout=60.0)
@@ -211,8 +222,25 @@ class EnvironmentMapCheck(unittest.TestCase):
                     for cell in zip(fr.tolist(), fc.tolist()):
                         seen_free[cell] = t
 
-        fused_occ = fused.data >= cls.occupied_value
+        cls.stats = cls.score(fused, fused.data >= cls.occupied_value, seen_wall, seen_free,
+                              world, occupied)
+        trinary = cls.msgs['trinary']
+        cls.trinary_stats = None
+        if trinary is not None and (trinary.info.width, trinary.info.height,
+                                    trinary.info.origin.position.x,
+                                    trinary.info.origin.position.y) == (fused.w, fused.h,
+                                                                        fused.ox, fused.oy):
+            # costmap_2d's static layer (trinary_costmap, lethal_cost_threshold 100) and amcl:
+            # 100 is an obstacle, -1 unknown, any other value free.
+            cls.trinary_stats = cls.score(Grid(trinary), Grid(trinary).data == 100, seen_wall,
+                                          seen_free, world, occupied, draw=False)
+        rospy.loginfo('environment map check: %s, %.1f s simulated in %.1f s wall', cls.stats,
+                      cls.sim_end, cls.wall)
+        rospy.loginfo('environment map check, trinary map: %s', cls.trinary_stats)
 
+    @classmethod
+    def score(cls, fused, fused_occ, seen_wall, seen_free, world, occupied, draw=True):
+        """Walls found, free and trail cells occupied, with `fused_occ` the occupied cells."""
         def fused_occupied_near(x, y, radius):
             r0, c0 = fused.index(x - radius, y - radius)
             r1, c1 = fused.index(x + radius, y + radius)
@@ -285,12 +313,12 @@ class EnvironmentMapCheck(unittest.TestCase):
                 free_bad += 1
                 free_bad_cells.append((round(cx, 2), round(cy, 2)))
         debug_image = rospy.get_param('~debug_image', '')
-        if debug_image:
+        if debug_image and draw:
             np.savez(debug_image + '.npz', fused=fused.data, fused_origin=(fused.ox, fused.oy),
                      world=world.data, truth=np.array(sorted(cls.msgs['truth'])))
             cls.draw(debug_image, world, fused, occupied, seen_wall, set(found_cells),
                      free_bad_cells, trail_bad_cells)
-        cls.stats = {
+        return {
             'walls_seen': len(seen_wall), 'walls_found': found,
             'free_seen': free_seen, 'free_occupied': free_bad,
             'trail_seen': trail_seen, 'trail_occupied': trail_bad,
@@ -298,8 +326,6 @@ class EnvironmentMapCheck(unittest.TestCase):
             'free_occupied_cells': free_bad_cells[:20],
             'missed_wall_value_p10_p50_p90': missed_quantiles,
         }
-        rospy.loginfo('environment map check: %s, %.1f s simulated in %.1f s wall', cls.stats,
-                      cls.sim_end, cls.wall)
 
     @staticmethod
     def draw(path, world, fused, occupied, seen_wall, found, free_bad, trail_bad):
@@ -350,6 +376,39 @@ class EnvironmentMapCheck(unittest.TestCase):
         self.assertIsNotNone(self.msgs['map'], 'no fused map on "map"')
         self.assertTrue(self.msgs['truth'], 'no ground truth')
         self.assertEqual(self.msgs['map'].header.frame_id, 'map')
+
+    def test_01_trinary_map_and_get_map(self):
+        """The default map (map_server's trinary mode) agrees with the probability layer, and
+        ~static_map (nav_msgs/GetMap) returns it."""
+        t = self.msgs['trinary']
+        self.assertIsNotNone(t, 'no trinary map on environment_fusion/map')
+        self.assertEqual(t.header.frame_id, 'map')
+        self.assertIsNotNone(self.trinary_stats, 'the trinary map and the probability layer differ '
+                             'in geometry')
+        trinary, probability = grid_array(t), grid_array(self.msgs['map'])
+        self.assertTrue(set(np.unique(trinary).tolist()) <= {-1, 0, 100})
+        self.assertTrue(np.all(trinary[probability >= 65] == 100))
+        self.assertTrue(np.all(trinary[(probability >= 0) & (probability <= 35)] == 0))
+        self.assertTrue(np.all(trinary[probability < 0] == -1))
+        self.assertGreater(int((trinary == 100).sum()), 100)
+        got = rospy.ServiceProxy('environment_fusion/static_map', GetMap)().map
+        self.assertEqual((got.info.width, got.info.height), (t.info.width, t.info.height))
+        self.assertTrue(np.array_equal(grid_array(got), trinary))
+
+    def test_trinary_map_read_as_costmap_and_amcl_shows_the_walls(self):
+        """costmap_2d's static layer and amcl take only 100 as an obstacle: on the published
+        map the walls are found and free space and trails are free as on the beliefs."""
+        s = self.trinary_stats
+        self.assertIsNotNone(s)
+        self.assertGreater(s['walls_seen'], 100, s)
+        self.assertGreaterEqual(s['walls_found'] / s['walls_seen'],
+                                rospy.get_param('~min_wall_fraction', 0.9), s)
+        self.assertGreater(s['free_seen'], 500, s)
+        self.assertLessEqual(s['free_occupied'] / s['free_seen'],
+                             rospy.get_param('~max_free_occupied_fraction', 0.02), s)
+        self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
+        self.assertLessEqual(s['trail_occupied'] / s['trail_seen'],
+                             rospy.get_param('~max_trail_occupied_fraction', 0.02), s)
 
     def test_walls_seen_are_occupied(self):
         self.assertIsNotNone(self.stats)
@@ -419,12 +478,25 @@ class EnvironmentMapCheck(unittest.TestCase):
 
     def test_saved_files_and_octomap(self):
         self.assertTrue(self.saved.success, self.saved.message)
-        for ext in ('.pgm', '.yaml', '.bt', '.png'):
+        for ext in ('.pgm', '.yaml', '_probability.png', '_probability.yaml', '.bt', '.ot',
+                    '.png'):
             path = self.prefix + ext
             self.assertIn(path, self.saved.files)
             self.assertTrue(os.path.isfile(path) and os.path.getsize(path) > 0, path)
         info = yaml.safe_load(open(self.prefix + '.yaml'))
         self.assertAlmostEqual(info['resolution'], self.msgs['map'].info.resolution, places=6)
+        # The scale-mode PNG keeps the beliefs: grey 255 (1 - percent / 100), unknown
+        # transparent; image row 0 is the map's top row.
+        import cv2
+        scale = yaml.safe_load(open(self.prefix + '_probability.yaml'))
+        self.assertEqual(scale['mode'], 'scale')
+        image = cv2.imread(self.prefix + '_probability.png', cv2.IMREAD_UNCHANGED)[::-1]
+        probability = grid_array(self.msgs['map'])
+        self.assertEqual(image.shape, probability.shape + (4,))
+        known = probability >= 0
+        self.assertTrue(np.array_equal(image[..., 3] == 255, known))
+        percent = (255 - image[..., 0].astype(float)) / 2.55
+        self.assertLessEqual(float(np.abs(percent - probability)[known].max()), 0.2)
         self.assertTrue(self.bt_check, '~bt_check (the fusion_core_bt_check tool) is not set')
         result = subprocess.run([self.bt_check, self.prefix + '.bt', self.prefix + '.yaml'],
                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

@@ -14,6 +14,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>liboctomap-dev</depend>
+  <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>

@@ -20,7 +20,8 @@
          base_class_type="nodelet::Nodelet">
     <description>
       The environment fusion node: the global Bayesian occupancy map from every sensor's
-      evidence and the a-priori map; publishes map, map_updates, octomap_binary; ~save_map.
+      evidence and the a-priori map; publishes ~map (trinary), ~map_probability, their updates,
+      ~octomap_binary, ~octomap_full; ~static_map (GetMap), ~save_map.
     </description>
   </class>
 </library>

@@ -14,3 +14,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/environment/local_map.cpp
                               PROPERTIES COMPILE_OPTIONS "-ftree-vectorize")
 endif()
+# map_server images other than PGM (PNG, with or without alpha) are read and the probability
+# map is written as a PNG with OpenCV's imgcodecs.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+list(APPEND FUSION_CORE_EXTRA_LIBRARIES ${OpenCV_LIBRARIES})
+list(APPEND FUSION_CORE_EXTRA_INCLUDE_DIRS ${OpenCV_INCLUDE_DIRS})

@@ -25,10 +25,14 @@ map:
   # OPEN: the thesis defines only the occupied threshold (0.64); free is symmetric to it.
   # Used by the trinary export and the map_server PGM writer.
   free_threshold: 0.36
-  # int8 export for nav_msgs/OccupancyGrid: probability (round(100 * belief), -1 unknown) or
-  # trinary (100 >= occupied_threshold, 0 <= free_threshold, -1 otherwise). Unknown = a cell
-  # no sensor has observed and without a-priori map.
-  export_mode: probability
+  # int8 export of the published map (the fusion node's `map`, nav_msgs/OccupancyGrid) in
+  # map_server's modes applied to the belief b: trinary (100 if b > occupied_threshold, 0 if
+  # b < free_threshold, -1 otherwise: what costmap_2d's static layer and amcl read, they take
+  # only 100 as an obstacle), scale (as trinary, 99 (b - free) / (occupied - free) between),
+  # or probability (round(100 b); never 100 with the bounded evidence, so those consumers see
+  # no obstacle). Unknown (-1) = a cell no sensor has observed and without a-priori map. The
+  # probability layer is published besides it in any case (`map_probability`).
+  export_mode: trinary
 
 # Evidence geometry per kind of reading (range_evidence.h). A sonar reading (sensor_msgs/Range)
 # is a cone; a vision "range scan" (depth row / LaserScan) a fan of beams. Along a beam with

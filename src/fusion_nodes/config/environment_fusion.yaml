@@ -19,8 +19,14 @@ environment_fusion:
   # s of ROS time between two applications of the prior forgetting (models_file's
   # prior.forgetting; the result does not depend on this period, only its granularity).
   prior_forgetting_period: 1.0
-  # Outputs: `map` (latched, full) every map_period, `map_updates` (changed cells) every
-  # update_period, `octomap_binary` every octomap_period (0 disables one), s of ROS time.
+  # Outputs, in the node's private namespace (environment_fusion/...; `map` itself is left to
+  # map_server or a SLAM node; remap e.g. environment_fusion/map:=map to feed amcl):
+  # `~map` (latched, full; map_server's trinary mode by default: map_config's
+  # map.export_mode, the thresholds the models' occupied threshold and map.free_threshold) and
+  # `~map_probability` (the belief in percent) every map_period s, their changed cells
+  # (`~map_updates`, `~map_probability_updates`) every update_period s, `~octomap_binary` and
+  # `~octomap_full` (with the beliefs) every octomap_period s; s of ROS time, 0 disables one.
+  # `~static_map` (nav_msgs/GetMap) returns `~map` now.
   map_period: 2.0
   update_period: 0.5
   octomap_period: 5.0
@@ -29,10 +35,12 @@ environment_fusion:
   # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
   sensor_timeout: 10.0
   drop_silent_sensors: false
-  # Robot path for rviz (`robot_path`, nav_msgs/Path): the pose source's frame, sampled every
-  # path_period s (0 disables it).
+  # Robot path for rviz (`~robot_path`, nav_msgs/Path): the pose source's frame, sampled every
+  # path_period s (0 disables it) when it moved 2 cm; at most path_max_poses poses (count),
+  # the oldest tenth dropped when full (2000 at 0.5 s: the last 1000 s or more).
   path_frame: truth/base_link
   path_period: 0.5
+  path_max_poses: 2000
 
 # One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
 # ultrasonic ring counts as one sensor").

@@ -190,13 +190,17 @@ EnvironmentMapConfig parseEnvironmentMapConfig(const std::string& yaml_text) {
 
   const Section map(root, "map", {"free_threshold", "export_mode"});
   c.free_threshold = map.probability("free_threshold", c.free_threshold);
-  const std::string mode = map.get<std::string>("export_mode", "probability");
-  if (mode == "probability") {
-    c.export_mode = OccupancyExportMode::kProbability;
-  } else if (mode == "trinary") {
-    c.export_mode = OccupancyExportMode::kTrinary;
-  } else {
-    map.fail("export_mode", "must be probability or trinary, got " + mode);
+  if (map.has("export_mode")) {
+    const std::string mode = map.get<std::string>("export_mode", "");
+    if (mode == "probability") {
+      c.export_mode = OccupancyExportMode::kProbability;
+    } else if (mode == "trinary") {
+      c.export_mode = OccupancyExportMode::kTrinary;
+    } else if (mode == "scale") {
+      c.export_mode = OccupancyExportMode::kScale;
+    } else {
+      map.fail("export_mode", "must be trinary, scale or probability, got " + mode);
+    }
   }
 
   c.sonar = readGeometry(root, "sonar", c.sonar);

@@ -19,7 +19,7 @@ TEST(EnvironmentMapConfig, VersionedFileHasTheThesisDefaults) {
   EXPECT_NEAR(c.vision.field_of_view, 45.0 * M_PI / 180.0, 1e-12);
   EXPECT_DOUBLE_EQ(c.prior_map.occupied, 0.8);
   EXPECT_FALSE(c.prior_map.unknown.has_value());
-  EXPECT_EQ(c.export_mode, OccupancyExportMode::kProbability);
+  EXPECT_EQ(c.export_mode, OccupancyExportMode::kTrinary);  // what costmap_2d and amcl read
   // Combined with issue 6a's models: thresholds, forgetting and likelihoods come from there.
   const EnvironmentModels models = loadEnvironmentModels(defaultEnvironmentModelsPath());
   const GlobalMapParams g = c.globalParams(models);
@@ -67,10 +67,13 @@ TEST(EnvironmentMapConfig, ReportsTheOffendingKey) {
   expectError("[1, 2]", "top level");
   EXPECT_THROW(loadEnvironmentMapConfig("/nonexistent.yaml"), MapConfigError);
   const EnvironmentMapConfig c =
-      parseEnvironmentMapConfig("prior_map: {unknown: 0.5}\nmap: {export_mode: trinary}");
+      parseEnvironmentMapConfig("prior_map: {unknown: 0.5}\nmap: {export_mode: scale}");
   ASSERT_TRUE(c.prior_map.unknown.has_value());
   EXPECT_DOUBLE_EQ(*c.prior_map.unknown, 0.5);
-  EXPECT_EQ(c.export_mode, OccupancyExportMode::kTrinary);
+  EXPECT_EQ(c.export_mode, OccupancyExportMode::kScale);
+  EXPECT_EQ(parseEnvironmentMapConfig("{}").export_mode, OccupancyExportMode::kTrinary);
+  EXPECT_EQ(parseEnvironmentMapConfig("map: {export_mode: probability}").export_mode,
+            OccupancyExportMode::kProbability);
 }
 
 }  // namespace

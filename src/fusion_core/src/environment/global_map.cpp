@@ -1,5 +1,6 @@
 #include "fusion_core/environment/global_map.h"
 
+#include "fusion_core/environment/map_server_io.h"
 #include "fusion_core/environment/window_iterator.h"
 
 #include <algorithm>
@@ -271,15 +272,18 @@ MapChanges GlobalMap::takeChanges() {
   return changes;
 }
 
-std::int8_t GlobalMap::occupancyValue(std::size_t offset) const {
+std::int8_t GlobalMap::occupancyValue(std::size_t offset, OccupancyExportMode mode) const {
   bool is_known = !std::isnan(prior_logit_.values()[offset]);
   for (const auto& s : sensors_) is_known = is_known || !std::isnan(s->message.values()[offset]);
   if (!is_known) return OccupancyRaster::kUnknown;
   const double b = 1.0 / (1.0 + std::exp(-static_cast<double>(logitBelief(offset))));
-  if (params_.export_mode == OccupancyExportMode::kTrinary) {
-    if (b >= params_.occupied_threshold) return 100;
-    if (b <= params_.free_threshold) return 0;
-    return OccupancyRaster::kUnknown;
+  if (mode != OccupancyExportMode::kProbability) {
+    MapServerInterpretation how;
+    how.mode =
+        mode == OccupancyExportMode::kScale ? MapServerMode::kScale : MapServerMode::kTrinary;
+    how.occupied_thresh = params_.occupied_threshold;
+    how.free_thresh = params_.free_threshold;
+    return mapServerValue(b, how);
   }
   // Percent rounded toward 50: a whole-percent threshold (64, 36) then classifies the value
   // exactly as the belief (b >= 0.64 <=> value >= 64), so a map_saver PGM and the OctoMap agree.
@@ -291,12 +295,21 @@ std::int8_t GlobalMap::occupancyValue(std::size_t offset) const {
 OccupancyRaster GlobalMap::exportOccupancy() const { return exportOccupancy(bounds_); }
 
 OccupancyRaster GlobalMap::exportOccupancy(const CellBox& box) const {
+  return exportOccupancy(box, params_.export_mode);
+}
+
+OccupancyRaster GlobalMap::exportOccupancy(const CellBox& box, OccupancyExportMode mode) const {
   OccupancyRaster out;
-  exportOccupancy(box, out);
+  exportOccupancy(box, out, mode);
   return out;
 }
 
 void GlobalMap::exportOccupancy(const CellBox& requested, OccupancyRaster& out) const {
+  exportOccupancy(requested, out, params_.export_mode);
+}
+
+void GlobalMap::exportOccupancy(const CellBox& requested, OccupancyRaster& out,
+                                OccupancyExportMode mode) const {
   const CellBox box = requested.intersection(bounds_);
   out.resolution = geometry_.resolution();
   if (box.empty()) {
@@ -315,7 +328,7 @@ void GlobalMap::exportOccupancy(const CellBox& requested, OccupancyRaster& out) 
   out.data.resize(static_cast<std::size_t>(box.cellCount()));
   std::size_t i = 0;
   for (WindowIterator it(box); !it.isPastEnd(); ++it) {
-    out.data[i++] = occupancyValue(prior_logit_.offset(*it));
+    out.data[i++] = occupancyValue(prior_logit_.offset(*it), mode);
   }
 }
 

@@ -135,6 +135,14 @@ TEST(GlobalMap, ExportsOccupancyPercentAndUnknown) {
   EXPECT_EQ(out.at(2, 0), 54);  // percent rounded toward 50
   EXPECT_EQ(out.at(3, 0), 80);
   EXPECT_EQ(out.at(4, 0), OccupancyRaster::kUnknown);  // never observed, no prior
+  // map_server's scale mode on the beliefs, whatever params.export_mode says.
+  OccupancyRaster scale;
+  global.exportOccupancy(CellBox::of({0, 0}, {4, 0}), scale, OccupancyExportMode::kScale);
+  EXPECT_EQ(scale.at(0, 0), 100);
+  EXPECT_EQ(scale.at(1, 0), 0);
+  EXPECT_EQ(scale.at(2, 0), 67);  // 99 (0.5498 - 0.36) / (0.64 - 0.36) = 67.1, truncated
+  EXPECT_EQ(scale.at(3, 0), 100);
+  EXPECT_EQ(scale.at(4, 0), OccupancyRaster::kUnknown);
   params.export_mode = OccupancyExportMode::kTrinary;
   GlobalMap trinary(kGeometry, params);
   trinary.addSensor("s");

@@ -53,8 +53,24 @@ OctomapPayload binaryPayload(const octomap::OcTree& tree) {
   return payload;
 }
 
+OctomapPayload fullPayload(const octomap::OcTree& tree) {
+  OctomapPayload payload;
+  payload.id = tree.getTreeType();
+  payload.binary = false;
+  payload.resolution = tree.getResolution();
+  std::stringstream stream;
+  tree.writeData(stream);
+  const std::string bytes = stream.str();
+  payload.data.assign(bytes.begin(), bytes.end());
+  return payload;
+}
+
 bool writeBinaryTree(octomap::OcTree& tree, const std::string& path) {
   return tree.writeBinary(path);
+}
+
+bool writeFullTree(const octomap::OcTree& tree, const std::string& path) {
+  return tree.write(path);
 }
 
 }  // namespace fusion_core::environment

@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -116,6 +117,50 @@ TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
     }
   }
   EXPECT_GT(occupied, 200);
+}
+
+TEST(OctomapOutput, OtFileAndFullPayloadKeepTheBeliefs) {
+  const GlobalMap map = randomMap();
+  const auto tree = buildOcTree(map, OctomapParams{});
+  char path[] = "/tmp/fusion_octomap_XXXXXX.ot";
+  const int fd = mkstemps(path, 3);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  ASSERT_TRUE(writeFullTree(*tree, path));
+  std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(path));
+  std::remove(path);
+  auto* loaded = dynamic_cast<octomap::OcTree*>(read.get());
+  ASSERT_NE(loaded, nullptr);
+
+  const OctomapPayload payload = fullPayload(*tree);
+  EXPECT_EQ(payload.id, "OcTree");
+  EXPECT_FALSE(payload.binary);
+  EXPECT_DOUBLE_EQ(payload.resolution, 0.1);
+  octomap::OcTree from_message(payload.resolution);
+  std::stringstream in;
+  in.write(reinterpret_cast<const char*>(payload.data.data()),
+           static_cast<std::streamsize>(payload.data.size()));
+  from_message.readData(in);
+
+  int between = 0;  // beliefs that a maximum-likelihood (.bt) tree would lose
+  const octomap::OcTree* const trees[] = {loaded, &from_message};
+  for (const octomap::OcTree* t : trees) {
+    ASSERT_EQ(t->getNumLeafNodes(), tree->getNumLeafNodes());
+    for (int y = -20; y < 25; ++y) {
+      for (int x = -30; x < 15; ++x) {
+        if (!map.known({x, y})) continue;
+        const octomap::OcTreeNode* node =
+            t->search(map.geometry().centerX(x), map.geometry().centerY(y), 0.0);
+        ASSERT_NE(node, nullptr);
+        const double b = map.belief({x, y});
+        EXPECT_NEAR(node->getOccupancy(),
+                    std::clamp(b, tree->getClampingThresMin(), tree->getClampingThresMax()), 1e-4)
+            << x << "," << y;
+        between += b > 0.2 && b < 0.8;
+      }
+    }
+  }
+  EXPECT_GT(between, 100);
 }
 
 TEST(OctomapOutput, EmptyMapGivesAnEmptyTree) {

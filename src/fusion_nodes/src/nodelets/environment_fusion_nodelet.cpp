@@ -1,10 +1,12 @@
 // Thin ROS adapter of the environment fusion node (thesis 4.5.1 "fusion node", Ch. 5
 // fusionbayes): the GlobalMap of fusion_core::environment. It takes the lambda messages of any
 // environment sensor (fusion_msgs/CellEvidence; sensors join and leave at run time), the
-// a-priori map (the latched prior_map topic or a map_server file) and forgets the prior; it
-// publishes the map (nav_msgs/OccupancyGrid, latched), its changed cells
-// (map_msgs/OccupancyGridUpdate), an OctoMap (octomap_msgs/Octomap), the robot's path, and
-// saves the map on request (fusion_msgs/SaveMap: .pgm + .yaml, .bt, .png).
+// a-priori map (the latched prior_map topic or a map_server file) and forgets the prior. In its
+// private namespace (not `map`, which is map_server's and SLAM's) it publishes the map in
+// map_server's trinary/scale mode (~map, nav_msgs/OccupancyGrid, latched; also by
+// nav_msgs/GetMap ~static_map) and the belief in percent (~map_probability), their changed cells
+// (~map_updates, ~map_probability_updates), OctoMaps (~octomap_binary, ~octomap_full), the
+// robot's bounded path, and saves the map on request (fusion_msgs/SaveMap).
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <fusion_core/environment/environment_map_config.h>
 #include <fusion_core/environment/global_map.h>
@@ -13,6 +15,7 @@
 #include <fusion_msgs/CellEvidence.h>
 #include <fusion_msgs/SaveMap.h>
 #include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/GetMap.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
@@ -28,6 +31,7 @@
 
 #include "fusion_nodes/environment_conversions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -75,14 +79,25 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     drop_silent_sensors_ = pnh.param("drop_silent_sensors", false);
     path_frame_ = pnh.param<std::string>("path_frame", "truth/base_link");
     const double path_period = pnh.param("path_period", 0.5);
+    path_max_poses_ = pnh.param("path_max_poses", 2000);
+    if (path_max_poses_ < 1) {
+      NODELET_FATAL("environment fusion: ~path_max_poses must be >= 1, got %d", path_max_poses_);
+      throw std::invalid_argument("~path_max_poses must be >= 1");
+    }
 
-    map_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-    update_pub_ = nh.advertise<map_msgs::OccupancyGridUpdate>("map_updates", 10);
-    octomap_pub_ = nh.advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
+    for (Layer* layer : {&map_layer_, &probability_layer_}) {
+      layer->map_pub = pnh.advertise<nav_msgs::OccupancyGrid>(layer->topic, 1, true);
+      layer->update_pub =
+          pnh.advertise<map_msgs::OccupancyGridUpdate>(layer->topic + "_updates", 10);
+    }
+    octomap_pub_ = pnh.advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
+    octomap_full_pub_ = pnh.advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
     path_pub_ = pnh.advertise<nav_msgs::Path>("robot_path", 1, true);
+    map_layer_.mode = config_.export_mode;
     evidence_sub_ = nh.subscribe(pnh.param<std::string>("evidence_topic", "environment/evidence"),
                                  100, &EnvironmentFusionNodelet::onEvidence, this);
     save_srv_ = pnh.advertiseService("save_map", &EnvironmentFusionNodelet::onSaveMap, this);
+    get_map_srv_ = pnh.advertiseService("static_map", &EnvironmentFusionNodelet::onGetMap, this);
 
     const std::string prior_file = pnh.param<std::string>("prior_file", "");
     if (!prior_file.empty()) {
@@ -239,16 +254,19 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
 
   void publishMapLocked() {
     if (map_->bounds().empty()) return;
-    const env::OccupancyRaster raster = map_->exportOccupancy();
-    auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
-    toOccupancyGrid(raster, frame_id_, ros::Time::now(), *grid);
-    // Only its geometry is kept: a published message is never modified (intra-process
-    // subscribers share it).
-    last_full_ = boost::make_shared<nav_msgs::OccupancyGrid>();
-    last_full_->header = grid->header;
-    last_full_->info = grid->info;
-    last_full_first_cell_ = raster.first_cell;
-    map_pub_.publish(grid);
+    const ros::Time now = ros::Time::now();
+    for (Layer* layer : {&map_layer_, &probability_layer_}) {
+      map_->exportOccupancy(map_->bounds(), part_, layer->mode);
+      auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
+      toOccupancyGrid(part_, frame_id_, now, *grid);
+      // Only its geometry is kept: a published message is never modified (intra-process
+      // subscribers share it).
+      last_full_ = boost::make_shared<nav_msgs::OccupancyGrid>();
+      last_full_->header = grid->header;
+      last_full_->info = grid->info;
+      last_full_first_cell_ = part_.first_cell;
+      layer->map_pub.publish(grid);
+    }
     ++maps_published_;
   }
 
@@ -260,15 +278,26 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
       publishMapLocked();
       return;
     }
-    map_->exportOccupancy(changes.box, part_);
-    map_msgs::OccupancyGridUpdate update;
-    if (!toOccupancyGridUpdate(part_, *last_full_, last_full_first_cell_, update)) {
-      publishMapLocked();
-      return;
+    const ros::Time now = ros::Time::now();
+    for (Layer* layer : {&map_layer_, &probability_layer_}) {
+      map_->exportOccupancy(changes.box, part_, layer->mode);
+      map_msgs::OccupancyGridUpdate update;
+      if (!toOccupancyGridUpdate(part_, *last_full_, last_full_first_cell_, update)) {
+        publishMapLocked();
+        return;
+      }
+      update.header.stamp = now;
+      layer->update_pub.publish(update);
     }
-    update.header.stamp = ros::Time::now();
-    update_pub_.publish(update);
     ++updates_published_;
+  }
+
+  // nav_msgs/GetMap, as map_server's static_map: the whole map as on ~map, now.
+  bool onGetMap(nav_msgs::GetMap::Request&, nav_msgs::GetMap::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    map_->exportOccupancy(map_->bounds(), part_, map_layer_.mode);
+    toOccupancyGrid(part_, frame_id_, ros::Time::now(), res.map);
+    return true;  // an empty map (nothing fused yet) is a map of 0 x 0 cells
   }
 
   void publishOctomap() {
@@ -276,10 +305,12 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     if (map_->knownBox().empty()) return;
     std::unique_ptr<octomap::OcTree> tree = env::buildOcTree(*map_, config_.octomap);
     if (!tree) return;
-    const env::OctomapPayload payload = env::binaryPayload(*tree);
+    const ros::Time now = ros::Time::now();
     octomap_msgs::Octomap msg;
-    toOctomapMsg(payload, frame_id_, ros::Time::now(), msg);
+    toOctomapMsg(env::binaryPayload(*tree), frame_id_, now, msg);
     octomap_pub_.publish(msg);
+    toOctomapMsg(env::fullPayload(*tree), frame_id_, now, msg);
+    octomap_full_pub_.publish(msg);
   }
 
   void samplePath() {
@@ -302,12 +333,21 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     p.pose.position.y = t.transform.translation.y;
     p.pose.position.z = t.transform.translation.z;
     p.pose.orientation = t.transform.rotation;
+    // Bounded: the oldest poses go (in chunks, so that erasing is rare).
+    if (path_.poses.size() >= static_cast<std::size_t>(path_max_poses_)) {
+      const std::size_t drop =
+          std::max<std::size_t>(1, static_cast<std::size_t>(path_max_poses_) / 10);
+      path_.poses.erase(path_.poses.begin(),
+                        path_.poses.begin() + std::min(drop, path_.poses.size()));
+    }
     path_.poses.push_back(p);
     path_.header.stamp = t.header.stamp;
     path_pub_.publish(path_);
   }
 
-  // <prefix>.yaml + .pgm (map_server), .bt (OctoMap), .png (the belief, grey levels).
+  // <prefix>.yaml + .pgm (map_server trinary), <prefix>_probability.yaml + .png (map_server scale
+  // mode: the beliefs), .bt (OctoMap, maximum likelihood), .ot (OctoMap with the beliefs), .png
+  // (the belief, grey levels, for viewing).
   bool onSaveMap(fusion_msgs::SaveMap::Request& req, fusion_msgs::SaveMap::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     res.success = false;
@@ -320,16 +360,22 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
       return true;
     }
     const std::string& prefix = req.path_prefix;
-    const env::OccupancyRaster raster = map_->exportOccupancy();
+    const env::OccupancyRaster raster =
+        map_->exportOccupancy(map_->bounds(), env::OccupancyExportMode::kProbability);
     try {
-      env::MapSaveThresholds thresholds;
-      thresholds.occupied_percent =
-          static_cast<int>(std::lround(100.0 * global_params_.occupied_threshold));
-      thresholds.free_percent =
-          static_cast<int>(std::lround(100.0 * global_params_.free_threshold));
-      env::writeMapServerMap(raster, prefix + ".yaml", thresholds);
+      // The trinary export: the PGM is exactly what ~map's trinary mode shows.
+      env::writeMapServerMap(
+          map_->exportOccupancy(map_->bounds(), env::OccupancyExportMode::kTrinary),
+          prefix + ".yaml");
       res.files.push_back(prefix + ".pgm");
       res.files.push_back(prefix + ".yaml");
+      env::MapServerInterpretation scale;
+      scale.mode = env::MapServerMode::kScale;
+      scale.occupied_thresh = global_params_.occupied_threshold;
+      scale.free_thresh = global_params_.free_threshold;
+      env::writeMapServerScaleMap(raster, prefix + "_probability.yaml", scale);
+      res.files.push_back(prefix + "_probability.png");
+      res.files.push_back(prefix + "_probability.yaml");
     } catch (const std::exception& e) {
       res.message = std::string("map_server files: ") + e.what();
       return true;
@@ -340,6 +386,11 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
       return true;
     }
     res.files.push_back(prefix + ".bt");
+    if (!env::writeFullTree(*tree, prefix + ".ot")) {
+      res.message = "cannot write " + prefix + ".ot";
+      return true;
+    }
+    res.files.push_back(prefix + ".ot");
     if (!writePng(raster, prefix + ".png")) {
       res.message = "cannot write " + prefix + ".png";
       return true;
@@ -411,11 +462,21 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     status.add("updates published", updates_published_);
   }
 
+  // One published int8 layer of the map: ~<topic> (whole, latched) and ~<topic>_updates.
+  struct Layer {
+    std::string topic;
+    env::OccupancyExportMode mode;
+    ros::Publisher map_pub, update_pub;
+  };
+
   std::mutex mutex_;
   std::string frame_id_, path_frame_, prior_source_;
   double map_period_ = 2.0, update_period_ = 0.5, octomap_period_ = 5.0;
   double prior_forgetting_period_ = 1.0, sensor_timeout_ = 10.0;
   bool drop_silent_sensors_ = false;
+  int path_max_poses_ = 2000;
+  Layer map_layer_{"map", env::OccupancyExportMode::kTrinary, {}, {}};
+  Layer probability_layer_{"map_probability", env::OccupancyExportMode::kProbability, {}, {}};
   env::EnvironmentMapConfig config_;
   env::GlobalMapParams global_params_;
   std::unique_ptr<env::GlobalMap> map_;
@@ -430,9 +491,9 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher map_pub_, update_pub_, octomap_pub_, path_pub_;
+  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_;
   ros::Subscriber evidence_sub_, prior_sub_;
-  ros::ServiceServer save_srv_;
+  ros::ServiceServer save_srv_, get_map_srv_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer update_timer_, map_timer_, octomap_timer_, forgetting_timer_, path_timer_,
       diagnostics_timer_;

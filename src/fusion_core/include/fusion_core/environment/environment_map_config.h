@@ -51,7 +51,7 @@ struct EvidenceGeometryConfig {
 struct EnvironmentMapConfig {
   GridConfig grid;
   double free_threshold = 0.36;
-  OccupancyExportMode export_mode = OccupancyExportMode::kProbability;
+  OccupancyExportMode export_mode = OccupancyExportMode::kTrinary;  // what amcl reads
   EvidenceGeometryConfig sonar;
   EvidenceGeometryConfig vision;
   PriorProbabilities prior_map;

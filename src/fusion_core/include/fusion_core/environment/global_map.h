@@ -20,9 +20,13 @@
 
 namespace fusion_core::environment {
 
+// Unknown cells (no prior, no message) are -1 in every mode. kTrinary and kScale are map_server's
+// modes applied to the belief with occupied_threshold / free_threshold (mapServerValue in
+// map_server_io.h): what costmap_2d's static layer and amcl read (only 100 is an obstacle).
 enum class OccupancyExportMode {
   kProbability,  // 100 * belief in percent, rounded toward 50 (see occupancyValue)
-  kTrinary,      // 100 if belief >= occupied_threshold, 0 if <= free_threshold, else -1
+  kTrinary,      // 100 if belief > occupied_threshold, 0 if < free_threshold, else -1
+  kScale,        // as kTrinary, but 99 (b - free) / (occupied - free) between the thresholds
 };
 
 struct GlobalMapParams {
@@ -96,10 +100,13 @@ class GlobalMap {
   const CellBox& bounds() const { return bounds_; }
   // Known cells' bounding box.
   const CellBox& knownBox() const { return known_; }
-  // int8 export of bounds() / of a box (clipped to bounds); see OccupancyExportMode.
+  // int8 export of bounds() / of a box (clipped to bounds) in params().export_mode or in the
+  // given mode; see OccupancyExportMode.
   OccupancyRaster exportOccupancy() const;
   OccupancyRaster exportOccupancy(const CellBox& box) const;
+  OccupancyRaster exportOccupancy(const CellBox& box, OccupancyExportMode mode) const;
   void exportOccupancy(const CellBox& box, OccupancyRaster& out) const;  // reuses out.data
+  void exportOccupancy(const CellBox& box, OccupancyRaster& out, OccupancyExportMode mode) const;
 
   std::size_t memoryBytes() const;
   void reserve(const CellBox& box);
@@ -114,7 +121,7 @@ class GlobalMap {
   const Sensor* findSensor(const std::string& name) const;
   void growFor(const CellBox& box);
   float logitBelief(std::size_t offset) const;
-  std::int8_t occupancyValue(std::size_t offset) const;
+  std::int8_t occupancyValue(std::size_t offset, OccupancyExportMode mode) const;
 
   GridGeometry geometry_;
   GlobalMapParams params_;

@@ -1,7 +1,8 @@
 // The global map as an OctoMap (liboctomap): one layer of voxels at height z, at the map's
 // resolution, one voxel per known cell (at the cell centre), log-odds = logit(belief). The tree's
 // occupancy threshold is the map's occupied threshold, so OctoMap's isNodeOccupied() and its
-// binary (.bt, maximum-likelihood) form agree with the grid. Also the payload of
+// binary (.bt, maximum-likelihood) form agree with the grid; the full form (.ot, octomap_full)
+// keeps the beliefs. Also the payload of
 // octomap_msgs/Octomap exactly as octomap_msgs::binaryMapToMsg fills it (id = tree type
 // "OcTree", binary = true, resolution, data = OcTree::writeBinaryData bytes), so the ROS side
 // only copies bytes. Cell centres map to distinct voxels when the grid origin is a multiple of
@@ -41,7 +42,12 @@ std::unique_ptr<octomap::OcTree> buildOcTree(const GlobalMap& map, const Octomap
                                              const CellBox& box);
 
 OctomapPayload binaryPayload(const octomap::OcTree& tree);
-// Writes a .bt (OcTree::writeBinary); false if the file cannot be written.
+// As octomap_msgs::fullMapToMsg (octomap_full): binary = false, data = OcTree::writeData bytes,
+// which keep each voxel's log-odds (the belief), not only occupied / free.
+OctomapPayload fullPayload(const octomap::OcTree& tree);
+// Writes a .bt (OcTree::writeBinary, maximum likelihood); false if it cannot be written.
 bool writeBinaryTree(octomap::OcTree& tree, const std::string& path);
+// Writes a .ot (OcTree::write: the full tree with its log-odds); false if it cannot be written.
+bool writeFullTree(const octomap::OcTree& tree, const std::string& path);
 
 }  // namespace fusion_core::environment
