@@ -434,7 +434,8 @@ class EnvironmentMapCheck(unittest.TestCase):
     def save_and_get_map(self, name):
         """Saves the map (which republishes it, latched) and returns the published grid."""
         got = []
-        sub = rospy.Subscriber('map', OccupancyGrid, got.append)
+        sub = rospy.Subscriber('environment_fusion/map_probability', OccupancyGrid,
+                               got.append)
         deadline = time.time() + 5.0
         while time.time() < deadline and not got:  # the latched one first
             time.sleep(0.05)
