@@ -161,25 +161,22 @@ class EnvironmentEvidenceCheck(unittest.TestCase):
         _, v = self.wait_map(lambda v: True)
         self.assertTrue(near(v(30, 30), 2.0), v(30, 30))
 
-    def test_4_octomap(self):
+    def newest_octomap(self, received, binary):
         deadline = time.time() + 10.0
-        while time.time() < deadline and not self.octomaps:
+        while time.time() < deadline and not received:
             time.sleep(0.05)
-        self.assertTrue(self.octomaps, 'no octomap_binary')
-        o = self.octomaps[-1]
-        self.assertTrue(o.binary)
+        self.assertTrue(received, 'no octomap_%s' % ('binary' if binary else 'full'))
+        o = received[-1]
+        self.assertEqual(o.binary, binary)
         self.assertEqual(o.id, 'OcTree')
         self.assertAlmostEqual(o.resolution, RES, places=6)
         self.assertEqual(o.header.frame_id, 'map')
+        return o
+
+    def test_4_octomap(self):
+        o = self.newest_octomap(self.octomaps, True)
         self.assertGreater(len(o.data), 0)
-        deadline = time.time() + 10.0
-        while time.time() < deadline and not self.full_octomaps:
-            time.sleep(0.05)
-        self.assertTrue(self.full_octomaps, 'no octomap_full')
-        f = self.full_octomaps[-1]
-        self.assertFalse(f.binary)
-        self.assertEqual(f.id, 'OcTree')
-        self.assertAlmostEqual(f.resolution, RES, places=6)
+        f = self.newest_octomap(self.full_octomaps, False)
         self.assertGreater(len(f.data), len(o.data))  # a float log-odds per voxel, not 2 bits
 
     def test_5_save_map(self):

@@ -13,6 +13,9 @@
 namespace fusion_core::environment {
 namespace {
 
+// map_server's (and map_saver's) thresholds.
+const std::string kThresholds = "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+
 class MapServerIo : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -115,7 +118,7 @@ TEST_F(MapServerIo, ReadsPngInScaleModeWithAlphaAndNegate) {
   image.at<cv::Vec4b>(0, 3) = cv::Vec4b(128, 128, 128, 0);
   ASSERT_TRUE(cv::imwrite(dir_ + "/s.png", image));
   const std::string geometry = "image: s.png\nresolution: 0.1\norigin: [0, 0, 0]\n";
-  write("scale.yaml", geometry + "mode: scale\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write("scale.yaml", geometry + "mode: scale\n" + kThresholds);
   const OccupancyRaster scale = readMapServerMap(dir_ + "/scale.yaml");
   ASSERT_EQ(scale.width, 4);
   EXPECT_EQ(scale.at(0, 0), 100);
@@ -123,14 +126,13 @@ TEST_F(MapServerIo, ReadsPngInScaleModeWithAlphaAndNegate) {
   // occ = 127 / 255 = 0.498: 99 (0.498 - 0.196) / (0.65 - 0.196) = 65.9 -> 65
   EXPECT_EQ(scale.at(2, 0), 65);
   EXPECT_EQ(scale.at(3, 0), -1);  // transparent
-  write("negate.yaml",
-        geometry + "mode: scale\nnegate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write("negate.yaml", geometry + "mode: scale\nnegate: 1\n" + kThresholds);
   const OccupancyRaster negated = readMapServerMap(dir_ + "/negate.yaml");
   EXPECT_EQ(negated.at(0, 0), 0);
   EXPECT_EQ(negated.at(1, 0), 100);
   // Trinary (the default mode) averages alpha in, as map_server: (0 + 0 + 0 + 255) / 4 = 63.75
   // -> occ 0.75 > 0.65 for the black pixel; the transparent grey (96) -> occ 0.62 -> unknown.
-  write("trinary.yaml", geometry + "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write("trinary.yaml", geometry + kThresholds);
   const OccupancyRaster trinary = readMapServerMap(dir_ + "/trinary.yaml");
   EXPECT_EQ(trinary.at(0, 0), 100);
   EXPECT_EQ(trinary.at(1, 0), 0);
@@ -141,9 +143,7 @@ TEST_F(MapServerIo, ReadsPngInScaleModeWithAlphaAndNegate) {
   rgb.at<cv::Vec3b>(0, 0) = cv::Vec3b(0, 30, 0);       // mean 10 -> occupied
   rgb.at<cv::Vec3b>(0, 1) = cv::Vec3b(255, 240, 255);  // mean 250 -> free
   ASSERT_TRUE(cv::imwrite(dir_ + "/rgb.png", rgb));
-  write("rgb.yaml",
-        "image: rgb.png\nresolution: 0.1\norigin: [0, 0, 0]\n"
-        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  write("rgb.yaml", "image: rgb.png\nresolution: 0.1\norigin: [0, 0, 0]\n" + kThresholds);
   const OccupancyRaster colour = readMapServerMap(dir_ + "/rgb.yaml");
   EXPECT_EQ(colour.at(0, 0), 100);
   EXPECT_EQ(colour.at(1, 0), 0);

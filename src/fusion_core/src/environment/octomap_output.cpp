@@ -40,30 +40,30 @@ std::unique_ptr<octomap::OcTree> buildOcTree(const GlobalMap& map, const Octomap
   return tree;
 }
 
-OctomapPayload binaryPayload(const octomap::OcTree& tree) {
-  // As octomap_msgs::binaryMapToMsg: id, binary, resolution, writeBinaryData bytes.
+namespace {
+
+// As octomap_msgs' binaryMapToMsg / fullMapToMsg: id, binary, resolution, the tree's bytes.
+OctomapPayload payloadOf(const octomap::OcTree& tree, bool binary) {
   OctomapPayload payload;
   payload.id = tree.getTreeType();
-  payload.binary = true;
+  payload.binary = binary;
   payload.resolution = tree.getResolution();
   std::stringstream stream;
-  tree.writeBinaryData(stream);
+  if (binary) {
+    tree.writeBinaryData(stream);
+  } else {
+    tree.writeData(stream);
+  }
   const std::string bytes = stream.str();
   payload.data.assign(bytes.begin(), bytes.end());
   return payload;
 }
 
-OctomapPayload fullPayload(const octomap::OcTree& tree) {
-  OctomapPayload payload;
-  payload.id = tree.getTreeType();
-  payload.binary = false;
-  payload.resolution = tree.getResolution();
-  std::stringstream stream;
-  tree.writeData(stream);
-  const std::string bytes = stream.str();
-  payload.data.assign(bytes.begin(), bytes.end());
-  return payload;
-}
+}  // namespace
+
+OctomapPayload binaryPayload(const octomap::OcTree& tree) { return payloadOf(tree, true); }
+
+OctomapPayload fullPayload(const octomap::OcTree& tree) { return payloadOf(tree, false); }
 
 bool writeBinaryTree(octomap::OcTree& tree, const std::string& path) {
   return tree.writeBinary(path);

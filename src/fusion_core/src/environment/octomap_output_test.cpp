@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 #include <sstream>
+#include <string>
 
 namespace fusion_core::environment {
 namespace {
@@ -26,6 +27,26 @@ GlobalMap randomMap() {
     }
   }
   return map;
+}
+
+// A fresh file name ending in `suffix` (".bt", ".ot": OctoMap picks the format by it).
+std::string temporaryPath(const std::string& suffix) {
+  std::string path = "/tmp/fusion_octomap_XXXXXX" + suffix;
+  const int fd = mkstemps(path.data(), static_cast<int>(suffix.size()));
+  if (fd >= 0) close(fd);
+  return fd >= 0 ? path : std::string();
+}
+
+// The tree read back from a payload's bytes (binary or full).
+void readPayload(const OctomapPayload& payload, octomap::OcTree& tree) {
+  std::stringstream in;
+  in.write(reinterpret_cast<const char*>(payload.data.data()),
+           static_cast<std::streamsize>(payload.data.size()));
+  if (payload.binary) {
+    tree.readBinaryData(in);
+  } else {
+    tree.readData(in);
+  }
 }
 
 TEST(OctomapOutput, OneVoxelPerKnownCellWithTheCellsBelief) {
@@ -73,14 +94,12 @@ TEST(OctomapOutput, OccupiedOnlyWhenFreeCellsExcluded) {
 TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
   const GlobalMap map = randomMap();
   const auto tree = buildOcTree(map, OctomapParams{});
-  char path[] = "/tmp/fusion_octomap_XXXXXX.bt";
-  const int fd = mkstemps(path, 3);
-  ASSERT_GE(fd, 0);
-  close(fd);
+  const std::string path = temporaryPath(".bt");
+  ASSERT_FALSE(path.empty());
   ASSERT_TRUE(writeBinaryTree(*tree, path));
   octomap::OcTree loaded(0.1);
-  ASSERT_TRUE(loaded.readBinary(std::string(path)));
-  std::remove(path);
+  ASSERT_TRUE(loaded.readBinary(path));
+  std::remove(path.c_str());
 
   // The payload is exactly writeBinaryData's bytes, and octomap reads it back.
   const OctomapPayload payload = binaryPayload(*tree);
@@ -94,10 +113,7 @@ TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
   EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), payload.data.begin(),
                          [](char a, std::int8_t b) { return a == static_cast<char>(b); }));
   octomap::OcTree from_message(payload.resolution);
-  std::stringstream in;
-  in.write(reinterpret_cast<const char*>(payload.data.data()),
-           static_cast<std::streamsize>(payload.data.size()));
-  from_message.readBinaryData(in);
+  readPayload(payload, from_message);
 
   int occupied = 0;
   for (const octomap::OcTree* t : {&loaded, &from_message}) {
@@ -122,13 +138,11 @@ TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
 TEST(OctomapOutput, OtFileAndFullPayloadKeepTheBeliefs) {
   const GlobalMap map = randomMap();
   const auto tree = buildOcTree(map, OctomapParams{});
-  char path[] = "/tmp/fusion_octomap_XXXXXX.ot";
-  const int fd = mkstemps(path, 3);
-  ASSERT_GE(fd, 0);
-  close(fd);
+  const std::string path = temporaryPath(".ot");
+  ASSERT_FALSE(path.empty());
   ASSERT_TRUE(writeFullTree(*tree, path));
   std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(path));
-  std::remove(path);
+  std::remove(path.c_str());
   auto* loaded = dynamic_cast<octomap::OcTree*>(read.get());
   ASSERT_NE(loaded, nullptr);
 
@@ -137,10 +151,7 @@ TEST(OctomapOutput, OtFileAndFullPayloadKeepTheBeliefs) {
   EXPECT_FALSE(payload.binary);
   EXPECT_DOUBLE_EQ(payload.resolution, 0.1);
   octomap::OcTree from_message(payload.resolution);
-  std::stringstream in;
-  in.write(reinterpret_cast<const char*>(payload.data.data()),
-           static_cast<std::streamsize>(payload.data.size()));
-  from_message.readData(in);
+  readPayload(payload, from_message);
 
   int between = 0;  // beliefs that a maximum-likelihood (.bt) tree would lose
   const octomap::OcTree* const trees[] = {loaded, &from_message};
