@@ -9,6 +9,7 @@ true world, after the robot has driven the world's scripted route:
     static layer and amcl read it: only 100 is an obstacle (lethal / occupied), -1 unknown,
     everything else free; and the probability layer's confident cells (>= 65 %, <= 35 %) are
     100 / 0 there (map_server's trinary thresholds: occupied above 0.64, free below 0.36);
+  - the robot path holds at most ~path_max_poses poses (the node's bound), the newest last;
   - ~save_map writes .pgm, .yaml, _probability.png + .yaml (the beliefs, map_server scale mode),
     .bt, .ot and .png, and the .bt loads with the OctoMap library and matches the grid
     (checked by fusion_core_bt_check, ~bt_check).
@@ -43,7 +44,7 @@ import rostest
 import yaml
 from fusion_msgs.msg import SensorStatus
 from fusion_msgs.srv import SaveMap, SensorCommand, SensorCommandRequest
-from nav_msgs.msg import OccupancyGrid, Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetMap
 from std_srvs.srv import Empty
 from visualization_msgs.msg import MarkerArray
@@ -117,7 +118,8 @@ class EnvironmentMapCheck(unittest.TestCase):
         cls.surface_window = sonar.get('surface_window_cells', 2)
         cls.corner_ratio = sonar.get('corner_eigen_ratio', 0.4)
 
-        cls.msgs = {'truth': [], 'obstacles': [], 'world': None, 'map': None, 'trinary': None}
+        cls.msgs = {'truth': [], 'obstacles': [], 'world': None, 'map': None, 'trinary': None,
+                    'path': None}
 
         def keep_truth(m):
             q = m.pose.pose.orientation
@@ -141,6 +143,8 @@ class EnvironmentMapCheck(unittest.TestCase):
                              lambda m: cls.msgs.__setitem__('map', m)),
             rospy.Subscriber('environment_fusion/map', OccupancyGrid,
                              lambda m: cls.msgs.__setitem__('trinary', m)),
+            rospy.Subscriber('environment_fusion/robot_path', Path,
+                             lambda m: cls.msgs.__setitem__('path', m)),
         ]
         save_service = p('save_service', 'environment_fusion/save_map')
         rospy.wait_for_service(save_service, timeout=60.0)
@@ -409,6 +413,17 @@ class EnvironmentMapCheck(unittest.TestCase):
         self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
         self.assertLessEqual(s['trail_occupied'] / s['trail_seen'],
                              rospy.get_param('~max_trail_occupied_fraction', 0.02), s)
+
+    def test_robot_path_is_bounded(self):
+        path = self.msgs['path']
+        self.assertIsNotNone(path, 'no environment_fusion/robot_path')
+        bound = rospy.get_param('~path_max_poses', 2000)
+        self.assertLessEqual(len(path.poses), bound)
+        self.assertGreater(len(path.poses), 0.8 * bound)  # the route overflowed it
+        stamps = [p.header.stamp.to_sec() for p in path.poses]
+        self.assertEqual(stamps, sorted(stamps))
+        # The oldest poses went: the newest is near the end of the route.
+        self.assertGreater(stamps[-1], self.sim_end - 5.0)
 
     def test_walls_seen_are_occupied(self):
         self.assertIsNotNone(self.stats)
