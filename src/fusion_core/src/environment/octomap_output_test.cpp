@@ -7,8 +7,10 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <sstream>
+#include <string>
 
 namespace fusion_core::environment {
 namespace {
@@ -25,6 +27,26 @@ GlobalMap randomMap() {
     }
   }
   return map;
+}
+
+// A fresh file name ending in `suffix` (".bt", ".ot": OctoMap picks the format by it).
+std::string temporaryPath(const std::string& suffix) {
+  std::string path = "/tmp/fusion_octomap_XXXXXX" + suffix;
+  const int fd = mkstemps(path.data(), static_cast<int>(suffix.size()));
+  if (fd >= 0) close(fd);
+  return fd >= 0 ? path : std::string();
+}
+
+// The tree read back from a payload's bytes (binary or full).
+void readPayload(const OctomapPayload& payload, octomap::OcTree& tree) {
+  std::stringstream in;
+  in.write(reinterpret_cast<const char*>(payload.data.data()),
+           static_cast<std::streamsize>(payload.data.size()));
+  if (payload.binary) {
+    tree.readBinaryData(in);
+  } else {
+    tree.readData(in);
+  }
 }
 
 TEST(OctomapOutput, OneVoxelPerKnownCellWithTheCellsBelief) {
@@ -72,14 +94,12 @@ TEST(OctomapOutput, OccupiedOnlyWhenFreeCellsExcluded) {
 TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
   const GlobalMap map = randomMap();
   const auto tree = buildOcTree(map, OctomapParams{});
-  char path[] = "/tmp/fusion_octomap_XXXXXX.bt";
-  const int fd = mkstemps(path, 3);
-  ASSERT_GE(fd, 0);
-  close(fd);
+  const std::string path = temporaryPath(".bt");
+  ASSERT_FALSE(path.empty());
   ASSERT_TRUE(writeBinaryTree(*tree, path));
   octomap::OcTree loaded(0.1);
-  ASSERT_TRUE(loaded.readBinary(std::string(path)));
-  std::remove(path);
+  ASSERT_TRUE(loaded.readBinary(path));
+  std::remove(path.c_str());
 
   // The payload is exactly writeBinaryData's bytes, and octomap reads it back.
   const OctomapPayload payload = binaryPayload(*tree);
@@ -93,10 +113,7 @@ TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
   EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), payload.data.begin(),
                          [](char a, std::int8_t b) { return a == static_cast<char>(b); }));
   octomap::OcTree from_message(payload.resolution);
-  std::stringstream in;
-  in.write(reinterpret_cast<const char*>(payload.data.data()),
-           static_cast<std::streamsize>(payload.data.size()));
-  from_message.readBinaryData(in);
+  readPayload(payload, from_message);
 
   int occupied = 0;
   for (const octomap::OcTree* t : {&loaded, &from_message}) {
@@ -116,6 +133,45 @@ TEST(OctomapOutput, BtFileAndMessagePayloadRoundTripToTheGrid) {
     }
   }
   EXPECT_GT(occupied, 200);
+}
+
+TEST(OctomapOutput, OtFileAndFullPayloadKeepTheBeliefs) {
+  const GlobalMap map = randomMap();
+  const auto tree = buildOcTree(map, OctomapParams{});
+  const std::string path = temporaryPath(".ot");
+  ASSERT_FALSE(path.empty());
+  ASSERT_TRUE(writeFullTree(*tree, path));
+  std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(path));
+  std::remove(path.c_str());
+  auto* loaded = dynamic_cast<octomap::OcTree*>(read.get());
+  ASSERT_NE(loaded, nullptr);
+
+  const OctomapPayload payload = fullPayload(*tree);
+  EXPECT_EQ(payload.id, "OcTree");
+  EXPECT_FALSE(payload.binary);
+  EXPECT_DOUBLE_EQ(payload.resolution, 0.1);
+  octomap::OcTree from_message(payload.resolution);
+  readPayload(payload, from_message);
+
+  int between = 0;  // beliefs that a maximum-likelihood (.bt) tree would lose
+  const octomap::OcTree* const trees[] = {loaded, &from_message};
+  for (const octomap::OcTree* t : trees) {
+    ASSERT_EQ(t->getNumLeafNodes(), tree->getNumLeafNodes());
+    for (int y = -20; y < 25; ++y) {
+      for (int x = -30; x < 15; ++x) {
+        if (!map.known({x, y})) continue;
+        const octomap::OcTreeNode* node =
+            t->search(map.geometry().centerX(x), map.geometry().centerY(y), 0.0);
+        ASSERT_NE(node, nullptr);
+        const double b = map.belief({x, y});
+        EXPECT_NEAR(node->getOccupancy(),
+                    std::clamp(b, tree->getClampingThresMin(), tree->getClampingThresMax()), 1e-4)
+            << x << "," << y;
+        between += b > 0.2 && b < 0.8;
+      }
+    }
+  }
+  EXPECT_GT(between, 100);
 }
 
 TEST(OctomapOutput, EmptyMapGivesAnEmptyTree) {
