@@ -84,6 +84,8 @@ if(CATKIN_ENABLE_TESTING)
     ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   fusion_add_gtest(robot_driver_emulation_test ${ROBOT_DRIVER_EMULATION_TESTS})
   target_link_libraries(robot_driver_emulation_test robot_driver_emulation)
+  target_compile_definitions(robot_driver_emulation_test PRIVATE
+    ROBOT_DRIVER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   # The test node of the workspace's rostest test/robot_driver_emulated.test.
   find_package(rostest REQUIRED)

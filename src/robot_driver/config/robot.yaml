@@ -1,7 +1,20 @@
 # The thesis robot (Appendix C and Ch. 6): its geometry and the placement of its sensors.
-# One description shared by robot_driver (frames, conversions, Range fields), robot_sim
-# (simulated geometry) and the fusion nodes (sensor poses). Load it into the parameter
-# server under /robot (launch/include/robot_description.launch) or read it with yaml-cpp.
+# The one description of the robot's layout, read by robot_driver (frames, conversions,
+# Range fields; RobotDescription in include/robot_driver/config/robot_description.h),
+# robot_sim (the simulated robot) and scripts/robot_urdf.py (the URDF that
+# robot_state_publisher turns into the sensors' transforms, which the fusion nodes use).
+# Every key is required unless marked optional; an error names the key.
+#
+# Any number of belt transducers, turrets and beacon receivers works, zero included: a
+# robot without turrets or beacon receivers omits that section (see
+# src/robot_sim/config/robots/ring8.yaml, 8 transducers and nothing else). Names must be
+# unique once turned into frames (below); the lists' order is the boards' index order.
+#
+# Frames (docs/INTERFACES.md): base_frame; compass.frame; sonar_<transducer name>;
+# <turret name>_link turned by the revolute <turret name>_joint, with
+# <turret name>_<receiver name> on it; <beacon receiver name>; camera_<name>_link and
+# camera_<name>_optical_frame. A frame prefix (driver ~frame_prefix, robot_urdf.py
+# --prefix) is prepended to all of them and to the joint names.
 #
 # Frames follow REP-103/105: x forward, y left, z up, angles counter-clockwise, radians
 # unless a key ends in _deg. Positions are of the sensor relative to base_link, which is the
@@ -44,13 +57,14 @@ compass:
   x: 0.0
   y: 0.0
   z: 1.20
+  yaw_deg: 0.0          # mounting yaw of the compass's forward axis in base_link
   rate: 1.0             # Hz
   time_constant: 4.0    # s, first-order lag of its reading (Ch. 3, eq. 3.81)
 
 sonar_belt:
   # 12 transducers at 40 kHz: 7 front, 2 on each side, 1 rear (Ch. 6). Range 0.30-5 m
   # (App. C); the thesis gives no beam width: 25 degrees is typical of 40 kHz transducers.
-  # Ring order: index 0 looks forward, indices grow counter-clockwise.
+  # Ring order: index 0 looks forward, indices grow counter-clockwise. 0-256 entries.
   frequency_khz: 40.0
   min_range: 0.30       # m, dead zone of the short-range mode
   max_range: 5.0        # m
@@ -75,6 +89,7 @@ turrets:
   # Two rotating triaural turrets, front and rear: one 40 kHz emitter and three receivers
   # each, turned by a stepper in 3 degree steps over 0-360 degrees (App. C, Ch. 6).
   # Receiver offsets are lateral (along the turret's y axis); the thesis does not give them.
+  # Optional section; 0-256 units of 1-8 receivers each (one flag bit per receiver).
   step_deg: 3.0
   min_range: 0.30
   max_range: 5.0
@@ -102,9 +117,15 @@ turrets:
 
 beacon_receivers:
   # Two receivers mounted high on either side (App. C); the fixed emitters' positions are
-  # part of the world, not of the robot (see the world's beacons.yaml).
+  # part of the world, not of the robot (see the world's beacons.yaml). Optional section.
   rate: 0.6667          # Hz (Table 6-2: T_measure = 1.5 s)
   range_stddev: 0.02    # m; "precisión de centímetros"
   units:
     - {name: beacon_rx_left, x: 0.0, y: 0.30, z: 1.75}
     - {name: beacon_rx_right, x: 0.0, y: -0.30, z: 1.75}
+
+cameras:
+  # Optional. The vision sensor's stereo pair (4.7.3); their image model (field of view,
+  # resolution, noise) is the simulator's (robot_sim/config/sim.yaml, by name).
+  - {name: left, x: 0.30, y: 0.06, z: 1.10, yaw_deg: 0.0}
+  - {name: right, x: 0.30, y: -0.06, z: 1.10, yaw_deg: 0.0}

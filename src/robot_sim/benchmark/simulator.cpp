@@ -54,7 +54,7 @@ BENCHMARK(BM_LabMinuteWithCameras)->Unit(benchmark::kMillisecond);
 void BM_SonarCone(benchmark::State& state) {
   World world(lab().truth, SurfaceParameters{}, {});
   SonarParameters p;
-  p.half_angle = robot().belt_field_of_view / 2;
+  p.half_angle = robot().sonar_belt.field_of_view / 2;
   double yaw = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(traceEcho(world, {6.0, 2.0, yaw}, p));

@@ -57,17 +57,19 @@ sonar:                      # belt and turrets; cones, ranges and rates from rob
   corner_eigen_ratio: 0.4   # fits less elongated than this reflect diffusely (corners, posts)
 
 turrets:
-  phases: [0.05, 0.35]      # s, front and rear: they fire half a period apart
+  # phases: [0.05, 0.35]    # s, one per turret of robot.yaml; default: evenly spread over
+                            #   the period from 0.05 s (front 0.05, rear 0.35: half apart)
   turn_rate_deg: 180.0      # deg/s of the steppers (choice)
   missed_step_probability: 0.0  # per step; resetting the turret clears the error
 
 cameras:                    # the vision sensor's stereo pair (4.7.3: 45 degrees per camera)
   phase: 0.21
+  # The image model of each camera of robot.yaml's cameras (by name; that file places them).
   units:
-    - {name: left, x: 0.30, y: 0.06, z: 1.10, yaw_deg: 0.0, fov_deg: 45.0, width: 320,
-       height: 240, rate: 1.0, max_range: 15.0, noise_stddev: 2.0, depth: true}
-    - {name: right, x: 0.30, y: -0.06, z: 1.10, yaw_deg: 0.0, fov_deg: 45.0, width: 320,
-       height: 240, rate: 1.0, max_range: 15.0, noise_stddev: 2.0, depth: true}
+    - {name: left, fov_deg: 45.0, width: 320, height: 240, rate: 1.0, max_range: 15.0,
+       noise_stddev: 2.0, depth: true}
+    - {name: right, fov_deg: 45.0, width: 320, height: 240, rate: 1.0, max_range: 15.0,
+       noise_stddev: 2.0, depth: true}
 
 route:                      # built-in waypoint follower for the world's route
   enabled: true

@@ -23,6 +23,10 @@ void BeaconBoard::onFrame(const p::Frame& f, double receive_time) {
   const auto d = p::decodeBeaconRange(f.payload);
   if (!d.ok()) return link_.reject(std::string("BEACON_RANGE: ") + p::payloadErrorName(d.error));
   const p::BeaconRange& m = *d.value;
+  if (m.receiver >= config_.receivers) {
+    return link_.reject("BEACON_RANGE: receiver " + std::to_string(m.receiver) +
+                        " is not in robot.yaml");
+  }
   if (m.emitter >= config_.emitters) {
     return link_.reject("BEACON_RANGE: emitter " + std::to_string(m.emitter) +
                         " is not in the beacon map");

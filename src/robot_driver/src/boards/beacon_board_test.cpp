@@ -15,6 +15,7 @@ using testing::frameBytes;
 TEST(BeaconBoard, RangesAreStampedWithTheirMeasurementTime) {
   std::vector<BeaconRangeOutput> out;
   BeaconBoardConfig c;
+  c.receivers = 2;
   c.emitters = 2;
   BeaconBoard board(c, [&](const BeaconRangeOutput& r) { out.push_back(r); });
   // The board clock runs 500 s behind; frames arrive 40 ms (the first) or 5 ms late.
@@ -38,7 +39,11 @@ TEST(BeaconBoard, RangesAreStampedWithTheirMeasurementTime) {
   feed(board,
        frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 3, range(3000000, 1, 0, false, 0)),
        503.01);
+  feed(board,  // a third receiver, which robot.yaml does not have
+       frameBytes(p::BoardId::kBeacon, p::msg::kBeaconRange, 4, range(3000000, 2, 0, true, 900)),
+       503.01);
   ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(board.stats().rejected.count("BEACON_RANGE: receiver 2 is not in robot.yaml"), 1u);
   EXPECT_NEAR(out[1].stamp, 501.5, 0.0051);
   EXPECT_EQ(out[1].receiver, 1);
   EXPECT_EQ(out[1].emitter, 1);
@@ -51,7 +56,9 @@ TEST(BeaconBoard, IdentAnswersSynchroniseTheClockForLateMeasurements) {
   // Every range reaches the host 0.3 s after its measurement (time of flight, processing);
   // only the prompt IDENT answer shows the true offset.
   std::vector<BeaconRangeOutput> out;
-  BeaconBoard board({}, [&](const BeaconRangeOutput& r) { out.push_back(r); });
+  BeaconBoardConfig c;
+  c.receivers = 1;
+  BeaconBoard board(c, [&](const BeaconRangeOutput& r) { out.push_back(r); });
   feed(board, frameBytes(p::BoardId::kBeacon, p::msg::kIdent, 0, p::encode(p::Ident{1, 2, 1000})),
        70.0011);
   p::BeaconRange m;

@@ -9,7 +9,8 @@ namespace boards {
 namespace p = protocol;
 
 SonarBoard::SonarBoard(const SonarBoardConfig& config, Outputs outputs)
-    : outputs_(std::move(outputs)),
+    : config_(config),
+      outputs_(std::move(outputs)),
       steps_(config.turret_step_deg),
       link_(p::BoardId::kSonar, config.link,
             [this](const p::Frame& f, double t) { onFrame(f, t); }) {}
@@ -26,6 +27,10 @@ void SonarBoard::onFrame(const p::Frame& f, double receive_time) {
     case p::msg::kBeltEcho: {
       const auto d = p::decodeBeltEcho(f.payload);
       if (!d.ok()) return bad("BELT_ECHO", d.error);
+      if (d.value->transducer >= config_.belt_transducers) {
+        return link_.reject("BELT_ECHO: transducer " + std::to_string(d.value->transducer) +
+                            " is not in robot.yaml");
+      }
       BeltEcho e;
       e.stamp = link_.stamp(d.value->time_us, receive_time);
       e.transducer = d.value->transducer;
@@ -37,6 +42,12 @@ void SonarBoard::onFrame(const p::Frame& f, double receive_time) {
     case p::msg::kTurretEcho: {
       const auto d = p::decodeTurretEcho(f.payload);
       if (!d.ok()) return bad("TURRET_ECHO", d.error);
+      if (!knownTurret(d.value->turret, "TURRET_ECHO")) return;
+      if (d.value->echo.size() != config_.turret_receivers[d.value->turret]) {
+        return link_.reject("TURRET_ECHO: " + std::to_string(d.value->echo.size()) +
+                            " receivers, robot.yaml has " +
+                            std::to_string(config_.turret_receivers[d.value->turret]));
+      }
       if (d.value->step >= steps_.stepsPerRevolution()) {
         return link_.reject("TURRET_ECHO: step beyond one revolution");
       }
@@ -44,16 +55,15 @@ void SonarBoard::onFrame(const p::Frame& f, double receive_time) {
       e.stamp = link_.stamp(d.value->time_us, receive_time);
       e.turret = d.value->turret;
       e.angle = steps_.angleOf(d.value->step);
-      for (int i = 0; i < 3; ++i) {
-        e.echo[i] = d.value->echo[i];
-        e.range[i] = d.value->range_mm[i] * 1e-3;
-      }
+      e.echo = d.value->echo;
+      for (uint16_t mm : d.value->range_mm) e.range.push_back(mm * 1e-3);
       if (outputs_.on_turret) outputs_.on_turret(e);
       return;
     }
     case p::msg::kTurretPosition: {
       const auto d = p::decodeTurretPosition(f.payload);
       if (!d.ok()) return bad("TURRET_POSITION", d.error);
+      if (!knownTurret(d.value->turret, "TURRET_POSITION")) return;
       if (d.value->step >= steps_.stepsPerRevolution()) {
         return link_.reject("TURRET_POSITION: step beyond one revolution");
       }
@@ -68,6 +78,13 @@ void SonarBoard::onFrame(const p::Frame& f, double receive_time) {
     default:
       link_.reject("unknown message type " + std::to_string(f.type));
   }
+}
+
+bool SonarBoard::knownTurret(uint8_t turret, const char* message) {
+  if (turret < config_.turret_receivers.size()) return true;
+  link_.reject(std::string(message) + ": turret " + std::to_string(turret) +
+               " is not in robot.yaml");
+  return false;
 }
 
 std::vector<uint8_t> SonarBoard::modeCommand(p::BeltPattern pattern, double max_range,

@@ -26,9 +26,17 @@ struct Recorder {
   }
 };
 
+// The thesis robot: 12 transducers, two turrets of three receivers.
+SonarBoardConfig thesisRobot() {
+  SonarBoardConfig c;
+  c.belt_transducers = 12;
+  c.turret_receivers = {3, 3};
+  return c;
+}
+
 TEST(SonarBoard, BeltAndTurretEchoes) {
   Recorder rec;
-  SonarBoard board({}, rec.outputs());
+  SonarBoard board(thesisRobot(), rec.outputs());
   p::BeltEcho b;
   b.time_us = 1000000;
   b.transducer = 4;
@@ -51,9 +59,51 @@ TEST(SonarBoard, BeltAndTurretEchoes) {
   EXPECT_NEAR(rec.belt[0].stamp, 1.01, 1e-9);
   ASSERT_EQ(rec.turret.size(), 1u);
   EXPECT_NEAR(rec.turret[0].angle, M_PI / 2, 1e-12);
-  EXPECT_EQ(rec.turret[0].echo, (std::array<bool, 3>{true, true, false}));
+  EXPECT_EQ(rec.turret[0].echo, (std::vector<bool>{true, true, false}));
   EXPECT_NEAR(rec.turret[0].stamp, 1.11, 1e-9);
   EXPECT_EQ(board.stats().rejected.count("TURRET_ECHO: step beyond one revolution"), 1u);
+}
+
+TEST(SonarBoard, IndicesAndReceiverCountsComeFromTheDescription) {
+  // A ring of 8 transducers and one turret of two receivers.
+  SonarBoardConfig c;
+  c.belt_transducers = 8;
+  c.turret_receivers = {2};
+  Recorder rec;
+  SonarBoard board(c, rec.outputs());
+  uint8_t seq = 0;
+  const auto send = [&](uint8_t type, const std::vector<uint8_t>& payload) {
+    feed(board, frameBytes(p::BoardId::kSonar, type, seq++, payload), 1.0);
+  };
+  p::BeltEcho b;
+  b.transducer = 7;
+  send(p::msg::kBeltEcho, p::encode(b));
+  b.transducer = 8;  // beyond the ring
+  send(p::msg::kBeltEcho, p::encode(b));
+  p::TurretEcho t;
+  t.echo = {true, false};
+  t.range_mm = {1500, 0};
+  send(p::msg::kTurretEcho, p::encode(t));
+  t.turret = 1;  // a turret the robot lacks
+  send(p::msg::kTurretEcho, p::encode(t));
+  t.turret = 0;
+  t.echo = {true, true, true};  // three receivers on a two-receiver turret
+  t.range_mm = {1, 2, 3};
+  send(p::msg::kTurretEcho, p::encode(t));
+  p::TurretPosition pos;
+  pos.turret = 1;
+  send(p::msg::kTurretPosition, p::encode(pos));
+
+  ASSERT_EQ(rec.belt.size(), 1u);
+  EXPECT_EQ(rec.belt[0].transducer, 7);
+  ASSERT_EQ(rec.turret.size(), 1u);
+  EXPECT_EQ(rec.turret[0].range, (std::vector<double>{1.5, 0.0}));
+  EXPECT_TRUE(rec.positions.empty());
+  const auto& rejected = board.stats().rejected;
+  EXPECT_EQ(rejected.count("BELT_ECHO: transducer 8 is not in robot.yaml"), 1u);
+  EXPECT_EQ(rejected.count("TURRET_ECHO: turret 1 is not in robot.yaml"), 1u);
+  EXPECT_EQ(rejected.count("TURRET_ECHO: 3 receivers, robot.yaml has 2"), 1u);
+  EXPECT_EQ(rejected.count("TURRET_POSITION: turret 1 is not in robot.yaml"), 1u);
 }
 
 TEST(SonarBoard, CommandsWaitForTheBoardsAcknowledgement) {

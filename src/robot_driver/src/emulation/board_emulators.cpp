@@ -137,7 +137,9 @@ struct BoardEmulators::Impl {
       }
       case p::msg::kTurretReset: {
         const auto d = p::decodeTurretReset(f.payload);
-        if (!d.ok()) return ack(c, f, p::AckStatus::kBadParameter);
+        if (!d.ok() || d.value->turret >= options.turrets) {
+          return ack(c, f, p::AckStatus::kBadParameter);
+        }
         const uint8_t turret = d.value->turret;
         commands.push_back([turret](BoardCommandListener& l) { l.onTurretReset(turret); });
         ack(c, f, p::AckStatus::kOk);
@@ -145,7 +147,8 @@ struct BoardEmulators::Impl {
       }
       case p::msg::kTurretPoint: {
         const auto d = p::decodeTurretPoint(f.payload);
-        if (!d.ok() || d.value->step >= steps.stepsPerRevolution()) {
+        if (!d.ok() || d.value->step >= steps.stepsPerRevolution() ||
+            d.value->turret >= options.turrets) {
           return ack(c, f, p::AckStatus::kBadParameter);
         }
         const uint8_t turret = d.value->turret;

@@ -136,7 +136,9 @@ TEST(BoardEmulators, CompassSpeaksNmea) {
 
 TEST(BoardEmulators, SonarCommandsReachTheListenerAndAreAcknowledged) {
   Recorder rec;
-  BoardEmulators e(&rec);
+  EmulatorOptions o;
+  o.turrets = 2;  // the thesis robot's
+  BoardEmulators e(&rec, o);
   DriverEnd driver(e.devicePath(Board::kSonar));
   ASSERT_TRUE(driver.ok());
   p::Frame mode;
@@ -151,9 +153,13 @@ TEST(BoardEmulators, SonarCommandsReachTheListenerAndAreAcknowledged) {
   p::Frame bad_point = point;
   bad_point.sequence = 9;
   bad_point.payload = p::encode(p::TurretPoint{0, 120});  // one revolution: out of range
-  for (const auto& f : {mode, point, bad_point}) driver.write(p::encodeFrame(f));
+  p::Frame bad_reset = point;
+  bad_reset.type = p::msg::kTurretReset;
+  bad_reset.sequence = 10;
+  bad_reset.payload = p::encode(p::TurretReset{2});  // a third turret the robot lacks
+  for (const auto& f : {mode, point, bad_point, bad_reset}) driver.write(p::encodeFrame(f));
 
-  const auto frames = decodeAll(driver.read(3 * (9 + 3) + (9 + 8), e));
+  const auto frames = decodeAll(driver.read(4 * (9 + 3) + (9 + 8), e));
   pollUntil(e, [&] { return !rec.points.empty(); });
   ASSERT_EQ(rec.modes.size(), 1u);
   EXPECT_EQ(rec.modes[0].first, SonarPattern::kAlternating);
@@ -168,13 +174,16 @@ TEST(BoardEmulators, SonarCommandsReachTheListenerAndAreAcknowledged) {
     if (f.type == p::msg::kAck) acks.push_back(*p::decodeAck(f.payload).value);
     if (f.type == p::msg::kTurretPosition) ++positions;
   }
-  ASSERT_EQ(acks.size(), 3u);
+  ASSERT_EQ(acks.size(), 4u);
   EXPECT_EQ(acks[0].command_sequence, 7);
   EXPECT_EQ(acks[0].status, p::AckStatus::kOk);
   EXPECT_EQ(acks[1].command_sequence, 8);
   EXPECT_EQ(acks[2].status, p::AckStatus::kBadParameter);
+  EXPECT_EQ(acks[3].command_sequence, 10);
+  EXPECT_EQ(acks[3].status, p::AckStatus::kBadParameter);
+  EXPECT_TRUE(rec.resets.empty());
   EXPECT_EQ(positions, 1);
-  EXPECT_EQ(e.stats(Board::kSonar).rejected_commands, 1u);
+  EXPECT_EQ(e.stats(Board::kSonar).rejected_commands, 2u);
 }
 
 TEST(BoardEmulators, WheelSpeedCommandsAndCorruptCommands) {

@@ -65,9 +65,9 @@ protocol::TurretEcho toTurretEcho(const TurretReading& r, const sonar::TurretSte
   m.time_us = timing::toBoardMicros(r.stamp + clock_offset);
   m.turret = r.turret;
   m.step = steps.stepOf(r.angle);
-  for (int i = 0; i < 3; ++i) {
-    m.echo[i] = r.echo[i];
-    m.range_mm[i] = r.echo[i] ? toMillimetres(r.ranges[i]) : 0;
+  m.echo = r.echo;
+  for (std::size_t i = 0; i < r.echo.size(); ++i) {
+    m.range_mm.push_back(r.echo[i] && i < r.ranges.size() ? toMillimetres(r.ranges[i]) : 0);
   }
   return m;
 }

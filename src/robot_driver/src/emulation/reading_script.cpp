@@ -47,6 +47,10 @@ class LineReader {
     if (!(in_ >> token)) fail(std::string("missing ") + what);
     return token;
   }
+  bool more() {
+    in_ >> std::ws;
+    return !in_.eof();
+  }
   void end() {
     std::string extra;
     if (in_ >> extra) fail("unexpected '" + extra + "'");
@@ -91,18 +95,22 @@ std::vector<ScriptEntry> parseReadingScript(const std::string& text) {
       e.reading = c;
     } else if (device == "sonar") {
       SonarReading s;
-      s.transducer = static_cast<uint8_t>(r.integer("transducer", 0, 11));
+      s.transducer = static_cast<uint8_t>(r.integer("transducer", 0, 255));
       s.echo = r.range("range", &s.range);
       e.reading = s;
     } else if (device == "turret") {
       TurretReading t;
-      t.turret = static_cast<uint8_t>(r.integer("turret", 0, 1));
+      t.turret = static_cast<uint8_t>(r.integer("turret", 0, 255));
       t.angle = r.number("angle");
-      for (int k = 0; k < 3; ++k) t.echo[k] = r.range("range", &t.ranges[k]);
+      do {
+        double range = 0.0;
+        t.echo.push_back(r.range("range", &range));
+        t.ranges.push_back(range);
+      } while (r.more() && t.echo.size() < config::kMaxTurretReceivers);
       e.reading = t;
     } else if (device == "beacon") {
       BeaconReading b;
-      b.receiver = static_cast<uint8_t>(r.integer("receiver", 0, 1));
+      b.receiver = static_cast<uint8_t>(r.integer("receiver", 0, 255));
       b.emitter = static_cast<uint8_t>(r.integer("emitter", 0, 255));
       b.valid = r.range("range", &b.range);
       e.reading = b;
@@ -127,12 +135,11 @@ std::vector<ScriptEntry> loadReadingScript(const std::string& path) {
   }
 }
 
-std::vector<ScriptEntry> demoScript(double seconds) {
-  // The thesis robot (robot.yaml): 0.10 m wheels, 0.50 m track, 2000 counts per revolution.
-  const double radius = 1.5, speed = 0.3, track = 0.5, wheel = 0.10, cpr = 2000.0;
+std::vector<ScriptEntry> demoScript(const config::RobotDescription& robot, double seconds) {
+  const double radius = 1.5, speed = 0.3, track = robot.wheels.track;
   const double omega = speed / radius;
   const double vl = speed - 0.5 * omega * track, vr = speed + 0.5 * omega * track;
-  const double counts_per_m = cpr / (2.0 * M_PI * wheel);
+  const double counts_per_m = robot.countsPerMetre();
   std::vector<ScriptEntry> out;
   const auto add = [&](double t, Reading r) { out.push_back({t, r}); };
   for (int i = 0; i * 0.05 <= seconds; ++i) {
@@ -148,29 +155,32 @@ std::vector<ScriptEntry> demoScript(double seconds) {
       const double yaw = omega * t;  // starts facing east
       add(t,
           CompassReading{t, std::fmod(std::fmod(90.0 - yaw * 180.0 / M_PI, 360.0) + 360.0, 360.0)});
-      for (uint8_t k = 0; k < 12; ++k) {
+      const auto& belt = robot.sonar_belt.transducers;
+      for (std::size_t k = 0; k < belt.size(); ++k) {
         SonarReading s;
-        s.transducer = k;
-        s.echo = k != 6;  // nothing behind
-        s.range = 1.0 + 0.25 * k + 0.2 * std::sin(t + k);
+        s.transducer = static_cast<uint8_t>(k);
+        s.echo = std::cos(belt[k].yaw) > -0.9;  // nothing behind
+        s.range = 1.0 + 0.25 * static_cast<double>(k % 12) + 0.2 * std::sin(t + k);
         add(t, s);
       }
     }
     if (i % 12 == 0) {  // ~1.67 Hz: the turrets sweep in 3-degree steps
-      for (uint8_t k = 0; k < 2; ++k) {
+      for (std::size_t k = 0; k < robot.turrets.units.size(); ++k) {
         TurretReading tr;
-        tr.turret = k;
-        tr.angle = std::fmod((i / 12) * 3.0, 360.0) * M_PI / 180.0;
-        tr.ranges = {2.0, 2.02, 2.05};
-        tr.echo = {true, true, true};
+        tr.turret = static_cast<uint8_t>(k);
+        tr.angle = std::fmod((i / 12) * robot.turrets.step_deg, 360.0) * M_PI / 180.0;
+        for (std::size_t rx = 0; rx < robot.turrets.units[k].receivers.size(); ++rx) {
+          tr.ranges.push_back(2.0 + 0.02 * static_cast<double>(rx));
+          tr.echo.push_back(true);
+        }
         add(t, tr);
       }
     }
-    if (i % 30 == 0) {  // ~0.67 Hz: both receivers, both emitters
-      for (uint8_t rx = 0; rx < 2; ++rx) {
+    if (i % 30 == 0) {  // ~0.67 Hz: every receiver, two emitters
+      for (std::size_t rx = 0; rx < robot.beacon_receivers.units.size(); ++rx) {
         for (uint8_t em = 0; em < 2; ++em) {
           BeaconReading b;
-          b.receiver = rx;
+          b.receiver = static_cast<uint8_t>(rx);
           b.emitter = em;
           b.range = 5.0 + 2.0 * em + 0.3 * rx + std::sin(omega * t);
           b.valid = true;

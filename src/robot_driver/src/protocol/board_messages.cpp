@@ -2,6 +2,8 @@
 
 #include "robot_driver/protocol/byte_io.h"
 
+#include <stdexcept>
+
 namespace robot_driver {
 namespace protocol {
 namespace {
@@ -26,7 +28,7 @@ constexpr std::size_t kAckSize = 3;
 constexpr std::size_t kWheelSampleSize = 12;
 constexpr std::size_t kWheelSpeedsSize = 4;
 constexpr std::size_t kBeltEchoSize = 8;
-constexpr std::size_t kTurretEchoSize = 14;
+constexpr std::size_t kTurretEchoHeaderSize = 8;  // + 2 bytes per receiver
 constexpr std::size_t kTurretPositionSize = 8;
 constexpr std::size_t kSonarModeSize = 3;
 constexpr std::size_t kTurretResetSize = 1;
@@ -105,7 +107,12 @@ std::vector<uint8_t> encode(const TurretEcho& m) {
   ByteWriter w;
   w.u32(m.time_us);
   w.u8(m.turret);
-  w.u8(static_cast<uint8_t>((m.echo[0] ? 1 : 0) | (m.echo[1] ? 2 : 0) | (m.echo[2] ? 4 : 0)));
+  if (m.echo.empty() || m.echo.size() > kMaxTurretReceivers || m.echo.size() != m.range_mm.size()) {
+    throw std::invalid_argument("TURRET_ECHO needs 1-8 receivers, as many echo flags as ranges");
+  }
+  uint8_t flags = 0;
+  for (std::size_t i = 0; i < m.echo.size(); ++i) flags |= static_cast<uint8_t>(m.echo[i] << i);
+  w.u8(flags);
   w.u16(m.step);
   for (uint16_t r : m.range_mm) w.u16(r);
   return w.take();
@@ -201,22 +208,29 @@ Decoded<BeltEcho> decodeBeltEcho(const std::vector<uint8_t>& payload) {
   m.transducer = r.u8();
   const uint8_t flags = r.u8();
   m.range_mm = r.u16();
-  if (m.transducer >= kBeltTransducers || flags > 1) return fail<BeltEcho>(PayloadError::kBadValue);
+  if (flags > 1) return fail<BeltEcho>(PayloadError::kBadValue);
   m.echo = flags == 1;
   return accept(m);
 }
 
 Decoded<TurretEcho> decodeTurretEcho(const std::vector<uint8_t>& payload) {
-  if (payload.size() != kTurretEchoSize) return fail<TurretEcho>(PayloadError::kBadLength);
+  // 8 header bytes, then one u16 range per receiver.
+  const std::size_t n = payload.size() < kTurretEchoHeaderSize
+                            ? 0
+                            : (payload.size() - kTurretEchoHeaderSize) / 2;
+  if (n < 1 || n > kMaxTurretReceivers || payload.size() != kTurretEchoHeaderSize + 2 * n) {
+    return fail<TurretEcho>(PayloadError::kBadLength);
+  }
   ByteReader r(payload);
   TurretEcho m;
   m.time_us = r.u32();
   m.turret = r.u8();
-  const uint8_t flags = r.u8();
+  const unsigned flags = r.u8();
   m.step = r.u16();
+  m.range_mm.resize(n);
   for (auto& range : m.range_mm) range = r.u16();
-  if (m.turret >= kTurrets || flags > 7) return fail<TurretEcho>(PayloadError::kBadValue);
-  for (int i = 0; i < 3; ++i) m.echo[i] = (flags >> i) & 1u;
+  if ((flags >> n) != 0) return fail<TurretEcho>(PayloadError::kBadValue);
+  for (std::size_t i = 0; i < n; ++i) m.echo.push_back(((flags >> i) & 1u) != 0);
   return accept(m);
 }
 
@@ -228,7 +242,7 @@ Decoded<TurretPosition> decodeTurretPosition(const std::vector<uint8_t>& payload
   m.turret = r.u8();
   const uint8_t state = r.u8();
   m.step = r.u16();
-  if (m.turret >= kTurrets || state > static_cast<uint8_t>(TurretState::kMoving)) {
+  if (state > static_cast<uint8_t>(TurretState::kMoving)) {
     return fail<TurretPosition>(PayloadError::kBadValue);
   }
   m.state = static_cast<TurretState>(state);
@@ -252,7 +266,6 @@ Decoded<TurretReset> decodeTurretReset(const std::vector<uint8_t>& payload) {
   if (payload.size() != kTurretResetSize) return fail<TurretReset>(PayloadError::kBadLength);
   TurretReset m;
   m.turret = payload[0];
-  if (m.turret >= kTurrets) return fail<TurretReset>(PayloadError::kBadValue);
   return accept(m);
 }
 
@@ -262,7 +275,6 @@ Decoded<TurretPoint> decodeTurretPoint(const std::vector<uint8_t>& payload) {
   TurretPoint m;
   m.turret = r.u8();
   m.step = r.u16();
-  if (m.turret >= kTurrets) return fail<TurretPoint>(PayloadError::kBadValue);
   return accept(m);
 }
 
@@ -275,7 +287,7 @@ Decoded<BeaconRange> decodeBeaconRange(const std::vector<uint8_t>& payload) {
   m.emitter = r.u8();
   const uint8_t flags = r.u8();
   m.range_mm = r.u16();
-  if (m.receiver > 1 || flags > 1) return fail<BeaconRange>(PayloadError::kBadValue);
+  if (flags > 1) return fail<BeaconRange>(PayloadError::kBadValue);
   m.valid = flags == 1;
   return accept(m);
 }

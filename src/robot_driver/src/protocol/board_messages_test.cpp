@@ -30,7 +30,7 @@ TEST(BoardMessages, WheelSampleIsLittleEndianAndRoundTrips) {
 
 TEST(BoardMessages, EveryDecoderRejectsWrongLengths) {
   const std::vector<uint8_t> one = {0};
-  const std::vector<uint8_t> many(20, 0);
+  const std::vector<uint8_t> many(21, 0);  // odd: no TURRET_ECHO receiver count fits
   for (const auto& p : {one, many}) {
     EXPECT_FALSE(decodeIdent(p).ok());
     EXPECT_FALSE(decodeAck(p).ok());
@@ -78,22 +78,43 @@ TEST(BoardMessages, SonarMessagesRoundTrip) {
   EXPECT_EQ(dm.value->max_range_mm, 2500);
 }
 
+TEST(BoardMessages, TurretEchoesHaveOneRangePerReceiver) {
+  TurretEcho t;
+  t.turret = 4;  // the decoder takes any index; the board checks it against robot.yaml
+  t.echo = {false, true};
+  t.range_mm = {0, 700};
+  const auto two = encode(t);
+  EXPECT_EQ(two.size(), 8u + 2u * 2u);
+  const auto d = decodeTurretEcho(two);
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.value->turret, 4);
+  EXPECT_EQ(d.value->echo, t.echo);
+  EXPECT_EQ(d.value->range_mm, t.range_mm);
+  auto flags = two;
+  flags[5] = 4;  // an echo at a third receiver of a two-receiver frame
+  EXPECT_EQ(decodeTurretEcho(flags).error, PayloadError::kBadValue);
+  EXPECT_EQ(decodeTurretEcho(std::vector<uint8_t>(8, 0)).error, PayloadError::kBadLength);
+  EXPECT_EQ(decodeTurretEcho(std::vector<uint8_t>(8 + 2 * 9, 0)).error, PayloadError::kBadLength);
+  t.echo.assign(9, true);
+  t.range_mm.assign(9, 1);
+  EXPECT_THROW(encode(t), std::invalid_argument);
+  t.echo.assign(2, true);
+  EXPECT_THROW(encode(t), std::invalid_argument);  // 2 flags, 9 ranges
+}
+
 TEST(BoardMessages, OutOfRangeFieldsAreRejected) {
   BeltEcho b;
-  b.transducer = 12;
-  EXPECT_EQ(decodeBeltEcho(encode(b)).error, PayloadError::kBadValue);
+  b.transducer = 200;  // any index: the board checks it against robot.yaml
+  EXPECT_TRUE(decodeBeltEcho(encode(b)).ok());
   auto flags = encode(BeltEcho{});
   flags[5] = 2;  // reserved flag bit
   EXPECT_EQ(decodeBeltEcho(flags).error, PayloadError::kBadValue);
-  TurretEcho t;
-  t.turret = 2;
-  EXPECT_FALSE(decodeTurretEcho(encode(t)).ok());
   auto mode = encode(SonarMode{});
   mode[0] = 3;
   EXPECT_EQ(decodeSonarMode(mode).error, PayloadError::kBadValue);
-  BeaconRange r;
-  r.receiver = 2;
-  EXPECT_EQ(decodeBeaconRange(encode(r)).error, PayloadError::kBadValue);
+  auto beacon = encode(BeaconRange{});
+  beacon[6] = 2;  // reserved flag bit
+  EXPECT_EQ(decodeBeaconRange(beacon).error, PayloadError::kBadValue);
   auto ack = encode(Ack{});
   ack[2] = 9;
   EXPECT_EQ(decodeAck(ack).error, PayloadError::kBadValue);

@@ -11,33 +11,13 @@
 
 #include <cmath>
 
+#include "robot_driver/ros/transforms.h"
 #include "robot_driver/sonar/range_limits.h"
 
 namespace robot_driver {
 namespace ros_adapter {
 
 namespace {
-
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
-geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child,
-                                          double x, double y, double z, double yaw,
-                                          const ros::Time& stamp) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  t.transform.rotation = yawQuaternion(yaw);
-  return t;
-}
 
 sensor_msgs::Range rangeTemplate(const std::string& frame, double fov, double min_range,
                                  double max_range) {
@@ -55,16 +35,6 @@ const char* rangeClassName(sonar::RangeClass c) {
                                            : "echo beyond max_range (published as +Inf)";
 }
 
-// 6x6 pose covariance with the planar (x, y, yaw) block from a 3x3 one.
-void planarCovariance(const std::array<double, 9>& c, double unobserved,
-                      boost::array<double, 36>& out) {
-  out.fill(0.0);
-  const int index[3] = {0, 1, 5};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out[6 * index[i] + index[j]] = c[3 * i + j];
-  out[14] = out[21] = out[28] = unobserved;
-}
-
 }  // namespace
 
 Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
@@ -75,21 +45,23 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
   compass_.name = "compass";
   compass_.period = 1.0 / r.compass.rate;
   sonar_.name = "sonar";
-  sonar_.period = 1.0 / std::min(r.sonar_belt.rate, r.turrets.rate);
+  sonar_.period = 1.0 / (r.turrets.units.empty() ? r.sonar_belt.rate
+                                                  : std::min(r.sonar_belt.rate, r.turrets.rate));
   beacons_.name = "beacons";
-  beacons_.period = 1.0 / r.beacon_receivers.rate;
+  beacons_.period = r.beacon_receivers.units.empty() ? 1.0 : 1.0 / r.beacon_receivers.rate;
   belt_pattern_ = params_.initial_pattern;
   belt_max_range_ = params_.initial_max_range;
 
   setUpPublishers(nh);
   setUpBoards();
-  if (params_.publish_sensor_tf) publishStaticTransforms();
 
   cmd_vel_sub_ = nh.subscribe("cmd_vel", 10, &Driver::onCmdVel, this);
   command_timer_ =
       nh.createTimer(ros::Duration(1.0 / params_.command_rate), &Driver::sendWheelSpeeds, this);
-  if (params_.publish_sensor_tf) {
-    turret_tf_timer_ = nh.createTimer(ros::Duration(0.1), &Driver::republishTurretTransforms, this);
+  // robot_state_publisher turns the turret angles into tf; repeated while a turret stands
+  // still, so a lookup at the time of a reading never extrapolates.
+  if (!r.turrets.units.empty()) {
+    turret_tf_timer_ = nh.createTimer(ros::Duration(0.1), &Driver::republishTurretJoints, this);
   }
   clock_sync_timer_ =
       nh.createTimer(ros::Duration(params_.clock_sync_period), &Driver::requestIdents, this);
@@ -125,28 +97,30 @@ Driver::~Driver() {
 void Driver::setUpPublishers(ros::NodeHandle& nh) {
   const config::RobotDescription& r = params_.robot;
   ticks_pub_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
-  wheel_joints_pub_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
+  // Wheel and turret joints, for robot_state_publisher and the URDF (robot_urdf.py).
+  joint_states_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
   increment_pub_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
   heading_pub_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
   for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
-    char topic[32];
-    std::snprintf(topic, sizeof(topic), "sonar/belt_%02zu", i);
-    belt_pubs_.push_back(nh.advertise<sensor_msgs::Range>(topic, 20));
+    belt_pubs_.push_back(
+        nh.advertise<sensor_msgs::Range>("sonar/" + r.sonar_belt.transducers[i].name, 20));
     belt_ranges_.push_back(rangeTemplate(r.beltFrame(i), r.sonar_belt.field_of_view,
                                          r.sonar_belt.min_range, belt_max_range_));
   }
-  for (std::size_t t = 0; t < 2; ++t) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      const auto& turret = r.turrets.units[t];
-      turret_pubs_[t][k] = nh.advertise<sensor_msgs::Range>(
-          "sonar/" + turret.name + "/" + turret.receivers[k].name, 20);
-      turret_ranges_[t][k] = rangeTemplate(r.receiverFrame(t, k), r.turrets.field_of_view,
-                                           r.turrets.min_range, r.turrets.max_range);
+  turret_pubs_.resize(r.turrets.units.size());
+  turret_ranges_.resize(r.turrets.units.size());
+  turret_angle_.assign(r.turrets.units.size(), 0.0);
+  for (std::size_t t = 0; t < r.turrets.units.size(); ++t) {
+    const auto& turret = r.turrets.units[t];
+    for (std::size_t k = 0; k < turret.receivers.size(); ++k) {
+      turret_pubs_[t].push_back(nh.advertise<sensor_msgs::Range>(
+          "sonar/" + turret.name + "/" + turret.receivers[k].name, 20));
+      turret_ranges_[t].push_back(rangeTemplate(r.receiverFrame(t, k), r.turrets.field_of_view,
+                                                r.turrets.min_range, r.turrets.max_range));
     }
   }
-  turret_joints_pub_ = nh.advertise<sensor_msgs::JointState>("sonar/turrets/joint_states", 20);
   beacon_pub_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
 }
 
@@ -216,44 +190,21 @@ void Driver::requestIdents(const ros::TimerEvent&) {
   beacons_.transport->write(beacon_board_->identRequest());
 }
 
-void Driver::publishStaticTransforms() {
-  const config::RobotDescription& r = params_.robot;
-  const ros::Time now = ros::Time::now();
-  std::vector<geometry_msgs::TransformStamped> ts;
-  ts.push_back(
-      transform(r.base_frame, r.compass.frame, r.compass.x, r.compass.y, r.compass.z, 0, now));
-  for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
-    const auto& t = r.sonar_belt.transducers[i];
-    ts.push_back(transform(r.base_frame, r.beltFrame(i), t.x, t.y, r.sonar_belt.z, t.yaw, now));
-  }
-  for (std::size_t t = 0; t < r.turrets.units.size(); ++t) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      ts.push_back(transform(r.turretFrame(t), r.receiverFrame(t, k), 0.0,
-                             r.turrets.units[t].receivers[k].offset, 0.0, 0.0, now));
-    }
-    publishTurretTransform(static_cast<uint8_t>(t), 0.0, now);
-  }
-  for (const auto& b : r.beacon_receivers.units) {
-    ts.push_back(transform(r.base_frame, b.name, b.x, b.y, b.z, 0.0, now));
-  }
-  static_tf_.sendTransform(ts);
-}
-
-void Driver::publishTurretTransform(uint8_t turret, double angle, const ros::Time& stamp) {
-  const config::RobotDescription& r = params_.robot;
-  const auto& u = r.turrets.units[turret];
-  tf_.sendTransform(
-      transform(r.base_frame, r.turretFrame(turret), u.x, u.y, u.z, u.zero_yaw + angle, stamp));
-}
-
-void Driver::republishTurretTransforms(const ros::TimerEvent&) {
-  std::array<double, 2> angles;
+void Driver::republishTurretJoints(const ros::TimerEvent&) {
+  std::vector<double> angles;
   {
     std::lock_guard<std::mutex> lock(sonar_.mutex);
     angles = turret_angle_;
   }
-  const ros::Time now = ros::Time::now();
-  for (uint8_t t = 0; t < 2; ++t) publishTurretTransform(t, angles[t], now);
+  publishTurretJoints(angles, ros::Time::now());
+}
+
+void Driver::publishTurretJoints(const std::vector<double>& angles, const ros::Time& stamp) {
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  for (std::size_t t = 0; t < angles.size(); ++t) joints.name.push_back(params_.robot.turretJoint(t));
+  joints.position = angles;
+  joint_states_pub_.publish(joints);
 }
 
 // ---- board outputs (io thread, under the device's mutex) ----
@@ -264,7 +215,7 @@ void Driver::onWheels(const boards::WheelState& w) {
   const ros::Time stamp(w.stamp);
   fusion_msgs::WheelTicks ticks;
   ticks.header.stamp = stamp;
-  ticks.header.frame_id = params_.robot.base_frame;
+  ticks.header.frame_id = params_.robot.baseFrame();
   ticks.left = w.left;
   ticks.right = w.right;
   ticks.left_raw = w.left_raw;
@@ -274,18 +225,18 @@ void Driver::onWheels(const boards::WheelState& w) {
 
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp;
-  joints.name = {params_.robot.wheels.left_joint, params_.robot.wheels.right_joint};
+  joints.name = {params_.robot.leftWheelJoint(), params_.robot.rightWheelJoint()};
   joints.position = {w.left_angle, w.right_angle};
   joints.velocity = {w.left_speed / params_.robot.wheels.radius,
                      w.right_speed / params_.robot.wheels.radius};
-  wheel_joints_pub_.publish(joints);
+  joint_states_pub_.publish(joints);
 }
 
 void Driver::onOdometry(const boards::OdometryStep& o) {
   const ros::Time stamp(o.stamp);
   fusion_msgs::OdometryIncrement inc;
   inc.header.stamp = stamp;
-  inc.header.frame_id = params_.robot.base_frame;
+  inc.header.frame_id = params_.robot.baseFrame();
   inc.start = ros::Time(o.start);
   inc.dx = o.increment.dx;
   inc.dy = o.increment.dy;
@@ -297,7 +248,7 @@ void Driver::onOdometry(const boards::OdometryStep& o) {
   nav_msgs::Odometry odom;
   odom.header.stamp = stamp;
   odom.header.frame_id = params_.odom_frame;
-  odom.child_frame_id = params_.robot.base_frame;
+  odom.child_frame_id = params_.robot.baseFrame();
   odom.pose.pose.position.x = o.pose.x;
   odom.pose.pose.position.y = o.pose.y;
   odom.pose.pose.orientation = yawQuaternion(o.pose.yaw);
@@ -310,8 +261,8 @@ void Driver::onOdometry(const boards::OdometryStep& o) {
   odom_pub_.publish(odom);
 
   if (params_.publish_odom_tf) {
-    tf_.sendTransform(transform(params_.odom_frame, params_.robot.base_frame, o.pose.x, o.pose.y,
-                                0.0, o.pose.yaw, stamp));
+    tf_.sendTransform(planarTransform(params_.odom_frame, params_.robot.baseFrame(), o.pose.x,
+                                      o.pose.y, 0.0, o.pose.yaw, stamp));
   }
 }
 
@@ -321,7 +272,7 @@ void Driver::onHeading(const boards::CompassOutput& h) {
   const ros::Time stamp(h.stamp);
   sensor_msgs::Imu imu;
   imu.header.stamp = stamp;
-  imu.header.frame_id = params_.robot.compass.frame;
+  imu.header.frame_id = params_.robot.compassFrame();
   imu.orientation = yawQuaternion(h.heading.yaw);
   imu.orientation_covariance = {params_.roll_pitch_variance, 0, 0, 0,
                                 params_.roll_pitch_variance, 0, 0, 0,
@@ -351,13 +302,12 @@ float Driver::rangeValue(bool echo, double range, double min_range, double max_r
 }
 
 void Driver::turretMoved(uint8_t turret, double angle, const ros::Time& stamp) {
-  turret_angle_[turret] = angle;
-  if (params_.publish_sensor_tf) publishTurretTransform(turret, angle, stamp);
+  turret_angle_.at(turret) = angle;
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp;
-  joints.name = {"turret_front_joint", "turret_rear_joint"};
-  joints.position = {turret_angle_[0], turret_angle_[1]};
-  turret_joints_pub_.publish(joints);
+  joints.name = {params_.robot.turretJoint(turret)};
+  joints.position = {angle};
+  joint_states_pub_.publish(joints);
 }
 
 void Driver::onBelt(const boards::BeltEcho& e) {
@@ -379,7 +329,8 @@ void Driver::onTurret(const boards::TurretEcho& e) {
   ++sonar_.outputs;
   sonar_.last_output = ros::Time::now();
   const ros::Time stamp(e.stamp);
-  for (std::size_t k = 0; k < 3; ++k) {
+  // The board checked the turret index and the receiver count against robot.yaml.
+  for (std::size_t k = 0; k < e.echo.size(); ++k) {
     sensor_msgs::Range r = turret_ranges_[e.turret][k];
     r.header.stamp = stamp;
     r.range = rangeValue(e.echo[k], e.range[k], r.min_range, r.max_range, "turret");
@@ -397,7 +348,7 @@ void Driver::onBeaconRange(const boards::BeaconRangeOutput& r) {
   beacons_.last_output = ros::Time::now();
   fusion_msgs::BeaconRange msg;
   msg.header.stamp = ros::Time(r.stamp);
-  msg.header.frame_id = params_.robot.beacon_receivers.units[r.receiver].name;
+  msg.header.frame_id = params_.robot.beaconFrame(r.receiver);  // index checked by the board
   msg.receiver = r.receiver;
   msg.emitter = r.emitter;
   msg.range = r.range;

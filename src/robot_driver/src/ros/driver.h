@@ -10,7 +10,6 @@
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <array>
@@ -50,7 +49,6 @@ class Driver {
 
   void setUpPublishers(ros::NodeHandle& nh);
   void setUpBoards();
-  void publishStaticTransforms();
   void startTransports();
   bool clockRunning(Device& device, std::size_t bytes);
 
@@ -61,12 +59,12 @@ class Driver {
   void onTurret(const boards::TurretEcho& e);
   void onTurretPosition(const boards::TurretPosition& p);
   void onBeaconRange(const boards::BeaconRangeOutput& r);
-  void publishTurretTransform(uint8_t turret, double angle, const ros::Time& stamp);
-  // Records a turret's angle; publishes its frame and the turrets' joint states.
+  // Records a turret's angle and publishes it as the turret joint's state.
   void turretMoved(uint8_t turret, double angle, const ros::Time& stamp);
+  void publishTurretJoints(const std::vector<double>& angles, const ros::Time& stamp);
   // REP-117 range of an echo; counts echoes outside the limits.
   float rangeValue(bool echo, double range, double min_range, double max_range, const char* sensor);
-  void republishTurretTransforms(const ros::TimerEvent&);
+  void republishTurretJoints(const ros::TimerEvent&);
 
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
   void sendWheelSpeeds(const ros::TimerEvent&);
@@ -93,15 +91,14 @@ class Driver {
   std::unique_ptr<boards::SonarBoard> sonar_board_;
   std::unique_ptr<boards::BeaconBoard> beacon_board_;
 
-  ros::Publisher ticks_pub_, wheel_joints_pub_, increment_pub_, odom_pub_;
+  ros::Publisher ticks_pub_, joint_states_pub_, increment_pub_, odom_pub_;
   ros::Publisher imu_pub_, heading_pub_;
   std::vector<ros::Publisher> belt_pubs_;
-  std::array<std::array<ros::Publisher, 3>, 2> turret_pubs_;
-  ros::Publisher turret_joints_pub_, beacon_pub_;
+  std::vector<std::vector<ros::Publisher>> turret_pubs_;  // [turret][receiver]
+  ros::Publisher beacon_pub_;
   std::vector<sensor_msgs::Range> belt_ranges_;  // templates: frame, fov, limits
-  std::array<std::array<sensor_msgs::Range, 3>, 2> turret_ranges_;
-  tf2_ros::TransformBroadcaster tf_;
-  tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::vector<std::vector<sensor_msgs::Range>> turret_ranges_;
+  tf2_ros::TransformBroadcaster tf_;  // odom -> base_link only; the URDF has the rest
 
   std::mutex command_mutex_;  // cmd_vel state and the belt's current mode
   geometry_msgs::Twist last_cmd_vel_;
@@ -111,7 +108,7 @@ class Driver {
   std::mutex service_mutex_;  // one sonar command in flight at a time
 
   ros::Subscriber cmd_vel_sub_;
-  std::array<double, 2> turret_angle_{};  // latest known, under sonar_.mutex
+  std::vector<double> turret_angle_;  // latest known per turret, under sonar_.mutex
   ros::Timer command_timer_, diagnostics_timer_, turret_tf_timer_, clock_sync_timer_;
   void requestIdents(const ros::TimerEvent&);
   ros::ServiceServer set_mode_srv_, turret_srv_;

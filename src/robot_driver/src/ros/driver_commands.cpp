@@ -104,9 +104,12 @@ bool Driver::setSonarMode(fusion_msgs::SetSonarMode::Request& req,
 
 bool Driver::turretCommand(fusion_msgs::TurretCommand::Request& req,
                            fusion_msgs::TurretCommand::Response& res) {
-  if (req.turret > fusion_msgs::TurretCommand::Request::TURRET_REAR) {
+  const std::size_t turrets = params_.robot.turrets.units.size();
+  if (req.turret >= turrets) {
     res.success = false;
-    res.message = "turret must be 0 (front) or 1 (rear)";
+    res.message = turrets == 0 ? "this robot has no turrets (robot.yaml)"
+                               : "turret must be an index of robot.yaml turrets.units, 0 to " +
+                                     std::to_string(turrets - 1);
     return true;
   }
   if (req.command > fusion_msgs::TurretCommand::Request::COMMAND_POINT_TO ||

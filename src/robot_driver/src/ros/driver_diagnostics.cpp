@@ -104,8 +104,9 @@ void Driver::diagnoseSonar(diagnostic_updater::DiagnosticStatusWrapper& s) {
     s.add("belt pattern", static_cast<int>(belt_pattern_));
     s.add("belt max range (m)", belt_max_range_);
   }
-  s.add("turret_front angle (rad)", turret_angle_[0]);
-  s.add("turret_rear angle (rad)", turret_angle_[1]);
+  for (std::size_t t = 0; t < turret_angle_.size(); ++t) {
+    s.add(params_.robot.turrets.units[t].name + " angle (rad)", turret_angle_[t]);
+  }
   addCounts(s, "rejected", link.rejected);
   addCounts(s, "out of limits", sonar_.out_of_limits);
   summarise(s, *sonar_.transport, sonar_.last_output, params_.stale_periods * sonar_.period,

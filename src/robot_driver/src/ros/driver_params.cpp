@@ -122,9 +122,10 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string("robot_driver: ") + e.what());
   }
+  // tf_prefix style, as the URDF's (robot_urdf.py --prefix): every frame and joint name.
+  d.robot.frame_prefix = p.get<std::string>("frame_prefix", "");
   d.odom_frame = p.get<std::string>("odom_frame", "odom");
   d.publish_odom_tf = p.get("publish_odom_tf", true);
-  d.publish_sensor_tf = p.get("publish_sensor_tf", true);
   d.pose_unobserved_variance = p.positive("pose_unobserved_variance", 1e6);
   const double reconnect = p.positive("reconnect_period", 1.0);
   d.stale_periods = p.positive("stale_periods", 5.0);
@@ -189,6 +190,8 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
   // Sonar board.
   d.sonar_port = readPort(p, "sonar", 115200, reconnect);
   d.sonar.turret_step_deg = r.turrets.step_deg;
+  d.sonar.belt_transducers = r.sonar_belt.transducers.size();
+  for (const auto& t : r.turrets.units) d.sonar.turret_receivers.push_back(t.receivers.size());
   d.sonar.link = link;
   const std::string pattern = p.get<std::string>("sonar/pattern", "circular");
   if (pattern == "front_only") {
@@ -208,6 +211,7 @@ DriverParams readDriverParams(const ros::NodeHandle& pnh) {
 
   // Beacon board.
   d.beacon_port = readPort(p, "beacons", 115200, reconnect);
+  d.beacons_board.receivers = r.beacon_receivers.units.size();
   d.beacons_board.emitters = d.beacons.emitters.size();
   d.beacons_board.max_range = p.positive("beacons/max_range", 30.0);
   d.beacons_board.link = link;

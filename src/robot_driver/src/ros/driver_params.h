@@ -23,7 +23,6 @@ struct DriverParams {
   config::BeaconMap beacons;
   std::string odom_frame = "odom";
   bool publish_odom_tf = true;
-  bool publish_sensor_tf = true;
   double pose_unobserved_variance = 1e6;  // z, roll, pitch of odometry/wheel
   double roll_pitch_variance = 1e6;       // compass/imu: the compass measures yaw only
 

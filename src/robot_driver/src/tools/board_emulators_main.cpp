@@ -1,6 +1,8 @@
 // Bench tool: the four board emulators on ptys, replaying scripted readings in real time.
-//   rosrun robot_driver board_emulators [--script FILE | --demo SECONDS] [--link-dir DIR]
-//                                       [--loop] [--compass-sentence HDG|HDM|HDT]
+//   rosrun robot_driver board_emulators --robot ROBOT_YAML [--script FILE | --demo SECONDS]
+//                       [--link-dir DIR] [--loop] [--compass-sentence HDG|HDM|HDT]
+// ROBOT_YAML (config/robot.yaml) gives the turrets the sonar board accepts commands for and
+// the sensors the demo reads.
 // Prints each device's path; with --link-dir, also creates DIR/encoders, DIR/compass,
 // DIR/sonar and DIR/beacons, so that `roslaunch launch/driver.launch` with port_dir:=DIR
 // connects the driver to them. Commands from the driver are printed as they arrive.
@@ -46,8 +48,8 @@ double now() {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: board_emulators [--script FILE | --demo SECONDS] [--link-dir DIR] "
-               "[--loop] [--compass-sentence HDG|HDM|HDT]\n");
+               "usage: board_emulators --robot ROBOT_YAML [--script FILE | --demo SECONDS] "
+               "[--link-dir DIR] [--loop] [--compass-sentence HDG|HDM|HDT]\n");
   return 2;
 }
 
@@ -55,14 +57,16 @@ int usage() {
 
 int main(int argc, char** argv) {
   namespace em = robot_driver::emulation;
-  std::string script, link_dir;
+  std::string script, link_dir, robot_file;
   double demo = 60.0;
   bool loop = false;
   em::EmulatorOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
-    if (a == "--script" && has_value) {
+    if (a == "--robot" && has_value) {
+      robot_file = argv[++i];
+    } else if (a == "--script" && has_value) {
       script = argv[++i];
     } else if (a == "--demo" && has_value) {
       demo = std::atof(argv[++i]);
@@ -85,9 +89,13 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
+  if (robot_file.empty()) return usage();
   std::vector<em::ScriptEntry> entries;
   try {
-    entries = script.empty() ? em::demoScript(demo) : em::loadReadingScript(script);
+    const auto robot = robot_driver::config::loadRobotDescription(robot_file);
+    options.turret_step_deg = robot.turrets.step_deg;
+    options.turrets = robot.turrets.units.size();
+    entries = script.empty() ? em::demoScript(robot, demo) : em::loadReadingScript(script);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "board_emulators: %s\n", e.what());
     return 1;

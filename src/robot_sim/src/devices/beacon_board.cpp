@@ -4,7 +4,7 @@ namespace robot_sim {
 
 BeaconBoard::BeaconBoard(const RobotDescription& robot, const BeaconParameters& parameters,
                          std::vector<BeaconEmitter> emitters, uint64_t seed)
-    : receivers_(robot.beacon_receivers),
+    : receivers_(beaconReceiverMounts(robot)),
       parameters_(parameters),
       emitters_(std::move(emitters)),
       random_(seed, "beacons"),

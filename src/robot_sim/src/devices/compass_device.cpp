@@ -8,13 +8,14 @@ const std::vector<std::string> kNames{"compass"};
 
 CompassDevice::CompassDevice(const RobotDescription& robot, const CompassParameters& parameters,
                              uint64_t seed)
-    : mount_(robot.compass.pose),
+    : mount_(compassMount(robot).pose),
       model_(parameters),
       random_(seed, "compass"),
       fault_random_(seed, "faults/compass") {}
 
 double CompassDevice::sensedHeadingDeg(const Pose2& pose, const MagneticField& field) const {
-  return model_.sensedHeadingDeg(pose.yaw, pose.transform(mount_.position()), field);
+  // The compass senses the heading of its own axis: robot.yaml compass.yaw_deg off the robot's.
+  return model_.sensedHeadingDeg(pose.yaw + mount_.yaw, pose.transform(mount_.position()), field);
 }
 
 void CompassDevice::start(const Pose2& pose, const MagneticField& field) {

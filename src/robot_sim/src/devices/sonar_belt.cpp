@@ -7,7 +7,7 @@ namespace robot_sim {
 
 SonarBelt::SonarBelt(const RobotDescription& robot, const SonarParameters& parameters,
                      Pattern pattern, uint64_t seed)
-    : transducers_(robot.belt),
+    : transducers_(beltMounts(robot)),
       parameters_(parameters),
       robot_max_range_(parameters.max_range),
       pattern_(pattern),

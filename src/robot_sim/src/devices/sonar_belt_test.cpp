@@ -30,7 +30,7 @@ TEST(SonarBelt, PatternsChooseTheTransducers) {
 TEST(SonarBelt, EachTransducerLooksOutwardsFromItsMount) {
   const RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
   SonarParameters p;
-  p.half_angle = robot.belt_field_of_view / 2;
+  p.half_angle = robot.sonar_belt.field_of_view / 2;
   p.miss_probability = p.spurious_probability = 0.0;
   p.range_stddev = p.range_stddev_per_metre = 0.0;
   SonarBelt belt(robot, p, Pattern::kCircular, 1);

@@ -7,13 +7,14 @@ namespace robot_sim {
 SonarTurret::SonarTurret(const RobotDescription& robot, std::size_t index,
                          const SonarParameters& sonar, const TurretParameters& mechanism,
                          uint64_t seed)
-    : description_(robot.turrets.at(index)),
+    : description_(turretMount(robot, index)),
       index_(static_cast<uint8_t>(index)),
       sonar_(sonar),
-      mechanism_(robot.turret_step, mechanism),
+      mechanism_(degToRad(robot.turrets.step_deg), mechanism),
       random_(seed, "turret/" + description_.name),
       fault_random_(seed, "faults/turret/" + description_.name),
-      names_{description_.name, "turrets", "sonar"} {
+      names_{description_.name, "turrets", "sonar"},
+      stuck_(description_.receiver_names.size()) {
   for (const auto& rx : description_.receiver_names) {
     std::vector<std::string> n{description_.name + "_" + rx};
     n.insert(n.end(), names_.begin(), names_.end());
@@ -39,7 +40,10 @@ std::optional<robot_driver::emulation::TurretReading> SonarTurret::fire(const De
   r.angle = mechanism_.angle();
   // echo.range is measured to the reflecting cell's near face, echo.point is its centre.
   const double face = echo.found ? (echo.point - emitter.position()).norm() - echo.range : 0.0;
-  for (std::size_t i = 0; i < 3; ++i) {
+  const std::size_t receivers = description_.receiver_names.size();
+  r.echo.resize(receivers);
+  r.ranges.resize(receivers);
+  for (std::size_t i = 0; i < receivers; ++i) {
     const FaultEffect f = c.effect(receiver_names_[i]);  // includes the turret's own faults
     const Eigen::Vector2d rx = receiverPosition(i, c.drive.pose());
     const double path =

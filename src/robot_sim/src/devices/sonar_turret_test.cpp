@@ -12,7 +12,7 @@ class SonarTurretTest : public ::testing::Test {
   RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
   SonarParameters exact() const {
     SonarParameters p;
-    p.half_angle = robot.turret_field_of_view / 2;
+    p.half_angle = robot.turrets.field_of_view / 2;
     p.miss_probability = p.spurious_probability = 0.0;
     p.range_stddev = p.range_stddev_per_metre = 0.0;
     return p;

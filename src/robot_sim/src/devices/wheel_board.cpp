@@ -17,7 +17,8 @@ WheelBoard::WheelBoard(const RobotDescription& robot, const WheelBoardParameters
       fault_random_(seed, "faults/wheel_board") {}
 
 int64_t WheelBoard::countFor(double angle, int direction) const {
-  const double counts = angle / (2.0 * kPi) * robot_.counts_per_revolution * robot_.gear_ratio;
+  const double counts = angle / (2.0 * kPi) * robot_.encoders.counts_per_revolution *
+                        robot_.encoders.gear_ratio;
   return direction * static_cast<int64_t>(std::floor(counts));
 }
 
@@ -30,19 +31,21 @@ std::optional<robot_driver::emulation::WheelReading> WheelBoard::read(const Devi
   const uint64_t glitch_bits = random_.next();
   if (enc.silent || dyn.silent) return std::nullopt;
 
-  const uint64_t mask = robot_.counter_bits >= 64 ? ~0ULL : (1ULL << robot_.counter_bits) - 1;
+  const uint64_t mask = robot_.encoders.counter_bits >= 64
+                            ? ~0ULL
+                            : (1ULL << robot_.encoders.counter_bits) - 1;
   auto raw = [&](double angle, int direction) {
     int64_t n = countFor(angle, direction);
     n += std::llround(enc.bias +
                       (enc.noise_stddev > 0 ? fault_random_.gaussian(enc.noise_stddev) : 0.0));
     return static_cast<uint16_t>(static_cast<uint64_t>(n) & mask);
   };
-  std::pair<uint16_t, uint16_t> counts{raw(c.drive.leftAngle(), robot_.left_direction),
-                                       raw(c.drive.rightAngle(), robot_.right_direction)};
+  std::pair<uint16_t, uint16_t> counts{raw(c.drive.leftAngle(), robot_.encoders.left_direction),
+                                       raw(c.drive.rightAngle(), robot_.encoders.right_direction)};
   counts = stuck_counts_.apply(enc.stuck, counts);
   if (glitch) {
     ++glitches_;
-    const int bit = static_cast<int>(glitch_bits % robot_.counter_bits);
+    const int bit = static_cast<int>(glitch_bits % robot_.encoders.counter_bits);
     uint16_t& target = (glitch_bits >> 32) & 1 ? counts.second : counts.first;
     target = static_cast<uint16_t>(target ^ (1u << bit));
   }

@@ -44,8 +44,8 @@ DiffDrive::DiffDrive(const RobotDescription& robot, const MotionParameters& para
 }
 
 void DiffDrive::command(double left, double right) {
-  command_[0] = std::clamp(left, -robot_.max_speed, robot_.max_speed);
-  command_[1] = std::clamp(right, -robot_.max_speed, robot_.max_speed);
+  command_[0] = std::clamp(left, -robot_.wheels.max_speed, robot_.wheels.max_speed);
+  command_[1] = std::clamp(right, -robot_.wheels.max_speed, robot_.wheels.max_speed);
 }
 
 void DiffDrive::tick(double dt, const World& world) {
@@ -59,14 +59,14 @@ void DiffDrive::tick(double dt, const World& world) {
     // A wheel at rest does not creep: noise scales with how fast the motor turns.
     const double turning = std::min(1.0, std::abs(lagged_[i]) / 0.05);
     rim_[i] =
-        std::clamp(lagged_[i] + noise * turning, -robot_.max_speed * 1.1, robot_.max_speed * 1.1);
+        std::clamp(lagged_[i] + noise * turning, -robot_.wheels.max_speed * 1.1, robot_.wheels.max_speed * 1.1);
     ground_[i] = rim_[i] * scale[i] * (1.0 - slip);
   }
   // Contact: a move that would put the footprint into an obstacle stalls the wheels while
   // the motors keep pushing. A robot that something moved into may still drive away.
   const Pose2 next = integrateArc(pose_, linearVelocity(), angularVelocity(), dt);
   const bool was_blocked = blocked_;
-  blocked_ = world.collides(robot_.footprint(next)) && !world.collides(robot_.footprint(pose_));
+  blocked_ = world.collides(footprintCorners(robot_, next)) && !world.collides(footprintCorners(robot_, pose_));
   if (blocked_) {
     for (int i = 0; i < 2; ++i) rim_[i] = ground_[i] = 0.0;
     if (!was_blocked) ++collisions_;
@@ -76,8 +76,8 @@ void DiffDrive::tick(double dt, const World& world) {
 void DiffDrive::integrate(double dt) {
   if (dt <= 0.0) return;
   pose_ = integrateArc(pose_, linearVelocity(), angularVelocity(), dt);
-  angle_[0] += rim_[0] / robot_.wheel_radius * dt;
-  angle_[1] += rim_[1] / robot_.wheel_radius * dt;
+  angle_[0] += rim_[0] / robot_.wheels.radius * dt;
+  angle_[1] += rim_[1] / robot_.wheels.radius * dt;
 }
 
 }  // namespace robot_sim

@@ -34,23 +34,23 @@ TEST_F(DiffDriveTest, DrivesStraightAtTheCommandedSpeed) {
   EXPECT_NEAR(d.pose().x, 5 + 5.0 - 0.5 * 0.15, 0.01);
   EXPECT_NEAR(d.pose().y, 10, 1e-9);
   EXPECT_NEAR(d.linearVelocity(), 0.5, 1e-6);
-  EXPECT_NEAR(d.leftAngle(), (d.pose().x - 5) / robot.wheel_radius, 1e-6);
+  EXPECT_NEAR(d.leftAngle(), (d.pose().x - 5) / robot.wheels.radius, 1e-6);
 }
 
 TEST_F(DiffDriveTest, TurnsAtTheRateTheWheelsGive) {
   DiffDrive d(robot, noiseless(), {10, 10, 0}, 1);
   d.command(-0.2, 0.2);
   run(d, 3.0);
-  EXPECT_NEAR(d.angularVelocity(), 0.4 / robot.track, 1e-6);
+  EXPECT_NEAR(d.angularVelocity(), 0.4 / robot.wheels.track, 1e-6);
   EXPECT_NEAR(d.pose().x, 10, 1e-9);
 }
 
 TEST_F(DiffDriveTest, ClampsCommandsToTheMaximumWheelSpeed) {
   DiffDrive d(robot, noiseless(), {2, 10, 0}, 1);
   d.command(3.0, 3.0);
-  EXPECT_DOUBLE_EQ(d.commandedLeft(), robot.max_speed);
+  EXPECT_DOUBLE_EQ(d.commandedLeft(), robot.wheels.max_speed);
   run(d, 2.0);
-  EXPECT_NEAR(d.linearVelocity(), robot.max_speed, 1e-5);
+  EXPECT_NEAR(d.linearVelocity(), robot.wheels.max_speed, 1e-5);
   double l, r;
   wheelSpeedsFor(1.0, 2.0, 0.5, 1.0, l, r);  // 0.5 and 1.5 scaled to keep the curvature
   EXPECT_NEAR(r, 1.0, 1e-12);
@@ -64,8 +64,8 @@ TEST_F(DiffDriveTest, StopsAtAWallAndCountsTheCollision) {
   EXPECT_TRUE(d.blocked());
   EXPECT_EQ(d.collisions(), 1u);
   // The wall's face is at 19.9; contact is decided on cell centres (half a cell, 2.5 cm).
-  EXPECT_LT(d.pose().x + robot.length / 2, 19.9 + 0.025 + 1e-9);
-  EXPECT_GT(d.pose().x + robot.length / 2, 19.85);
+  EXPECT_LT(d.pose().x + robot.footprint.length / 2, 19.9 + 0.025 + 1e-9);
+  EXPECT_GT(d.pose().x + robot.footprint.length / 2, 19.85);
   const double touching = d.pose().x;
   d.command(-0.5, -0.5);  // it can back off
   run(d, 1.0);
@@ -80,7 +80,7 @@ TEST_F(DiffDriveTest, SlipMakesTheGroundMotionDifferFromTheWheels) {
   DiffDrive d(robot, p, {2, 10, 0}, 1);
   d.command(0.5, 0.5);
   run(d, 10.0);
-  const double wheel_distance = d.leftAngle() * robot.wheel_radius;
+  const double wheel_distance = d.leftAngle() * robot.wheels.radius;
   EXPECT_NEAR(d.pose().x - 2, wheel_distance * 0.95 * 1.005, 0.01);
   EXPECT_GT(d.pose().yaw, 0.0);  // the right wheel covers more ground: it turns left
 }

@@ -14,7 +14,7 @@ TEST(RouteFollower, DrivesThroughEveryWaypointAndWaits) {
   Route route;
   route.waypoints = {{{8, 2}, 0.8, 3.0}, {{8, 8}, 0.5, 0.0}, {{2, 8}, 1.0, 0.0}};
   RouteFollowerParameters params;
-  RouteFollower follower(route, params, robot.track, robot.max_speed);
+  RouteFollower follower(route, params, robot.wheels.track, robot.wheels.max_speed);
   DiffDrive drive(robot, MotionParameters{}, {2, 2, 0}, 3);
   const double dt = 0.01;
   double arrived_first = -1, left_first = -1;

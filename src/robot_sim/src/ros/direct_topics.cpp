@@ -50,15 +50,10 @@ sensor_msgs::Range range(const std::string& frame, double fov, double min, doubl
 }  // namespace
 
 DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::RobotDescription& robot,
-                           Simulator& simulator, const DirectTopicsOptions& options,
-                           tf2_ros::StaticTransformBroadcaster& static_tf)
-    : robot_(robot),
-      simulator_(simulator),
-      options_(options),
-      tracker_(limitsOf(robot)),
-      static_tf_(static_tf) {
+                           Simulator& simulator, const DirectTopicsOptions& options)
+    : robot_(robot), simulator_(simulator), options_(options), tracker_(limitsOf(robot)) {
   ticks_ = nh.advertise<fusion_msgs::WheelTicks>("wheels/ticks", 50);
-  wheel_joints_ = nh.advertise<sensor_msgs::JointState>("wheels/joint_states", 50);
+  joint_states_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
   increment_ = nh.advertise<fusion_msgs::OdometryIncrement>("odometry/increment", 50);
   odometry_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
   imu_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
@@ -72,7 +67,6 @@ DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::Robo
       rx.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + unit.name + "/" + r.name, 20));
     turret_receivers_.push_back(rx);
   }
-  turret_joints_ = nh.advertise<sensor_msgs::JointState>("sonar/turrets/joint_states", 20);
   beacons_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);
   cmd_vel_ = nh.subscribe("cmd_vel", 10, &DirectTopics::onCmdVel, this);
   set_mode_ =
@@ -110,26 +104,6 @@ DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::Robo
         res.success = true;
         return true;
       });
-  publishStaticFrames();
-}
-
-void DirectTopics::publishStaticFrames() {
-  using ros_helpers::transform;
-  std::vector<geometry_msgs::TransformStamped> frames;
-  const std::string base = robot_.base_frame;
-  frames.push_back(transform(base, robot_.compass.frame, robot_.compass.x, robot_.compass.y,
-                             robot_.compass.z, 0.0));
-  for (std::size_t i = 0; i < robot_.sonar_belt.transducers.size(); ++i) {
-    const auto& t = robot_.sonar_belt.transducers[i];
-    frames.push_back(transform(base, robot_.beltFrame(i), t.x, t.y, robot_.sonar_belt.z, t.yaw));
-  }
-  for (std::size_t t = 0; t < robot_.turrets.units.size(); ++t)
-    for (std::size_t r = 0; r < robot_.turrets.units[t].receivers.size(); ++r)
-      frames.push_back(transform(robot_.turretFrame(t), robot_.receiverFrame(t, r), 0.0,
-                                 robot_.turrets.units[t].receivers[r].offset, 0.0, 0.0));
-  for (const auto& u : robot_.beacon_receivers.units)
-    frames.push_back(transform(base, u.name, u.x, u.y, u.z, 0.0));
-  static_tf_.sendTransform(frames);
 }
 
 void DirectTopics::onCmdVel(const geometry_msgs::Twist& twist) {
@@ -150,7 +124,7 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
 
   fusion_msgs::WheelTicks ticks;
   ticks.header.stamp = now;
-  ticks.header.frame_id = robot_.base_frame;
+  ticks.header.frame_id = robot_.baseFrame();
   ticks.left = tracker_.left();
   ticks.right = tracker_.right();
   ticks.left_raw = r.left_count;
@@ -160,10 +134,10 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
 
   sensor_msgs::JointState joints;
   joints.header.stamp = now;
-  joints.name = {robot_.wheels.left_joint, robot_.wheels.right_joint};
+  joints.name = {robot_.leftWheelJoint(), robot_.rightWheelJoint()};
   joints.position = {tracker_.left() / counts_per_rad, tracker_.right() / counts_per_rad};
   joints.velocity = {r.left_speed / robot_.wheels.radius, r.right_speed / robot_.wheels.radius};
-  wheel_joints_.publish(joints);
+  joint_states_.publish(joints);
 
   if (u.status == Status::kOk) {
     const double cpm = robot_.countsPerMetre();
@@ -171,7 +145,7 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
         u.left_delta / cpm, u.right_delta / cpm, robot_.wheels.track, options_.odometry_noise);
     fusion_msgs::OdometryIncrement m;
     m.header.stamp = now;
-    m.header.frame_id = robot_.base_frame;
+    m.header.frame_id = robot_.baseFrame();
     m.start = stamp(last_wheel_stamp_);
     m.dx = inc.dx;
     m.dy = inc.dy;
@@ -186,19 +160,17 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
   nav_msgs::Odometry odom;
   odom.header.stamp = now;
   odom.header.frame_id = "odom";
-  odom.child_frame_id = robot_.base_frame;
+  odom.child_frame_id = robot_.baseFrame();
   odom.pose.pose.position.x = odometry_.x;
   odom.pose.pose.position.y = odometry_.y;
   odom.pose.pose.orientation = ros_helpers::yawQuaternion(odometry_.yaw);
-  const int index[3] = {0, 1, 5};  // x, y, yaw in the 6 x 6 layout
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      odom.pose.covariance[index[i] * 6 + index[j]] = odometry_.covariance[i * 3 + j];
+  ros_helpers::planarCovariance(odometry_.covariance, options_.pose_unobserved_variance,
+                                odom.pose.covariance);
   odom.twist.twist.linear.x = (r.left_speed + r.right_speed) / 2;
   odom.twist.twist.angular.z = (r.right_speed - r.left_speed) / robot_.wheels.track;
   odometry_pub_.publish(odom);
-  tf_.sendTransform(ros_helpers::transform("odom", robot_.base_frame, odometry_.x, odometry_.y, 0.0,
-                                           odometry_.yaw, now));
+  tf_.sendTransform(ros_helpers::planarTransform("odom", robot_.baseFrame(), odometry_.x,
+                                                 odometry_.y, 0.0, odometry_.yaw, now));
 }
 
 void DirectTopics::onCompass(const emu::CompassReading& r) {
@@ -210,7 +182,7 @@ void DirectTopics::onCompass(const emu::CompassReading& r) {
 
   fusion_msgs::CompassHeading h;
   h.header.stamp = stamp(r.stamp);
-  h.header.frame_id = robot_.compass.frame;
+  h.header.frame_id = robot_.compassFrame();
   h.sentence = "HDG";
   h.sensor_heading_deg = r.magnetic_heading_deg;
   h.magnetic_heading_deg = magnetic;
@@ -237,26 +209,22 @@ void DirectTopics::onSonar(const emu::SonarReading& r) {
 
 void DirectTopics::onTurret(const emu::TurretReading& r) {
   if (r.turret >= turret_receivers_.size()) return;
-  const auto& unit = robot_.turrets.units[r.turret];
-  for (std::size_t i = 0; i < 3 && i < turret_receivers_[r.turret].size(); ++i)
+  for (std::size_t i = 0; i < r.echo.size() && i < turret_receivers_[r.turret].size(); ++i)
     turret_receivers_[r.turret][i].publish(
         range(robot_.receiverFrame(r.turret, i), robot_.turrets.field_of_view,
               robot_.turrets.min_range, robot_.turrets.max_range, r.stamp, r.echo[i], r.ranges[i]));
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp(r.stamp);
-  joints.name = {unit.name + "_joint"};
+  joints.name = {robot_.turretJoint(r.turret)};
   joints.position = {r.angle};
-  turret_joints_.publish(joints);
-  tf_.sendTransform(ros_helpers::transform(robot_.base_frame, robot_.turretFrame(r.turret), unit.x,
-                                           unit.y, unit.z, unit.zero_yaw + r.angle,
-                                           stamp(r.stamp)));
+  joint_states_.publish(joints);  // robot_state_publisher turns it into the turret's frame
 }
 
 void DirectTopics::onBeacon(const emu::BeaconReading& r) {
   if (!r.valid || r.receiver >= robot_.beacon_receivers.units.size()) return;  // no signal
   fusion_msgs::BeaconRange m;
   m.header.stamp = stamp(r.stamp);
-  m.header.frame_id = robot_.beacon_receivers.units[r.receiver].name;
+  m.header.frame_id = robot_.beaconFrame(r.receiver);
   m.receiver = r.receiver;
   m.emitter = r.emitter;
   m.range = r.range;

@@ -2,12 +2,12 @@
 // Direct mode: the simulator stands in for the driver and publishes the driver's topics
 // (docs/INTERFACES.md) from the device readings, with the driver's own ROS-free code for
 // counter tracking, odometry and heading conversion, so both modes give the same data.
-// It also offers the driver's sonar services and publishes the sensor frames' transforms.
+// It also offers the driver's sonar services and, like the driver, publishes joint_states
+// for robot_state_publisher, which gives the sensor frames from the URDF (robot_urdf.py).
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
 #include <ros/ros.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <vector>
@@ -26,13 +26,13 @@ struct DirectTopicsOptions {
   double variation_deg = 0.0;
   double yaw_stddev = 0.0175;  // rad, Table 6-1
   robot_driver::encoders::OdometryNoise odometry_noise;
+  double pose_unobserved_variance = 1e6;  // z, roll, pitch of odometry/wheel, as the driver's
 };
 
 class DirectTopics : public robot_driver::emulation::ReadingSink {
  public:
   DirectTopics(ros::NodeHandle& nh, const robot_driver::config::RobotDescription& robot,
-               Simulator& simulator, const DirectTopicsOptions& options,
-               tf2_ros::StaticTransformBroadcaster& static_tf);
+               Simulator& simulator, const DirectTopicsOptions& options);
 
   void onWheels(const robot_driver::emulation::WheelReading& reading) override;
   void onCompass(const robot_driver::emulation::CompassReading& reading) override;
@@ -43,7 +43,6 @@ class DirectTopics : public robot_driver::emulation::ReadingSink {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) const;
 
  private:
-  void publishStaticFrames();
   void onCmdVel(const geometry_msgs::Twist& twist);
 
   robot_driver::config::RobotDescription robot_;
@@ -54,15 +53,12 @@ class DirectTopics : public robot_driver::emulation::ReadingSink {
   double last_wheel_stamp_ = 0.0;
   uint64_t glitches_ = 0;
 
-  ros::Publisher ticks_, wheel_joints_, increment_, odometry_pub_, imu_, heading_, turret_joints_,
-      beacons_;
+  ros::Publisher ticks_, joint_states_, increment_, odometry_pub_, imu_, heading_, beacons_;
   std::vector<ros::Publisher> belt_;
   std::vector<std::vector<ros::Publisher>> turret_receivers_;
   ros::Subscriber cmd_vel_;
   ros::ServiceServer set_mode_, turret_command_;
-  tf2_ros::TransformBroadcaster tf_;
-  // Shared: a node's /tf_static is one latched message, so one broadcaster must send all.
-  tf2_ros::StaticTransformBroadcaster& static_tf_;
+  tf2_ros::TransformBroadcaster tf_;  // odom -> base_link
 };
 
 }  // namespace robot_sim

@@ -1,40 +1,23 @@
 #pragma once
-// Small conversions shared by the node's publishers.
+// Small conversions shared by the node's publishers. Planar poses as messages come from the
+// driver's robot_driver/ros/transforms.h: direct mode publishes the driver's topics, so it
+// converts as the driver does.
 
-#include <geometry_msgs/Quaternion.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
 
-#include <cmath>
-#include <string>
+#include <algorithm>
+
+#include "robot_driver/ros/transforms.h"
 
 namespace robot_sim {
 namespace ros_helpers {
 
+using robot_driver::ros_adapter::planarCovariance;
+using robot_driver::ros_adapter::planarTransform;
+using robot_driver::ros_adapter::yawQuaternion;
+
 // Simulated time (s) as a ROS stamp; /clock carries the same time, so stamps are exact.
 inline ros::Time stamp(double t) { return ros::Time(std::max(0.0, t)); }
-
-inline geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw / 2);
-  q.w = std::cos(yaw / 2);
-  return q;
-}
-
-inline geometry_msgs::TransformStamped transform(const std::string& parent,
-                                                 const std::string& child, double x, double y,
-                                                 double z, double yaw,
-                                                 const ros::Time& stamp = ros::Time()) {
-  geometry_msgs::TransformStamped t;
-  t.header.stamp = stamp;
-  t.header.frame_id = parent;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  t.transform.rotation = yawQuaternion(yaw);
-  return t;
-}
 
 }  // namespace ros_helpers
 }  // namespace robot_sim

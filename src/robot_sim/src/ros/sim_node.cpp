@@ -8,12 +8,10 @@
 #include <rosgraph_msgs/Clock.h>
 #include <std_srvs/Empty.h>
 #include <sys/stat.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <memory>
 
 #include "direct_topics.h"
-#include "robot_driver/config/robot_description.h"
 #include "robot_driver/emulation/board_emulators.h"
 #include "robot_sim/common/yaml_reader.h"
 #include "robot_sim/sim/real_time_pacer.h"
@@ -73,9 +71,9 @@ int run() {
   pnh.param<std::string>("config", config_file, "");
   pnh.param<std::string>("faults", faults_file, "");
 
-  const robot_driver::config::RobotDescription driver_robot =
-      robot_driver::config::loadRobotDescription(robot_file);
-  const RobotDescription robot = loadRobotDescription(robot_file);
+  RobotDescription robot = loadRobotDescription(robot_file);
+  // As the driver's ~frame_prefix and robot_urdf.py --prefix: every frame and joint name.
+  pnh.param<std::string>("frame_prefix", robot.frame_prefix, "");
   SimConfig config =
       config_file.empty() ? defaultSimConfig(robot) : loadSimConfig(config_file, robot);
   int seed = -1;
@@ -90,7 +88,6 @@ int run() {
   Simulator sim(robot, config, world, faults);
   const double variation = world.magnetic.variationDeg();
 
-  tf2_ros::StaticTransformBroadcaster static_tf;
   std::unique_ptr<emu::BoardEmulators> emulators;
   std::unique_ptr<DirectTopics> direct;
   if (options.output == "pty") {
@@ -101,7 +98,8 @@ int run() {
       pnh.setParam(std::string("devices/") + emu::boardName(b), eo.links[b]);
     }
     eo.compass_variation_deg = variation;
-    eo.turret_step_deg = driver_robot.turrets.step_deg;
+    eo.turret_step_deg = robot.turrets.step_deg;
+    eo.turrets = robot.turrets.units.size();
     eo.clock = [&sim] { return sim.time(); };  // board time for IDENT answers
     emulators = std::make_unique<emu::BoardEmulators>(&sim, eo);
     sim.setReadingSink(emulators.get());
@@ -113,10 +111,10 @@ int run() {
     d.deviation = config.compass.deviation;  // a perfectly calibrated "driver"
     d.variation_deg = variation;
     d.yaw_stddev = degToRad(config.compass.noise_stddev_deg);
-    direct = std::make_unique<DirectTopics>(nh, driver_robot, sim, d, static_tf);
+    direct = std::make_unique<DirectTopics>(nh, robot, sim, d);
     sim.setReadingSink(direct.get());
   }
-  SimTopics topics(nh, sim, driver_robot.base_frame, static_tf);
+  SimTopics topics(nh, sim);
   sim.setObserver(&topics);
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Paused, the clock stands still: a test subscribes (and waits for the driver) first.

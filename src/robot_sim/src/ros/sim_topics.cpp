@@ -37,35 +37,25 @@ nav_msgs::OccupancyGrid occupancyMessage(const OccupancyGrid& grid) {
 
 }  // namespace
 
-SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame,
-                     tf2_ros::StaticTransformBroadcaster& static_tf)
-    : simulator_(simulator), base_frame_(base_frame), static_tf_(static_tf) {
+SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator)
+    : simulator_(simulator), base_frame_(simulator.robot().baseFrame()) {
   truth_ = nh.advertise<nav_msgs::Odometry>("sim/ground_truth", 50);
   world_map_ = nh.advertise<nav_msgs::OccupancyGrid>("sim/world_map", 1, true);
   prior_map_ = nh.advertise<nav_msgs::OccupancyGrid>("prior_map", 1, true);
   obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("sim/obstacles", 5);
   faults_ = nh.advertise<fusion_msgs::FaultState>("sim/faults", 10, true);
-  std::vector<geometry_msgs::TransformStamped> frames;
+  const RobotDescription& robot = simulator.robot();
   for (const auto& c : simulator.config().cameras) {
     const std::string ns = "camera/" + c.name;
     CameraTopics t;
     t.image = nh.advertise<sensor_msgs::Image>(ns + "/image_raw", 2);
     t.info = nh.advertise<sensor_msgs::CameraInfo>(ns + "/camera_info", 2);
     if (c.depth) t.depth = nh.advertise<sensor_msgs::Image>(ns + "/depth/image_raw", 2);
-    const std::string link = "camera_" + c.name + "_link";
-    t.frame = "camera_" + c.name + "_optical_frame";
-    frames.push_back(
-        ros_helpers::transform(base_frame_, link, c.mount.x, c.mount.y, c.z, c.mount.yaw));
-    // REP-103 optical frame: z forward, x right, y down.
-    geometry_msgs::TransformStamped optical = ros_helpers::transform(link, t.frame, 0, 0, 0, 0);
-    optical.transform.rotation.x = -0.5;
-    optical.transform.rotation.y = 0.5;
-    optical.transform.rotation.z = -0.5;
-    optical.transform.rotation.w = 0.5;
-    frames.push_back(optical);
+    // sim.yaml's cameras are robot.yaml's (loadSimConfig checks the names).
+    for (std::size_t i = 0; i < robot.cameras.size(); ++i)
+      if (robot.cameras[i].name == c.name) t.frame = robot.cameraOpticalFrame(i);
     cameras_[c.name] = t;
   }
-  if (!frames.empty()) static_tf_.sendTransform(frames);
   publishMaps();
 }
 
@@ -88,7 +78,7 @@ void SimTopics::onTruth(const TruthSample& s) {
   m.twist.twist.linear.x = s.linear;
   m.twist.twist.angular.z = s.angular;
   truth_.publish(m);
-  tf_.sendTransform(ros_helpers::transform("map", m.child_frame_id, s.pose.x, s.pose.y, 0.0,
+  tf_.sendTransform(ros_helpers::planarTransform("map", m.child_frame_id, s.pose.x, s.pose.y, 0.0,
                                            s.pose.yaw, m.header.stamp));
   if (s.stamp - last_markers_ >= 0.1) {  // 10 Hz is plenty for rviz
     last_markers_ = s.stamp;

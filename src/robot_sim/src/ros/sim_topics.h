@@ -2,10 +2,10 @@
 // What the simulator publishes in both modes: ground truth (sim/ground_truth and the
 // map -> truth/base_link transform), the true world and the a-priori map (latched), the
 // moving obstacles and beacon emitters as markers, the camera images, and the fault state
-// (sim/faults, latched).
+// (sim/faults, latched). The cameras' frames are the URDF's (robot_urdf.py), published by
+// robot_state_publisher.
 
 #include <ros/ros.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <map>
@@ -17,8 +17,7 @@ namespace robot_sim {
 
 class SimTopics : public SimObserver {
  public:
-  SimTopics(ros::NodeHandle& nh, const Simulator& simulator, const std::string& base_frame,
-            tf2_ros::StaticTransformBroadcaster& static_tf);
+  SimTopics(ros::NodeHandle& nh, const Simulator& simulator);
 
   void onTruth(const TruthSample& sample) override;
   void onCamera(const CameraFrame& frame) override;
@@ -37,8 +36,6 @@ class SimTopics : public SimObserver {
   };
   std::map<std::string, CameraTopics> cameras_;
   tf2_ros::TransformBroadcaster tf_;
-  // Shared: a node's /tf_static is one latched message, so one broadcaster must send all.
-  tf2_ros::StaticTransformBroadcaster& static_tf_;
   double last_markers_ = -1.0;
 };
 

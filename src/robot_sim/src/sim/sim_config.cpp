@@ -1,20 +1,22 @@
 #include "robot_sim/sim/sim_config.h"
 
+#include <algorithm>
+
 #include "robot_sim/common/yaml_reader.h"
 
 namespace robot_sim {
 
 SimConfig defaultSimConfig(const RobotDescription& robot) {
   SimConfig c;
-  c.compass.time_constant = robot.compass_time_constant;
-  c.beacons.range_stddev = robot.beacon_range_stddev;
-  c.belt.half_angle = robot.belt_field_of_view / 2;
-  c.belt.min_range = robot.belt_min_range;
-  c.belt.max_range = robot.belt_max_range;
+  c.compass.time_constant = robot.compass.time_constant;
+  c.beacons.range_stddev = robot.beacon_receivers.range_stddev;
+  c.belt.half_angle = robot.sonar_belt.field_of_view / 2;
+  c.belt.min_range = robot.sonar_belt.min_range;
+  c.belt.max_range = robot.sonar_belt.max_range;
   c.turret = c.belt;
-  c.turret.half_angle = robot.turret_field_of_view / 2;
-  c.turret.min_range = robot.turret_min_range;
-  c.turret.max_range = robot.turret_max_range;
+  c.turret.half_angle = robot.turrets.field_of_view / 2;
+  c.turret.min_range = robot.turrets.min_range;
+  c.turret.max_range = robot.turrets.max_range;
   return c;
 }
 
@@ -138,14 +140,14 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   const YamlReader cams = doc.childOrEmpty("cameras");
   cams.expectKeys({"phase", "units"});
   c.camera_phase = cams.number("phase", c.camera_phase, 0.0, 100.0);
+  // sim.yaml holds the image model of each camera by name; robot.yaml says which cameras the
+  // robot has and where: every one needs a model, a model of a camera it lacks is unused.
+  std::vector<CameraParameters> models;
   for (const auto& u : cams.sequence("units")) {
-    u.expectKeys({"name", "x", "y", "z", "yaw_deg", "fov_deg", "width", "height", "rate",
-                  "max_range", "noise_stddev", "depth"});
+    u.expectKeys({"name", "fov_deg", "width", "height", "rate", "max_range", "noise_stddev",
+                  "depth"});
     CameraParameters p;
     p.name = u.get<std::string>("name");
-    p.mount = {u.number("x", 0.0, -10, 10), u.number("y", 0.0, -10, 10),
-               degToRad(u.number("yaw_deg", 0.0, -360, 360))};
-    p.z = u.number("z", p.z, 0.0, 10.0);
     p.field_of_view = degToRad(u.number("fov_deg", 45.0, 1.0, 170.0));
     p.width = static_cast<int>(u.number("width", p.width, 1, 4096));
     p.height = static_cast<int>(u.number("height", p.height, 1, 4096));
@@ -153,6 +155,16 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
     p.max_range = u.number("max_range", p.max_range, 0.1, 1e4);
     p.noise_stddev = u.number("noise_stddev", p.noise_stddev, 0.0, 255.0);
     p.depth = u.get<bool>("depth", p.depth);
+    models.push_back(p);
+  }
+  for (const auto& mount : robot.cameras) {
+    const auto model = std::find_if(models.begin(), models.end(),
+                                    [&](const auto& m) { return m.name == mount.name; });
+    if (model == models.end())
+      throw cams.error("no units entry for robot.yaml's camera '" + mount.name + "'");
+    CameraParameters p = *model;
+    p.mount = {mount.x, mount.y, mount.yaw};
+    p.z = mount.z;
     c.cameras.push_back(p);
   }
 

@@ -22,7 +22,7 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
   EXPECT_DOUBLE_EQ(c.beacons.range_stddev, 0.02);     // Table 6-1, robot.yaml
   EXPECT_DOUBLE_EQ(c.belt.min_range, 0.30);           // App. C dead zone
   EXPECT_DOUBLE_EQ(c.belt.max_range, 5.0);
-  EXPECT_NEAR(c.belt.half_angle, robot.belt_field_of_view / 2, 1e-12);
+  EXPECT_NEAR(c.belt.half_angle, robot.sonar_belt.field_of_view / 2, 1e-12);
   ASSERT_EQ(c.compass.deviation.points().size(), 4u);  // config/compass.yaml, the driver's too
   EXPECT_DOUBLE_EQ(c.compass.deviation.deviation(90.0), 2.0);
   EXPECT_EQ(c.cameras.size(), 2u);
@@ -33,7 +33,7 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
 
 TEST_F(SimConfigTest, DefaultsComeFromTheRobot) {
   const SimConfig c = defaultSimConfig(robot);
-  EXPECT_DOUBLE_EQ(c.turret.max_range, robot.turret_max_range);
+  EXPECT_DOUBLE_EQ(c.turret.max_range, robot.turrets.max_range);
   EXPECT_TRUE(c.cameras.empty());
 }
 

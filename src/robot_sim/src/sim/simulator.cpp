@@ -35,11 +35,12 @@ Simulator::Simulator(RobotDescription robot, SimConfig config, WorldDescription 
       beacons_(robot_, config_.beacons, description_.emitters, config_.seed),
       belt_(robot_, config_.belt, config_.pattern, config_.seed) {
   world_.setWallHeight(description_.wall_height);
-  for (std::size_t i = 0; i < robot_.turrets.size(); ++i)
+  for (std::size_t i = 0; i < robot_.turrets.units.size(); ++i)
     turrets_.emplace_back(robot_, i, config_.turret, config_.turret_mechanism, config_.seed);
   for (const auto& c : config_.cameras) cameras_.emplace_back(c, config_.seed);
   if (config_.route_enabled && !description_.route.waypoints.empty())
-    route_.emplace(description_.route, config_.route, robot_.track, robot_.max_speed);
+    route_.emplace(description_.route, config_.route, robot_.wheels.track,
+                   robot_.wheels.max_speed);
   const std::set<std::string> links(config_.links.begin(), config_.links.end());
   faults_.validate(sensorNames(), links);
   compass_.start(drive_.pose(), world_.magnetic());
@@ -54,12 +55,12 @@ void Simulator::setObserver(SimObserver* observer) {
 std::set<std::string> Simulator::sensorNames() const {
   std::set<std::string> names{"wheels",     "encoders", "dynamos", "compass", "beacons",
                               "sonar_belt", "sonar",    "turrets", "cameras"};
-  for (const auto& r : robot_.beacon_receivers) names.insert(r.name);
+  for (const auto& r : robot_.beacon_receivers.units) names.insert(r.name);
   for (std::size_t i = 0; i < belt_.size(); ++i)
     names.insert(belt_.faultName(static_cast<uint8_t>(i)));
-  for (const auto& t : robot_.turrets) {
+  for (const auto& t : robot_.turrets.units) {
     names.insert(t.name);
-    for (const auto& rx : t.receiver_names) names.insert(t.name + "_" + rx);
+    for (const auto& rx : t.receivers) names.insert(t.name + "_" + rx.name);
   }
   for (const auto& c : cameras_) names.insert(c.faultName());
   return names;
@@ -77,29 +78,35 @@ void Simulator::schedule() {
         last_command_ = t;
       }
     });
-  events_.every(config_.wheel_phase, 1.0 / robot_.encoder_rate, kMeasure, [this](double t) {
+  events_.every(config_.wheel_phase, 1.0 / robot_.encoders.read_rate, kMeasure, [this](double t) {
     if (auto r = wheel_board_.read(context(t))) {
       ++counts_["wheels"];
       if (sink_) sink_->onWheels(*r);
     }
   });
-  events_.every(config_.compass_phase, 1.0 / robot_.compass_rate, kMeasure, [this](double t) {
+  events_.every(config_.compass_phase, 1.0 / robot_.compass.rate, kMeasure, [this](double t) {
     if (auto r = compass_.read(context(t))) {
       ++counts_["compass"];
       if (sink_) sink_->onCompass(*r);
     }
   });
-  events_.every(config_.beacon_phase, 1.0 / robot_.beacon_rate, kMeasure, [this](double t) {
-    for (const auto& r : beacons_.read(context(t))) {
-      ++counts_["beacons"];
-      if (sink_) sink_->onBeacon(r);
-    }
-  });
-  events_.every(config_.belt_phase, 1.0 / robot_.belt_rate, kMeasure,
+  if (!robot_.beacon_receivers.units.empty())
+    events_.every(config_.beacon_phase, 1.0 / robot_.beacon_receivers.rate, kMeasure,
+                  [this](double t) {
+                    for (const auto& r : beacons_.read(context(t))) {
+                      ++counts_["beacons"];
+                      if (sink_) sink_->onBeacon(r);
+                    }
+                  });
+  events_.every(config_.belt_phase, 1.0 / robot_.sonar_belt.rate, kMeasure,
                 [this](double t) { fireBeltCycle(t); });
   for (std::size_t i = 0; i < turrets_.size(); ++i) {
-    const double phase = i < config_.turret_phases.size() ? config_.turret_phases[i] : 0.0;
-    events_.every(phase, 1.0 / robot_.turret_rate, kMeasure, [this, i](double t) {
+    // Unless sim.yaml says otherwise, the turrets fire evenly spread over their period.
+    const double period = 1.0 / robot_.turrets.rate;
+    const double phase = i < config_.turret_phases.size()
+                             ? config_.turret_phases[i]
+                             : config_.first_turret_phase + period * i / turrets_.size();
+    events_.every(phase, period, kMeasure, [this, i](double t) {
       if (auto r = turrets_[i].fire(context(t))) {
         ++counts_[turrets_[i].name()];
         if (sink_) sink_->onTurret(*r);
@@ -126,7 +133,7 @@ void Simulator::schedule() {
 void Simulator::fireBeltCycle(double t) {
   const std::vector<uint8_t> order = belt_.nextCycle();
   if (order.empty()) return;
-  const double spacing = 1.0 / robot_.belt_rate / order.size();
+  const double spacing = 1.0 / robot_.sonar_belt.rate / order.size();
   for (std::size_t k = 0; k < order.size(); ++k) {
     const uint8_t transducer = order[k];
     auto fire = [this, transducer](double when) {
@@ -191,7 +198,7 @@ bool Simulator::commandVelocity(double linear, double angular) {
     return false;
   }
   double left, right;
-  wheelSpeedsFor(linear, angular, robot_.track, robot_.max_speed, left, right);
+  wheelSpeedsFor(linear, angular, robot_.wheels.track, robot_.wheels.max_speed, left, right);
   const uint64_t ignored = ignored_commands_;
   command(left, right);
   return ignored == ignored_commands_;

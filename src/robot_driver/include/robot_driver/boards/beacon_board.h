@@ -1,5 +1,5 @@
 #pragma once
-// The beacon board: ranges from the two robot-mounted receivers to the fixed emitters.
+// The beacon board: ranges from the robot-mounted receivers (robot.yaml) to the fixed emitters.
 
 #include <cstdint>
 #include <functional>
@@ -11,7 +11,8 @@ namespace robot_driver {
 namespace boards {
 
 struct BeaconBoardConfig {
-  std::size_t emitters = 2;  // entries of the world's beacons.yaml
+  std::size_t receivers = 0;  // entries of robot.yaml beacon_receivers.units
+  std::size_t emitters = 2;   // entries of the world's beacons.yaml
   double max_range = 30.0;   // m; longer ranges are rejected as implausible
   BoardLinkConfig link;
 };

@@ -1,6 +1,7 @@
 #pragma once
-// The sonar board: the 12-transducer belt and the two triaural turrets. Echoes in; belt
-// mode, turret reset and point-to commands out (acknowledged by the board).
+// The sonar board: the belt's transducers and the rotating turrets of robot.yaml, as many
+// as it lists. Echoes in; belt mode, turret reset and point-to commands out (acknowledged by
+// the board). An index or receiver count the description does not have is a rejected frame.
 
 #include <array>
 #include <cstdint>
@@ -15,6 +16,8 @@ namespace boards {
 
 struct SonarBoardConfig {
   double turret_step_deg = 3.0;
+  std::size_t belt_transducers = 0;           // robot.yaml sonar_belt.transducers
+  std::vector<std::size_t> turret_receivers;  // per turret of robot.yaml, its receivers
   BoardLinkConfig link;
 };
 
@@ -29,8 +32,8 @@ struct TurretEcho {
   double stamp = 0.0;
   uint8_t turret = 0;
   double angle = 0.0;  // rad from the turret's zero, counter-clockwise, [0, 2 pi)
-  std::array<bool, 3> echo{};
-  std::array<double, 3> range{};  // m, receivers left, centre, right
+  std::vector<bool> echo;     // per receiver, robot.yaml order
+  std::vector<double> range;  // m
 };
 
 struct TurretPosition {
@@ -69,6 +72,9 @@ class SonarBoard {
  private:
   void onFrame(const protocol::Frame& frame, double receive_time);
 
+  bool knownTurret(uint8_t turret, const char* message);
+
+  SonarBoardConfig config_;
   Outputs outputs_;
   sonar::TurretSteps steps_;
   BoardLink link_;

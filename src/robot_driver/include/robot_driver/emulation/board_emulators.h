@@ -39,8 +39,10 @@ struct EmulatorOptions {
   CompassSentence compass_sentence = CompassSentence::kHdg;
   double compass_variation_deg = 0.0;
   bool compass_report_variation = false;  // HDG: fill the variation fields
-  // Sonar board: stepper resolution of the turrets (robot.yaml turrets.step_deg).
+  // Sonar board: stepper resolution of the turrets (robot.yaml turrets.step_deg) and their
+  // number (robot.yaml turrets.units); a command to another turret is refused (status 1).
   double turret_step_deg = 3.0;
+  std::size_t turrets = 0;
   // Seconds added to reading stamps before they become board clock values, to emulate a
   // board clock that is not the host's (the driver must estimate the offset).
   double board_clock_offset = 0.0;

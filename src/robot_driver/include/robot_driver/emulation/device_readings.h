@@ -11,8 +11,8 @@
 // Units are SI; angles in radians unless a name says otherwise; stamps are seconds of
 // simulated (or ROS) time. No ROS types, so both sides can be tested without ROS.
 
-#include <array>
 #include <cstdint>
+#include <vector>
 
 namespace robot_driver {
 namespace emulation {
@@ -36,24 +36,25 @@ struct CompassReading {
 // One reading of one belt transducer.
 struct SonarReading {
   double stamp = 0.0;
-  uint8_t transducer = 0;  // belt index 0..11, see robot_driver's sonar layout parameters
+  uint8_t transducer = 0;  // index into robot.yaml sonar_belt.transducers
   double range = 0.0;      // m, meaningful when echo is true
   bool echo = false;       // false: no echo within the configured maximum range
 };
 
-// One firing of a triaural turret: its emitter fires along `angle`, three receivers listen.
+// One firing of a turret: its emitter fires along `angle`, its receivers listen (three on
+// the thesis's triaural turrets).
 struct TurretReading {
   double stamp = 0.0;
-  uint8_t turret = 0;              // 0 front, 1 rear
-  double angle = 0.0;              // rad from the turret's zero, counter-clockwise
-  std::array<double, 3> ranges{};  // m, receivers left, centre, right
-  std::array<bool, 3> echo{};
+  uint8_t turret = 0;          // index into robot.yaml turrets.units
+  double angle = 0.0;          // rad from the turret's zero, counter-clockwise
+  std::vector<double> ranges;  // m, one per receiver in robot.yaml order
+  std::vector<bool> echo;      // as many as ranges
 };
 
 // Range from one robot-mounted beacon receiver to one fixed emitter.
 struct BeaconReading {
   double stamp = 0.0;
-  uint8_t receiver = 0;  // 0 left, 1 right
+  uint8_t receiver = 0;  // index into robot.yaml beacon_receivers.units
   uint8_t emitter = 0;   // index into the emitter list (YAML)
   double range = 0.0;    // m
   bool valid = false;    // false: occluded or no signal

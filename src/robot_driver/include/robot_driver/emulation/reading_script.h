@@ -6,7 +6,7 @@
 //   0.00      wheels   left_count right_count left_speed right_speed  (raw counts, m/s)
 //   1.00      compass  magnetic_heading_deg
 //   1.00      sonar    transducer range_m|none
-//   0.60      turret   turret angle_rad left_m|none centre_m|none right_m|none
+//   0.60      turret   turret angle_rad range_m|none ...     (one per receiver, 1-8)
 //   1.50      beacon   receiver emitter range_m|none
 //
 // Times are seconds from the start of the script, in non-decreasing order.
@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "robot_driver/config/robot_description.h"
 #include "robot_driver/emulation/device_readings.h"
 
 namespace robot_driver {
@@ -32,10 +33,11 @@ struct ScriptEntry {
 std::vector<ScriptEntry> parseReadingScript(const std::string& text);
 std::vector<ScriptEntry> loadReadingScript(const std::string& path);
 
-// A plausible run of the thesis robot for `seconds`: it drives a circle of radius 1.5 m at
-// 0.3 m/s among walls, with every device at its robot.yaml rate (wheels 20 Hz, compass
-// 1 Hz, belt 1 Hz, turrets 1.67 Hz, beacons 0.67 Hz). Counts wrap as on the real counters.
-std::vector<ScriptEntry> demoScript(double seconds);
+// A plausible run of `robot` for `seconds`: it drives a circle of radius 1.5 m at 0.3 m/s
+// among walls, with a reading of every transducer, turret receiver and beacon receiver the
+// description lists, at the thesis robot's rates (wheels 20 Hz, compass 1 Hz, belt 1 Hz,
+// turrets 1.67 Hz, beacons 0.67 Hz). Counts wrap as on the real counters.
+std::vector<ScriptEntry> demoScript(const config::RobotDescription& robot, double seconds);
 
 // Hands `entry` to the sink with stamp = start_stamp + entry.time.
 void deliver(const ScriptEntry& entry, double start_stamp, ReadingSink& sink);

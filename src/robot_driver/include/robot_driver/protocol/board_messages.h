@@ -5,6 +5,7 @@
 // the board's free-running clock (wraps every 2^32 us, about 71.6 min).
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -79,20 +80,23 @@ struct WheelSpeeds {
 };
 
 // --- sonar board ---
-constexpr uint8_t kBeltTransducers = 12;
-constexpr uint8_t kTurrets = 2;
+// Indices (transducer, turret, receiver) are the robot description's order; the board
+// handlers check them against it (robot.yaml), the decoders only what the frame says.
+constexpr std::size_t kMaxTurretReceivers = 8;  // one flag bit each
 struct BeltEcho {
   uint32_t time_us = 0;
-  uint8_t transducer = 0;  // 0..11
+  uint8_t transducer = 0;  // index into robot.yaml sonar_belt.transducers
   bool echo = false;       // false: nothing within the configured range
   uint16_t range_mm = 0;
 };
 struct TurretEcho {
   uint32_t time_us = 0;
-  uint8_t turret = 0;  // 0 front, 1 rear
+  uint8_t turret = 0;  // index into robot.yaml turrets.units
   uint16_t step = 0;   // stepper position, 0 .. steps per revolution - 1
-  std::array<bool, 3> echo{};
-  std::array<uint16_t, 3> range_mm{};  // receivers left, centre, right
+  // One entry per receiver of the turret (1..kMaxTurretReceivers), in robot.yaml order;
+  // both the same size.
+  std::vector<bool> echo;
+  std::vector<uint16_t> range_mm;
 };
 enum class TurretState : uint8_t { kIdle = 0, kMoving = 1 };
 struct TurretPosition {
@@ -117,7 +121,7 @@ struct TurretPoint {
 // --- beacon board ---
 struct BeaconRange {
   uint32_t time_us = 0;
-  uint8_t receiver = 0;  // 0 left, 1 right
+  uint8_t receiver = 0;  // index into robot.yaml beacon_receivers.units
   uint8_t emitter = 0;
   bool valid = false;
   uint16_t range_mm = 0;

@@ -1,6 +1,6 @@
 #pragma once
-// A rotating triaural turret: one emitter and three receivers side by side, turned by a
-// stepper. Each firing traces the emitter's beam; every receiver reports half the length of
+// A rotating turret: one emitter and its receivers side by side (three on the thesis's
+// triaural turrets; as many as robot.yaml lists), turned by a stepper. Each firing traces the emitter's beam; every receiver reports half the length of
 // the path emitter -> reflecting point -> receiver, so the three ranges differ by the
 // target's bearing (which is what triaural perception exploits), each with its own noise.
 // Fault names: the turret's name (turret_front), "turrets", "sonar", and per receiver
@@ -33,7 +33,7 @@ class SonarTurret {
   const std::string& name() const { return description_.name; }
 
  private:
-  TurretDescription description_;
+  TurretMount description_;
   uint8_t index_;
   SonarParameters sonar_;
   TurretMechanism mechanism_;
@@ -41,7 +41,7 @@ class SonarTurret {
   RandomStream fault_random_;
   std::vector<std::string> names_;
   std::vector<std::vector<std::string>> receiver_names_;
-  StuckValue<std::pair<double, bool>> stuck_[3];
+  std::vector<StuckValue<std::pair<double, bool>>> stuck_;  // per receiver
 };
 
 }  // namespace robot_sim

@@ -9,7 +9,7 @@
 
 #include "robot_sim/common/pose2.h"
 #include "robot_sim/common/random_stream.h"
-#include "robot_sim/robot/robot_description.h"
+#include "robot_sim/robot/robot_layout.h"
 #include "robot_sim/world/world.h"
 
 namespace robot_sim {
@@ -46,7 +46,7 @@ class DiffDrive {
   double rightAngle() const { return angle_[1]; }
   // Body velocity over the ground: forward (m/s) and yaw rate (rad/s).
   double linearVelocity() const { return (ground_[0] + ground_[1]) / 2; }
-  double angularVelocity() const { return (ground_[1] - ground_[0]) / robot_.track; }
+  double angularVelocity() const { return (ground_[1] - ground_[0]) / robot_.wheels.track; }
   double commandedLeft() const { return command_[0]; }
   double commandedRight() const { return command_[1]; }
   bool blocked() const { return blocked_; }

@@ -11,7 +11,7 @@
 #include "robot_sim/devices/wheel_board.h"
 #include "robot_sim/grid/surface_map.h"
 #include "robot_sim/robot/diff_drive.h"
-#include "robot_sim/robot/robot_description.h"
+#include "robot_sim/robot/robot_layout.h"
 #include "robot_sim/robot/route_follower.h"
 #include "robot_sim/sensors/beacon_model.h"
 #include "robot_sim/sensors/camera_model.h"
@@ -45,7 +45,9 @@ struct SimConfig {
   SurfaceParameters surfaces;
 
   TurretParameters turret_mechanism;
-  std::vector<double> turret_phases{0.05, 0.35};
+  // s, per turret; turrets beyond the list fire at first_turret_phase + i period / n.
+  std::vector<double> turret_phases;
+  double first_turret_phase = 0.05;
 
   std::vector<CameraParameters> cameras;
   double camera_phase = 0.21;
