@@ -1,14 +1,8 @@
-<!-- The robot's boards: robot_driver as a nodelet in the shared manager (default) or as a
-     node. The mission and the simulator include this file.
-       port_dir:=DIR            the four devices are DIR/encoders, DIR/compass, DIR/sonar,
-                                DIR/beacons (udev symlinks on the robot, the emulators' links
-                                in simulation); or set each port:
-       encoder_port:= compass_port:= sonar_port:= beacon_port:=
-       compass_baud:=4800       NMEA speed of the compass
-       beacons_file:=FILE       the world's beacon emitters
-       variation_deg:=D         magnetic variation of the site (east positive)
-       as_nodelet:=true|false   nodelet in `manager` (started unless start_manager:=false)
-       required:=false          end the launch when the driver dies -->
+<!-- The robot's boards (robot_driver's launch/driver.launch, documented there) with the
+     shared nodelet manager. The mission and the simulated robot include this file; every
+     argument is passed on.
+       start_manager:=true|false  start `manager` here (through include/nodelet_manager.launch,
+                                  which the sanitizer build relies on) -->
 <launch>
   <arg name="port_dir" default="/dev/robot"/>
   <arg name="encoder_port" default="$(arg port_dir)/encoders"/>
@@ -25,28 +19,28 @@
   <arg name="start_manager" default="true"/>
   <arg name="required" default="false"/>
   <arg name="diagnostic_period" default="1.0"/>
+  <arg name="frame_prefix" default=""/>
+  <arg name="robot_state" default="true"/>
 
   <include if="$(eval as_nodelet and start_manager)" file="$(dirname)/include/nodelet_manager.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
-
-  <!-- Parameters, shared by both variants (the node reads ~, the nodelet its private ns). -->
-  <group ns="robot_driver">
-    <rosparam command="load" file="$(find robot_driver)/config/driver.yaml"/>
-    <rosparam command="load" file="$(arg compass_file)" ns="compass"/>
-    <param name="robot_file" value="$(arg robot_file)"/>
-    <param name="beacons_file" value="$(arg beacons_file)"/>
-    <param name="encoders/port" value="$(arg encoder_port)"/>
-    <param name="compass/port" value="$(arg compass_port)"/>
-    <param name="compass/baud" value="$(arg compass_baud)"/>
-    <param name="sonar/port" value="$(arg sonar_port)"/>
-    <param name="beacons/port" value="$(arg beacon_port)"/>
-    <param name="diagnostic_period" value="$(arg diagnostic_period)"/>
-    <param if="$(eval variation_deg != '')" name="compass/variation_deg" value="$(arg variation_deg)"/>
-  </group>
-
-  <node if="$(arg as_nodelet)" pkg="nodelet" type="nodelet" name="robot_driver"
-        args="load robot_driver/Driver /$(arg manager)" output="screen" required="$(arg required)"/>
-  <node unless="$(arg as_nodelet)" pkg="robot_driver" type="robot_driver_node" name="robot_driver"
-        output="screen" required="$(arg required)"/>
+  <include file="$(find robot_driver)/launch/driver.launch">
+    <arg name="port_dir" value="$(arg port_dir)"/>
+    <arg name="encoder_port" value="$(arg encoder_port)"/>
+    <arg name="compass_port" value="$(arg compass_port)"/>
+    <arg name="sonar_port" value="$(arg sonar_port)"/>
+    <arg name="beacon_port" value="$(arg beacon_port)"/>
+    <arg name="compass_baud" value="$(arg compass_baud)"/>
+    <arg name="robot_file" value="$(arg robot_file)"/>
+    <arg name="beacons_file" value="$(arg beacons_file)"/>
+    <arg name="compass_file" value="$(arg compass_file)"/>
+    <arg name="variation_deg" value="$(arg variation_deg)"/>
+    <arg name="as_nodelet" value="$(arg as_nodelet)"/>
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="required" value="$(arg required)"/>
+    <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
+    <arg name="frame_prefix" value="$(arg frame_prefix)"/>
+    <arg name="robot_state" value="$(arg robot_state)"/>
+  </include>
 </launch>

@@ -97,6 +97,8 @@ if(CATKIN_ENABLE_TESTING)
 
   # The NMEA parser against python3-nmea2 on a corpus of valid and corrupted sentences.
   fusion_add_pytest(test/nmea_differential_test.py)
+  # The URDF generator on both layouts (robot.yaml, robot_sim's ring8.yaml).
+  fusion_add_pytest(scripts/tests)
 endif()
 
 install(TARGETS robot_driver_core robot_driver_emulation robot_driver_nodelet robot_driver_node
@@ -105,5 +107,7 @@ install(TARGETS robot_driver_core robot_driver_emulation robot_driver_nodelet ro
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY config doc DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config doc launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The URDF generator, where launch files find it: $(find robot_driver)/scripts/robot_urdf.py.
+install(PROGRAMS scripts/robot_urdf.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 install(DIRECTORY include/robot_driver DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -23,6 +23,8 @@
   <depend>tf2_ros</depend>
   <depend>boost</depend>
   <depend>yaml-cpp</depend>
+  <exec_depend>robot_state_publisher</exec_depend>  <!-- launch/robot_state.launch -->
+  <exec_depend>python3-yaml</exec_depend>  <!-- scripts/robot_urdf.py -->
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-nmea2</test_depend>

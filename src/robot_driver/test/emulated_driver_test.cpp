@@ -25,6 +25,7 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <thread>
 
@@ -70,6 +71,14 @@ class Inbox {
   ros::Subscriber sub_;
 };
 
+// The last joint state whose first joint is `first`.
+std::optional<sensor_msgs::JointState> jointState(const std::vector<sensor_msgs::JointState>& all,
+                                                  const std::string& first) {
+  for (auto it = all.rbegin(); it != all.rend(); ++it)
+    if (!it->name.empty() && it->name[0] == first) return *it;
+  return std::nullopt;
+}
+
 struct Commands : em::BoardCommandListener {
   std::mutex mutex;
   std::vector<std::pair<double, double>> speeds;
@@ -109,13 +118,12 @@ struct Bench {
   std::thread poller;
   std::atomic<bool> running{true};
   Inbox<fusion_msgs::WheelTicks> ticks;
-  Inbox<sensor_msgs::JointState> wheel_joints;
+  Inbox<sensor_msgs::JointState> joints;  // wheels and turrets, for robot_state_publisher
   Inbox<fusion_msgs::OdometryIncrement> increments;
   Inbox<nav_msgs::Odometry> odometry;
   Inbox<sensor_msgs::Imu> imu;
   Inbox<fusion_msgs::CompassHeading> headings;
   std::map<std::string, Inbox<sensor_msgs::Range>> ranges;
-  Inbox<sensor_msgs::JointState> turret_joints;
   Inbox<fusion_msgs::BeaconRange> beacons;
   std::mutex diagnostics_mutex;
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;
@@ -126,6 +134,7 @@ struct Bench {
     em::EmulatorOptions options;
     for (em::Board b : em::kAllBoards) options.links[b] = port_dir + "/" + em::boardName(b);
     options.board_clock_offset = 1234.5;
+    options.turrets = 2;  // robot.yaml's
     options.clock = [] { return ros::Time::now().toSec(); };
     emulators = std::make_unique<em::BoardEmulators>(&commands, options);
     poller = std::thread([this] {
@@ -135,7 +144,7 @@ struct Bench {
       }
     });
     ticks.subscribe(nh, "wheels/ticks");
-    wheel_joints.subscribe(nh, "wheels/joint_states");
+    joints.subscribe(nh, "joint_states");
     increments.subscribe(nh, "odometry/increment");
     odometry.subscribe(nh, "odometry/wheel");
     imu.subscribe(nh, "compass/imu");
@@ -144,7 +153,6 @@ struct Bench {
                               "sonar/turret_rear/rx_centre", "sonar/turret_rear/rx_right"}) {
       ranges[topic].subscribe(nh, topic);
     }
-    turret_joints.subscribe(nh, "sonar/turrets/joint_states");
     beacons.subscribe(nh, "beacons/ranges");
     diagnostics_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
         "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
@@ -251,10 +259,9 @@ TEST(EmulatedDriver, CountsFollowWrapsAtMaximumSpeedBothWaysAndOdometryAdds) {
   EXPECT_EQ(odom.back().header.frame_id, "odom");
   EXPECT_EQ(odom.back().child_frame_id, "base_link");
   EXPECT_NEAR(odom.back().twist.twist.linear.x, -v, 1e-3);
-  const auto joints = bench->wheel_joints.all();
-  ASSERT_FALSE(joints.empty());
-  EXPECT_EQ(joints.back().name[0], "left_wheel_joint");
-  EXPECT_NEAR(joints.back().velocity[0], -v / 0.10, 1e-2);
+  const auto wheels = jointState(bench->joints.all(), "left_wheel_joint");
+  ASSERT_TRUE(wheels);
+  EXPECT_NEAR(wheels->velocity[0], -v / 0.10, 1e-2);
 }
 
 TEST(EmulatedDriver, CompassYawAppliesDeviationAndVariation) {
@@ -310,11 +317,12 @@ TEST(EmulatedDriver, BeltAndTurretRangesCarryTheirSensorGeometry) {
   EXPECT_FLOAT_EQ(left.all().back().range, 2.0f);
   EXPECT_TRUE(std::isinf(right.all().back().range));
   EXPECT_NEAR(left.all().back().header.stamp.toSec(), stamp + 0.1, 0.03);
-  ASSERT_TRUE(waitFor([&] { return bench->turret_joints.size() > 0; }));
-  const auto joints = bench->turret_joints.all().back();
-  ASSERT_EQ(joints.name.size(), 2u);
-  EXPECT_EQ(joints.name[1], "turret_rear_joint");
-  EXPECT_NEAR(joints.position[1], 90.0 * kDeg, 1e-9);
+  ASSERT_TRUE(waitFor(
+      [&] { return jointState(bench->joints.all(), "turret_rear_joint").has_value(); }));
+  const auto joints = jointState(bench->joints.all(), "turret_rear_joint");
+  ASSERT_EQ(joints->name[0], "turret_rear_joint");  // the echo's turret alone, at its stamp
+  EXPECT_NEAR(joints->position[0], 90.0 * kDeg, 1e-9);
+  EXPECT_NEAR(joints->header.stamp.toSec(), stamp + 0.1, 0.03);
 }
 
 TEST(EmulatedDriver, BeaconRangesAreStampedWithTheirMeasurementTime) {

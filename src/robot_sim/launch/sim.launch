@@ -10,6 +10,11 @@
        cameras:=false               do not render camera images
        paused:=true                 start with the clock stopped; call sim/unpause
        clock_step:=S                simulated seconds per /clock message (0.01)
+       robot_description_file:=F    the robot's layout (robot_driver/config/robot.yaml, or
+                                    config/robots/ring8.yaml)
+       frame_prefix:=P              prepended to every frame and joint name
+     In direct mode it also starts robot_state_publisher with the robot's URDF
+     (robot_driver's robot_state.launch); in pty mode the driver's launch does.
      It sets /use_sim_time: every node of the launch runs on the simulator's /clock. -->
 <launch>
   <arg name="world" default="lab"/>
@@ -27,6 +32,7 @@
   <arg name="required" default="false"/>
   <arg name="paused" default="false"/>
   <arg name="clock_step" default="0.01"/>
+  <arg name="frame_prefix" default=""/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -45,5 +51,10 @@
     <param name="device_dir" value="$(arg device_dir)"/>
     <param name="paused" value="$(arg paused)"/>
     <param name="clock_step" value="$(arg clock_step)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)"/>
   </node>
+  <include if="$(eval output == 'direct')" file="$(find robot_driver)/launch/robot_state.launch">
+    <arg name="robot_file" value="$(arg robot_description_file)"/>
+    <arg name="frame_prefix" value="$(arg frame_prefix)"/>
+  </include>
 </launch>
