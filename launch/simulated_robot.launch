@@ -6,7 +6,10 @@
        route:=true|false            drive the world's scripted route (false: cmd_vel drives)
        variation_deg:=D             the world's magnetic.variation_deg, for the driver
        start_manager:=true|false    start the nodelet manager the driver loads into
-       paused:=false                start with the clock stopped (sim/unpause) -->
+       paused:=false                start with the clock stopped (sim/unpause)
+       robot_file:=FILE             the robot's layout, for the simulator, the driver and the
+                                    URDF (robot_driver/config/robot.yaml)
+       frame_prefix:=P              prepended to every frame and joint name -->
 <launch>
   <arg name="world" default="lab"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -21,6 +24,8 @@
   <arg name="manager" default="fusion_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="port_dir" default="/tmp/$(anon simulated_robot)"/>
+  <arg name="robot_file" default="$(find robot_driver)/config/robot.yaml"/>
+  <arg name="frame_prefix" default=""/>
 
   <include file="$(find robot_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -34,6 +39,8 @@
     <arg name="cameras" value="$(arg cameras)"/>
     <arg name="paused" value="$(arg paused)"/>
     <arg name="clock_step" value="$(arg clock_step)"/>
+    <arg name="robot_description_file" value="$(arg robot_file)"/>
+    <arg name="frame_prefix" value="$(arg frame_prefix)"/>
   </include>
   <include file="$(dirname)/driver.launch">
     <arg name="port_dir" value="$(arg port_dir)"/>
@@ -42,6 +49,8 @@
     <arg name="variation_deg" value="$(arg variation_deg)"/>
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="$(arg start_manager)"/>
+    <arg name="robot_file" value="$(arg robot_file)"/>
+    <arg name="frame_prefix" value="$(arg frame_prefix)"/>
   </include>
   <!-- The ptys appear when the simulator starts: retry opening them quickly. -->
   <rosparam ns="robot_driver">reconnect_period: 0.2</rosparam>

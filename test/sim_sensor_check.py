@@ -106,8 +106,11 @@ class SimSensorCheck(unittest.TestCase):
             m.twist.twist.linear.x, m.twist.twist.angular.z, m.header.frame_id, m.child_frame_id))))
         subs.append(rospy.Subscriber('wheels/ticks', WheelTicks, keep('ticks', lambda m: (
             stamp(m), m.left, m.right))))
-        subs.append(rospy.Subscriber('wheels/joint_states', JointState, keep('joints', lambda m: (
-            stamp(m), m.velocity[0], m.velocity[1]))))
+        # joint_states carries the wheels' and the turrets' joints in separate messages.
+        wheel_joint = cls.robot['wheels']['left_joint']
+        keep_wheels = keep('joints', lambda m: (stamp(m), m.velocity[0], m.velocity[1]))
+        subs.append(rospy.Subscriber('joint_states', JointState, lambda m: (
+            keep_wheels(m) if m.name and m.name[0] == wheel_joint else None)))
         subs.append(rospy.Subscriber('compass/heading', CompassHeading, keep('compass', lambda m: (
             stamp(m), m.sensor_heading_deg, m.true_heading_deg))))
         subs.append(rospy.Subscriber('beacons/ranges', BeaconRange, keep('beacons', lambda m: (
