@@ -7,7 +7,8 @@
        map_config:=FILE      fusion_core's map parameters (grid, evidence geometry, OctoMap)
        belt:= turrets:= vision:=true|false   which logical sensors run
        pose_frame:=FRAME     the robot's pose source in `map` (truth/base_link: the simulator)
-       prior_file:=FILE      a map_server YAML to use as the a-priori map instead of prior_map -->
+       prior_file:=FILE      a map_server YAML to use as the a-priori map instead of prior_map
+       robot_file:=FILE      the robot's layout, whose sonar topics the sensor nodes read -->
 <launch>
   <arg name="manager" default="fusion_manager"/>
   <arg name="start_manager" default="true"/>
@@ -19,6 +20,7 @@
   <arg name="vision" default="false"/>
   <arg name="pose_frame" default="truth/base_link"/>
   <arg name="prior_file" default=""/>
+  <arg name="robot_file" default="$(find robot_driver)/config/robot.yaml"/>
 
   <include if="$(arg start_manager)" file="$(dirname)/include/nodelet_manager.launch">
     <arg name="manager" value="$(arg manager)"/>
@@ -39,12 +41,14 @@
     <param name="models_file" value="$(arg models_file)"/>
     <param name="map_config" value="$(arg map_config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
+    <param name="robot_file" value="$(arg robot_file)"/>
   </node>
   <node if="$(arg turrets)" pkg="nodelet" type="nodelet" name="environment_turrets"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
     <param name="map_config" value="$(arg map_config)"/>
     <param name="pose_frame" value="$(arg pose_frame)"/>
+    <param name="robot_file" value="$(arg robot_file)"/>
   </node>
   <node if="$(arg vision)" pkg="nodelet" type="nodelet" name="environment_vision"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">

@@ -17,6 +17,7 @@ PACKAGES=(
   libactionlib-dev libdiagnostic-updater-dev python3-diagnostic-updater
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libmessage-filters-dev libimage-transport-dev libcv-bridge-dev
+  ros-robot-state-publisher liburdf-dev   # the URDF's transforms (robot_driver/launch)
   # libraries
   libeigen3-dev liboctomap-dev octomap-tools libopencv-dev libyaml-cpp-dev
   libgeographiclib-dev libboost-system-dev libboost-thread-dev

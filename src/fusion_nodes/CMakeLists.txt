@@ -4,7 +4,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 set(FUSION_NODES_CATKIN_COMPONENTS
   fusion_core fusion_msgs octomap_msgs roscpp nodelet pluginlib geometry_msgs sensor_msgs
-  nav_msgs map_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs)
+  nav_msgs map_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs robot_driver)
 find_package(catkin REQUIRED COMPONENTS ${FUSION_NODES_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
 # The environment fusion's OctoMap output and its PNG map image.

@@ -27,6 +27,7 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
   <depend>eigen</depend>
+  <depend>robot_driver</depend>  <!-- the robot description (sonar topics) -->
   <test_depend>gtest</test_depend>
 
   <export>

@@ -70,9 +70,9 @@ environment_sonar_belt:
   sensor: sonar_belt
   model: sonar_ring
   kind: sonar
-  range_topics: [sonar/belt_00, sonar/belt_01, sonar/belt_02, sonar/belt_03, sonar/belt_04,
-                 sonar/belt_05, sonar/belt_06, sonar/belt_07, sonar/belt_08, sonar/belt_09,
-                 sonar/belt_10, sonar/belt_11]
+  # The Range topics of every belt transducer of the robot's description (~robot_file,
+  # robot.yaml, set by environment_fusion.launch); or list them: range_topics: [sonar/...].
+  range_sensors: belt
   map_frame: map
   pose_frame: truth/base_link
   base_frame: base_link
@@ -89,9 +89,7 @@ environment_turrets:
   sensor: turrets
   model: sonar_turret
   kind: sonar
-  range_topics: [sonar/turret_front/rx_left, sonar/turret_front/rx_centre,
-                 sonar/turret_front/rx_right, sonar/turret_rear/rx_left,
-                 sonar/turret_rear/rx_centre, sonar/turret_rear/rx_right]
+  range_sensors: turrets  # every receiver of every turret of robot.yaml
   map_frame: map
   pose_frame: truth/base_link
   base_frame: base_link

@@ -7,7 +7,9 @@ robot_file: ""          # robot description (config/robot.yaml); set by the laun
 beacons_file: ""        # the world's beacons.yaml (emitter positions); set by the launch file
 odom_frame: odom        # parent of base_link in odometry/wheel and its tf (REP-105)
 publish_odom_tf: true   # broadcast odom -> base_link from the wheel odometry
-publish_sensor_tf: true # static sensor frames from robot.yaml and the turrets' dynamic frames
+frame_prefix: ""        # prepended to every frame id and joint name (tf_prefix style, e.g.
+                        #   robot1/); the URDF takes the same (launch arg frame_prefix).
+                        #   The sensor frames come from robot_state_publisher, not the driver.
 pose_unobserved_variance: 1.0e6  # z, roll, pitch (and their rates) of odometry/wheel: planar robot
 reconnect_period: 1.0   # s between attempts to reopen a missing or failed serial device
 stale_periods: 5.0      # a device is stale (WARN) after this many of its periods without data

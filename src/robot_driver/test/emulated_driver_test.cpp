@@ -25,8 +25,8 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "robot_driver/emulation/board_emulators.h"
@@ -317,8 +317,8 @@ TEST(EmulatedDriver, BeltAndTurretRangesCarryTheirSensorGeometry) {
   EXPECT_FLOAT_EQ(left.all().back().range, 2.0f);
   EXPECT_TRUE(std::isinf(right.all().back().range));
   EXPECT_NEAR(left.all().back().header.stamp.toSec(), stamp + 0.1, 0.03);
-  ASSERT_TRUE(waitFor(
-      [&] { return jointState(bench->joints.all(), "turret_rear_joint").has_value(); }));
+  ASSERT_TRUE(
+      waitFor([&] { return jointState(bench->joints.all(), "turret_rear_joint").has_value(); }));
   const auto joints = jointState(bench->joints.all(), "turret_rear_joint");
   ASSERT_EQ(joints->name[0], "turret_rear_joint");  // the echo's turret alone, at its stamp
   EXPECT_NEAR(joints->position[0], 90.0 * kDeg, 1e-9);

@@ -26,6 +26,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "fusion_nodes/environment_conversions.h"
+#include "robot_driver/config/robot_description.h"
 
 #include <atomic>
 #include <chrono>
@@ -92,8 +93,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     fault_sub_ = nh.subscribe("sim/faults", 5, &EnvironmentSensorNodelet::onFaults, this);
 
     if (kind_ == "sonar") {
-      std::vector<std::string> topics;
-      pnh.getParam("range_topics", topics);
+      std::vector<std::string> topics = rangeTopics(pnh);
       if (topics.empty()) {
         NODELET_WARN("%s: ~range_topics is empty: this sensor will receive nothing",
                      sensor_.c_str());
@@ -138,6 +138,26 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
         sensor_.c_str(), kind_.c_str(), model_name_.c_str(), local_params_.forgetting.time_constant,
         geometry_config_.no_echo_is_free ? "clears the cone" : "ignored", map_frame_.c_str(),
         pose_frame_.c_str(), base_frame_.c_str());
+  }
+
+  // ~range_topics, or with ~range_sensors (belt or turrets) and ~robot_file (robot.yaml) the
+  // Range topics of every belt transducer or turret receiver the robot's description lists.
+  std::vector<std::string> rangeTopics(ros::NodeHandle& pnh) {
+    std::vector<std::string> topics;
+    std::string sensors;
+    if (!pnh.getParam("range_sensors", sensors)) {
+      pnh.getParam("range_topics", topics);
+      return topics;
+    }
+    if (pnh.hasParam("range_topics"))
+      throw std::invalid_argument("~range_topics and ~range_sensors exclude each other");
+    std::string robot_file;
+    if (!pnh.getParam("robot_file", robot_file))
+      throw std::invalid_argument("~range_sensors needs ~robot_file (robot.yaml)");
+    const auto robot = robot_driver::config::loadRobotDescription(robot_file);
+    if (sensors == "belt") return robot.beltTopics();
+    if (sensors == "turrets") return robot.turretTopics();
+    throw std::invalid_argument("~range_sensors must be belt or turrets, not '" + sensors + "'");
   }
 
   // The sensor node forwards commands to its physical sensor (thesis 4.5.1): a turret sweeps

@@ -17,7 +17,8 @@ YamlReader sequence(const YamlReader& parent, const std::string& key, std::size_
                     std::size_t max) {
   const YamlReader s = parent.child(key);
   if (!s.isSequence() || s.size() < min || s.size() > max) {
-    parent.fail(key, "must list " + std::to_string(min) + " to " + std::to_string(max) + " entries");
+    parent.fail(key,
+                "must list " + std::to_string(min) + " to " + std::to_string(max) + " entries");
   }
   return s;
 }
@@ -31,7 +32,8 @@ class NameRegistry {
  public:
   void add(const YamlReader& where, const std::string& key, const std::string& name) {
     if (name.empty()) where.fail(key, "must not be empty");
-    if (!names_.insert(name).second) where.fail(key, "repeats the frame or joint name '" + name + "'");
+    if (!names_.insert(name).second)
+      where.fail(key, "repeats the frame or joint name '" + name + "'");
   }
 
  private:
@@ -53,6 +55,20 @@ std::vector<std::string> RobotDescription::sensorFrames() const {
   for (std::size_t b = 0; b < beacon_receivers.units.size(); ++b) frames.push_back(beaconFrame(b));
   for (std::size_t c = 0; c < cameras.size(); ++c) frames.push_back(cameraOpticalFrame(c));
   return frames;
+}
+
+std::vector<std::string> RobotDescription::beltTopics() const {
+  std::vector<std::string> topics;
+  for (std::size_t i = 0; i < sonar_belt.transducers.size(); ++i) topics.push_back(beltTopic(i));
+  return topics;
+}
+
+std::vector<std::string> RobotDescription::turretTopics() const {
+  std::vector<std::string> topics;
+  for (std::size_t t = 0; t < turrets.units.size(); ++t)
+    for (std::size_t r = 0; r < turrets.units[t].receivers.size(); ++r)
+      topics.push_back(receiverTopic(t, r));
+  return topics;
 }
 
 RobotDescription parseRobotDescription(const std::string& yaml_text) {
@@ -171,8 +187,8 @@ RobotDescription parseRobotDescription(const std::string& yaml_text) {
     const YamlReader cu = sequence(r, "cameras", 0, 256);
     for (std::size_t i = 0; i < cu.size(); ++i) {
       const YamlReader u = cu.at(i);
-      d.cameras.push_back({u.get<std::string>("name"), u.finite("x"), u.finite("y"),
-                           u.finite("z"), u.finite("yaw_deg") * kDeg});
+      d.cameras.push_back({u.get<std::string>("name"), u.finite("x"), u.finite("y"), u.finite("z"),
+                           u.finite("yaw_deg") * kDeg});
       names.add(u, "name", "camera_" + d.cameras.back().name + "_link");
     }
   }

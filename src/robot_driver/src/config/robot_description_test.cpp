@@ -46,6 +46,10 @@ TEST(RobotDescription, LoadsThePackagesRobotYaml) {
   EXPECT_EQ(d.cameraOpticalFrame(1), "camera_right_optical_frame");
   // compass, 12 belt, 2 x 3 turret receivers, 2 beacon receivers, 2 cameras
   EXPECT_EQ(d.sensorFrames().size(), 1u + 12u + 6u + 2u + 2u);
+  EXPECT_EQ(d.beltTopics().size(), 12u);
+  EXPECT_EQ(d.beltTopic(3), "sonar/belt_03");
+  ASSERT_EQ(d.turretTopics().size(), 6u);
+  EXPECT_EQ(d.turretTopics()[5], "sonar/turret_rear/rx_right");
 }
 
 TEST(RobotDescription, TheFramePrefixNamesEveryFrameAndJoint) {
@@ -59,7 +63,8 @@ TEST(RobotDescription, TheFramePrefixNamesEveryFrameAndJoint) {
 
 TEST(RobotDescription, AnyNumberOfSensorsIncludingNone) {
   // The simulator's second layout: 8 transducers, no turrets, beacon receivers or cameras.
-  const RobotDescription d = loadRobotDescription(packageFile("../robot_sim/config/robots/ring8.yaml"));
+  const RobotDescription d =
+      loadRobotDescription(packageFile("../robot_sim/config/robots/ring8.yaml"));
   ASSERT_EQ(d.sonar_belt.transducers.size(), 8u);
   EXPECT_EQ(d.beltFrame(7), "sonar_ring_7");
   EXPECT_NEAR(d.sonar_belt.transducers[3].yaw, 3 * M_PI / 4, 1e-12);

@@ -215,9 +215,8 @@ Decoded<BeltEcho> decodeBeltEcho(const std::vector<uint8_t>& payload) {
 
 Decoded<TurretEcho> decodeTurretEcho(const std::vector<uint8_t>& payload) {
   // 8 header bytes, then one u16 range per receiver.
-  const std::size_t n = payload.size() < kTurretEchoHeaderSize
-                            ? 0
-                            : (payload.size() - kTurretEchoHeaderSize) / 2;
+  const std::size_t n =
+      payload.size() < kTurretEchoHeaderSize ? 0 : (payload.size() - kTurretEchoHeaderSize) / 2;
   if (n < 1 || n > kMaxTurretReceivers || payload.size() != kTurretEchoHeaderSize + 2 * n) {
     return fail<TurretEcho>(PayloadError::kBadLength);
   }

@@ -46,7 +46,7 @@ Driver::Driver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
   compass_.period = 1.0 / r.compass.rate;
   sonar_.name = "sonar";
   sonar_.period = 1.0 / (r.turrets.units.empty() ? r.sonar_belt.rate
-                                                  : std::min(r.sonar_belt.rate, r.turrets.rate));
+                                                 : std::min(r.sonar_belt.rate, r.turrets.rate));
   beacons_.name = "beacons";
   beacons_.period = r.beacon_receivers.units.empty() ? 1.0 : 1.0 / r.beacon_receivers.rate;
   belt_pattern_ = params_.initial_pattern;
@@ -104,8 +104,7 @@ void Driver::setUpPublishers(ros::NodeHandle& nh) {
   imu_pub_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
   heading_pub_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
   for (std::size_t i = 0; i < r.sonar_belt.transducers.size(); ++i) {
-    belt_pubs_.push_back(
-        nh.advertise<sensor_msgs::Range>("sonar/" + r.sonar_belt.transducers[i].name, 20));
+    belt_pubs_.push_back(nh.advertise<sensor_msgs::Range>(r.beltTopic(i), 20));
     belt_ranges_.push_back(rangeTemplate(r.beltFrame(i), r.sonar_belt.field_of_view,
                                          r.sonar_belt.min_range, belt_max_range_));
   }
@@ -115,8 +114,7 @@ void Driver::setUpPublishers(ros::NodeHandle& nh) {
   for (std::size_t t = 0; t < r.turrets.units.size(); ++t) {
     const auto& turret = r.turrets.units[t];
     for (std::size_t k = 0; k < turret.receivers.size(); ++k) {
-      turret_pubs_[t].push_back(nh.advertise<sensor_msgs::Range>(
-          "sonar/" + turret.name + "/" + turret.receivers[k].name, 20));
+      turret_pubs_[t].push_back(nh.advertise<sensor_msgs::Range>(r.receiverTopic(t, k), 20));
       turret_ranges_[t].push_back(rangeTemplate(r.receiverFrame(t, k), r.turrets.field_of_view,
                                                 r.turrets.min_range, r.turrets.max_range));
     }
@@ -202,7 +200,8 @@ void Driver::republishTurretJoints(const ros::TimerEvent&) {
 void Driver::publishTurretJoints(const std::vector<double>& angles, const ros::Time& stamp) {
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp;
-  for (std::size_t t = 0; t < angles.size(); ++t) joints.name.push_back(params_.robot.turretJoint(t));
+  for (std::size_t t = 0; t < angles.size(); ++t)
+    joints.name.push_back(params_.robot.turretJoint(t));
   joints.position = angles;
   joint_states_pub_.publish(joints);
 }

@@ -17,8 +17,8 @@ WheelBoard::WheelBoard(const RobotDescription& robot, const WheelBoardParameters
       fault_random_(seed, "faults/wheel_board") {}
 
 int64_t WheelBoard::countFor(double angle, int direction) const {
-  const double counts = angle / (2.0 * kPi) * robot_.encoders.counts_per_revolution *
-                        robot_.encoders.gear_ratio;
+  const double counts =
+      angle / (2.0 * kPi) * robot_.encoders.counts_per_revolution * robot_.encoders.gear_ratio;
   return direction * static_cast<int64_t>(std::floor(counts));
 }
 
@@ -31,9 +31,8 @@ std::optional<robot_driver::emulation::WheelReading> WheelBoard::read(const Devi
   const uint64_t glitch_bits = random_.next();
   if (enc.silent || dyn.silent) return std::nullopt;
 
-  const uint64_t mask = robot_.encoders.counter_bits >= 64
-                            ? ~0ULL
-                            : (1ULL << robot_.encoders.counter_bits) - 1;
+  const uint64_t mask =
+      robot_.encoders.counter_bits >= 64 ? ~0ULL : (1ULL << robot_.encoders.counter_bits) - 1;
   auto raw = [&](double angle, int direction) {
     int64_t n = countFor(angle, direction);
     n += std::llround(enc.bias +

@@ -58,15 +58,16 @@ void DiffDrive::tick(double dt, const World& world) {
     const double slip = std::clamp(parameters_.slip_mean + slip_[i].step(dt, random_), -0.5, 1.0);
     // A wheel at rest does not creep: noise scales with how fast the motor turns.
     const double turning = std::min(1.0, std::abs(lagged_[i]) / 0.05);
-    rim_[i] =
-        std::clamp(lagged_[i] + noise * turning, -robot_.wheels.max_speed * 1.1, robot_.wheels.max_speed * 1.1);
+    rim_[i] = std::clamp(lagged_[i] + noise * turning, -robot_.wheels.max_speed * 1.1,
+                         robot_.wheels.max_speed * 1.1);
     ground_[i] = rim_[i] * scale[i] * (1.0 - slip);
   }
   // Contact: a move that would put the footprint into an obstacle stalls the wheels while
   // the motors keep pushing. A robot that something moved into may still drive away.
   const Pose2 next = integrateArc(pose_, linearVelocity(), angularVelocity(), dt);
   const bool was_blocked = blocked_;
-  blocked_ = world.collides(footprintCorners(robot_, next)) && !world.collides(footprintCorners(robot_, pose_));
+  blocked_ = world.collides(footprintCorners(robot_, next)) &&
+             !world.collides(footprintCorners(robot_, pose_));
   if (blocked_) {
     for (int i = 0; i < 2; ++i) rim_[i] = ground_[i] = 0.0;
     if (!was_blocked) ++collisions_;

@@ -58,13 +58,12 @@ DirectTopics::DirectTopics(ros::NodeHandle& nh, const robot_driver::config::Robo
   odometry_pub_ = nh.advertise<nav_msgs::Odometry>("odometry/wheel", 50);
   imu_ = nh.advertise<sensor_msgs::Imu>("compass/imu", 10);
   heading_ = nh.advertise<fusion_msgs::CompassHeading>("compass/heading", 10);
-  for (std::size_t i = 0; i < robot_.sonar_belt.transducers.size(); ++i)
-    belt_.push_back(
-        nh.advertise<sensor_msgs::Range>("sonar/" + robot_.sonar_belt.transducers[i].name, 20));
-  for (const auto& unit : robot_.turrets.units) {
+  for (const auto& topic : robot_.beltTopics())
+    belt_.push_back(nh.advertise<sensor_msgs::Range>(topic, 20));
+  for (std::size_t t = 0; t < robot_.turrets.units.size(); ++t) {
     std::vector<ros::Publisher> rx;
-    for (const auto& r : unit.receivers)
-      rx.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + unit.name + "/" + r.name, 20));
+    for (std::size_t r = 0; r < robot_.turrets.units[t].receivers.size(); ++r)
+      rx.push_back(nh.advertise<sensor_msgs::Range>(robot_.receiverTopic(t, r), 20));
     turret_receivers_.push_back(rx);
   }
   beacons_ = nh.advertise<fusion_msgs::BeaconRange>("beacons/ranges", 20);

@@ -79,7 +79,7 @@ void SimTopics::onTruth(const TruthSample& s) {
   m.twist.twist.angular.z = s.angular;
   truth_.publish(m);
   tf_.sendTransform(ros_helpers::planarTransform("map", m.child_frame_id, s.pose.x, s.pose.y, 0.0,
-                                           s.pose.yaw, m.header.stamp));
+                                                 s.pose.yaw, m.header.stamp));
   if (s.stamp - last_markers_ >= 0.1) {  // 10 Hz is plenty for rviz
     last_markers_ = s.stamp;
     publishObstacles(s);

@@ -82,9 +82,8 @@ TEST(Ring8Layout, TheCompassReadsTheHeadingOfItsMountedAxis) {
   const Readings a = run(turned, config, 5.0), b = run(straight, config, 5.0);
   ASSERT_FALSE(a.compass.empty());
   ASSERT_EQ(a.compass.size(), b.compass.size());
-  const double difference =
-      std::remainder(a.compass.back().magnetic_heading_deg - b.compass.back().magnetic_heading_deg,
-                     360.0);
+  const double difference = std::remainder(
+      a.compass.back().magnetic_heading_deg - b.compass.back().magnetic_heading_deg, 360.0);
   EXPECT_NEAR(difference, -90.0, 5.0);
 }
 

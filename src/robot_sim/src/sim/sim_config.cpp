@@ -144,8 +144,8 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   // robot has and where: every one needs a model, a model of a camera it lacks is unused.
   std::vector<CameraParameters> models;
   for (const auto& u : cams.sequence("units")) {
-    u.expectKeys({"name", "fov_deg", "width", "height", "rate", "max_range", "noise_stddev",
-                  "depth"});
+    u.expectKeys(
+        {"name", "fov_deg", "width", "height", "rate", "max_range", "noise_stddev", "depth"});
     CameraParameters p;
     p.name = u.get<std::string>("name");
     p.field_of_view = degToRad(u.number("fov_deg", 45.0, 1.0, 170.0));

@@ -39,8 +39,7 @@ Simulator::Simulator(RobotDescription robot, SimConfig config, WorldDescription 
     turrets_.emplace_back(robot_, i, config_.turret, config_.turret_mechanism, config_.seed);
   for (const auto& c : config_.cameras) cameras_.emplace_back(c, config_.seed);
   if (config_.route_enabled && !description_.route.waypoints.empty())
-    route_.emplace(description_.route, config_.route, robot_.wheels.track,
-                   robot_.wheels.max_speed);
+    route_.emplace(description_.route, config_.route, robot_.wheels.track, robot_.wheels.max_speed);
   const std::set<std::string> links(config_.links.begin(), config_.links.end());
   faults_.validate(sensorNames(), links);
   compass_.start(drive_.pose(), world_.magnetic());

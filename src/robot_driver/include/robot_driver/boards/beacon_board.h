@@ -13,7 +13,7 @@ namespace boards {
 struct BeaconBoardConfig {
   std::size_t receivers = 0;  // entries of robot.yaml beacon_receivers.units
   std::size_t emitters = 2;   // entries of the world's beacons.yaml
-  double max_range = 30.0;   // m; longer ranges are rejected as implausible
+  double max_range = 30.0;    // m; longer ranges are rejected as implausible
   BoardLinkConfig link;
 };
 

@@ -31,7 +31,7 @@ struct BeltEcho {
 struct TurretEcho {
   double stamp = 0.0;
   uint8_t turret = 0;
-  double angle = 0.0;  // rad from the turret's zero, counter-clockwise, [0, 2 pi)
+  double angle = 0.0;         // rad from the turret's zero, counter-clockwise, [0, 2 pi)
   std::vector<bool> echo;     // per receiver, robot.yaml order
   std::vector<double> range;  // m
 };

@@ -134,6 +134,17 @@ struct RobotDescription {
   }
   // Every sensor frame the description defines (not the base, the turret links or joints).
   std::vector<std::string> sensorFrames() const;
+
+  // The driver's sensor_msgs/Range topics (relative names): sonar/belt_00,
+  // sonar/turret_front/rx_left.
+  std::string beltTopic(std::size_t i) const {
+    return "sonar/" + sonar_belt.transducers.at(i).name;
+  }
+  std::string receiverTopic(std::size_t t, std::size_t r) const {
+    return "sonar/" + turrets.units.at(t).name + "/" + turrets.units.at(t).receivers.at(r).name;
+  }
+  std::vector<std::string> beltTopics() const;
+  std::vector<std::string> turretTopics() const;  // every receiver of every turret
 };
 
 // Throw std::runtime_error naming the file and the key at fault.

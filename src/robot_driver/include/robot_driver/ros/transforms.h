@@ -7,8 +7,8 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/time.h>
 
-#include <boost/array.hpp>
 #include <array>
+#include <boost/array.hpp>
 #include <cmath>
 #include <string>
 
@@ -25,8 +25,8 @@ inline geometry_msgs::Quaternion yawQuaternion(double yaw) {
 
 // The transform of `child` in `parent`: a translation and a yaw.
 inline geometry_msgs::TransformStamped planarTransform(const std::string& parent,
-                                                       const std::string& child, double x,
-                                                       double y, double z, double yaw,
+                                                       const std::string& child, double x, double y,
+                                                       double z, double yaw,
                                                        const ros::Time& stamp = ros::Time()) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;

@@ -1,10 +1,10 @@
 #pragma once
 // A rotating turret: one emitter and its receivers side by side (three on the thesis's
-// triaural turrets; as many as robot.yaml lists), turned by a stepper. Each firing traces the emitter's beam; every receiver reports half the length of
-// the path emitter -> reflecting point -> receiver, so the three ranges differ by the
-// target's bearing (which is what triaural perception exploits), each with its own noise.
-// Fault names: the turret's name (turret_front), "turrets", "sonar", and per receiver
-// <turret>_<receiver> (turret_front_rx_left); bias and noise in metres.
+// triaural turrets; as many as robot.yaml lists), turned by a stepper. Each firing traces the
+// emitter's beam; every receiver reports half the length of the path emitter -> reflecting point ->
+// receiver, so the three ranges differ by the target's bearing (which is what triaural perception
+// exploits), each with its own noise. Fault names: the turret's name (turret_front), "turrets",
+// "sonar", and per receiver <turret>_<receiver> (turret_front_rx_left); bias and noise in metres.
 
 #include <optional>
 #include <vector>
