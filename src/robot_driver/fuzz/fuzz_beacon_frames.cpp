@@ -10,10 +10,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
                                 [](protocol::FrameError) {});
   boards::BeaconBoardConfig c;
+  c.receivers = 2;  // the thesis robot's (robot.yaml)
   c.emitters = 3;
   double last_receive = 0.0;
   boards::BeaconBoard board(c, [&](const boards::BeaconRangeOutput& r) {
-    fuzz::require(r.receiver < 2 && r.emitter < 3, "receiver and emitter indices");
+    fuzz::require(r.receiver < c.receivers && r.emitter < 3, "receiver and emitter indices");
     fuzz::require(r.range >= 0.0 && r.range <= c.max_range, "range within limits");
     fuzz::require(fuzz::finite(r.stamp) && r.stamp <= last_receive + 1e-9,
                   "stamp never after reception");

@@ -11,19 +11,29 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
                                 [](protocol::FrameError) {});
   const auto angle_ok = [](double a) { return a >= 0.0 && a < 2.0 * M_PI; };
+  // The thesis robot's layout (robot.yaml): 12 transducers, two turrets of three receivers.
+  boards::SonarBoardConfig config;
+  config.belt_transducers = 12;
+  config.turret_receivers = {3, 3};
   boards::SonarBoard board(
-      {}, boards::SonarBoard::Outputs{
-              [](const boards::BeltEcho& e) {
-                fuzz::require(e.transducer < 12 && e.range >= 0.0 && e.range <= 65.535,
-                              "belt echo fields");
-              },
-              [&](const boards::TurretEcho& e) {
-                fuzz::require(e.turret < 2 && angle_ok(e.angle), "turret echo fields");
-                for (double r : e.range) fuzz::require(r >= 0.0 && r <= 65.535, "turret range");
-              },
-              [&](const boards::TurretPosition& p) {
-                fuzz::require(p.turret < 2 && angle_ok(p.angle), "turret position fields");
-              }});
+      config, boards::SonarBoard::Outputs{
+                  [&](const boards::BeltEcho& e) {
+                    fuzz::require(e.transducer < config.belt_transducers && e.range >= 0.0 &&
+                                      e.range <= 65.535,
+                                  "belt echo fields");
+                  },
+                  [&](const boards::TurretEcho& e) {
+                    fuzz::require(e.turret < config.turret_receivers.size() && angle_ok(e.angle),
+                                  "turret echo fields");
+                    fuzz::require(e.echo.size() == config.turret_receivers[e.turret] &&
+                                      e.range.size() == e.echo.size(),
+                                  "one range per receiver of the turret");
+                    for (double r : e.range) fuzz::require(r >= 0.0 && r <= 65.535, "turret range");
+                  },
+                  [&](const boards::TurretPosition& p) {
+                    fuzz::require(p.turret < config.turret_receivers.size() && angle_ok(p.angle),
+                                  "turret position fields");
+                  }});
   // Commands in flight, so that acknowledgements in the input can match them.
   uint8_t sequence = 0;
   for (int i = 0; i < 4; ++i)
