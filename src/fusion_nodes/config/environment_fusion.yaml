@@ -47,8 +47,11 @@ environment_fusion:
 #   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
 #   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
 #   silence_timeout  s without any reading after which the sensor reports LIFECYCLE_FAILED
-#   sweep_front_deg, sweep_rear_deg  angles (deg from the turret's zero step) a turret sweeps
-#                    back and forth, one step every sweep_period s, through turret_service
+#   range_sensors    belt or turrets: the Range topics of every belt transducer or every turret
+#                    receiver of robot_file (robot.yaml, set by the launch file); or
+#   range_topics     the Range topics, listed
+#   sweep_deg        per turret name of robot_file: angles (deg from the turret's zero step) it
+#                    sweeps back and forth, one step every sweep_period s, through turret_service
 #                    (the driver's fusion_msgs/TurretCommand); one angle: pointed once; unset:
 #                    left where it is
 # Overrides of fusion_core's values for this sensor (unset: fusion_core's):
@@ -105,8 +108,9 @@ environment_turrets:
   # The belt looks mostly forward (7 of 12 transducers): the turrets look sideways, sweeping
   # 30 degrees either side of the perpendicular (front turret left, rear turret right: its zero
   # step looks backwards), one step per reading (Table 6-2: 0.6 s).
-  sweep_front_deg: [60, 90, 120]
-  sweep_rear_deg: [60, 90, 120]
+  sweep_deg:
+    turret_front: [60, 90, 120]
+    turret_rear: [60, 90, 120]
   sweep_period: 0.6
   turret_service: sonar/turret_command
 # The vision sensor (not started by default: environment_fusion.launch vision:=true).

@@ -28,6 +28,7 @@
 #include "fusion_nodes/environment_conversions.h"
 #include "robot_driver/config/robot_description.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -161,19 +162,31 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   }
 
   // The sensor node forwards commands to its physical sensor (thesis 4.5.1): a turret sweeps
-  // the angles of ~sweep_front_deg / ~sweep_rear_deg (from its zero step, back and forth, one
-  // step every ~sweep_period s) through the driver's turret command service.
+  // the angles of ~sweep_deg/<turret name> (from its zero step, back and forth, one step every
+  // ~sweep_period s) through the driver's turret command service; the names are robot.yaml's
+  // (~robot_file), which gives the turret's index.
   void setUpSweeps(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    const std::pair<const char*, std::uint8_t> turrets[] = {
-        {"sweep_front_deg", fusion_msgs::TurretCommand::Request::TURRET_FRONT},
-        {"sweep_rear_deg", fusion_msgs::TurretCommand::Request::TURRET_REAR}};
-    for (const auto& [param, turret] : turrets) {
+    XmlRpc::XmlRpcValue sweeps;
+    if (!pnh.getParam("sweep_deg", sweeps)) return;
+    if (sweeps.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw std::invalid_argument("~sweep_deg must map turret names to lists of angles");
+    std::string robot_file;
+    if (!pnh.getParam("robot_file", robot_file))
+      throw std::invalid_argument("~sweep_deg needs ~robot_file (robot.yaml)");
+    const auto robot = robot_driver::config::loadRobotDescription(robot_file);
+    for (const auto& entry : sweeps) {
+      const std::string param = "sweep_deg/" + entry.first;
+      const auto& units = robot.turrets.units;
+      const auto unit = std::find_if(units.begin(), units.end(),
+                                     [&](const auto& u) { return u.name == entry.first; });
+      if (unit == units.end())
+        throw std::invalid_argument("~" + param + ": " + robot_file + " has no such turret");
       std::vector<double> angles;
       if (!readNumbers(pnh, param, angles) || angles.empty()) continue;
       Sweep sweep;
-      sweep.turret = turret;
+      sweep.turret = static_cast<std::uint8_t>(unit - units.begin());
       for (double a : angles) {
-        if (!std::isfinite(a)) throw std::invalid_argument(std::string("~") + param + ": NaN");
+        if (!std::isfinite(a)) throw std::invalid_argument("~" + param + ": NaN");
         sweep.angles.push_back(a * M_PI / 180.0);
       }
       sweeps_.push_back(sweep);
