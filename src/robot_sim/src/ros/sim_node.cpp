@@ -8,14 +8,12 @@
 #include <rosgraph_msgs/Clock.h>
 #include <std_srvs/Empty.h>
 #include <sys/stat.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <chrono>
 #include <memory>
 #include <thread>
 
 #include "direct_topics.h"
-#include "robot_driver/config/robot_description.h"
 #include "robot_driver/config/yaml_reader.h"
 #include "robot_driver/emulation/board_emulators.h"
 #include "robot_sim/sim/real_time_pacer.h"
@@ -138,9 +136,9 @@ int run() {
   pnh.param<std::string>("config", config_file, "");
   pnh.param<std::string>("faults", faults_file, "");
 
-  const robot_driver::config::RobotDescription driver_robot =
-      robot_driver::config::loadRobotDescription(robot_file);
-  const RobotDescription robot = loadRobotDescription(robot_file);
+  RobotDescription robot = loadRobotDescription(robot_file);
+  // As the driver's ~frame_prefix and robot_urdf.py --prefix: every frame and joint name.
+  pnh.param<std::string>("frame_prefix", robot.frame_prefix, "");
   SimConfig config =
       config_file.empty() ? defaultSimConfig(robot) : loadSimConfig(config_file, robot);
   int seed = -1;
@@ -155,7 +153,6 @@ int run() {
   Simulator sim(robot, config, world, faults);
   const double variation = world.magnetic.variationDeg();
 
-  tf2_ros::StaticTransformBroadcaster static_tf;
   std::unique_ptr<emu::BoardEmulators> emulators;
   std::unique_ptr<DirectTopics> direct, measured;
   std::unique_ptr<TeeSink> tee;
@@ -171,7 +168,8 @@ int run() {
       pnh.setParam(std::string("devices/") + emu::boardName(b), eo.links[b]);
     }
     eo.compass_variation_deg = variation;
-    eo.turret_step_deg = driver_robot.turrets.step_deg;
+    eo.turret_step_deg = robot.turrets.step_deg;
+    eo.turrets = robot.turrets.units.size();
     eo.clock = [&sim] { return sim.time(); };  // board time for IDENT answers
     emulators = std::make_unique<emu::BoardEmulators>(&sim, eo);
     // The ground truth of every reading, in the driver's topics stamped with the instant it
@@ -179,17 +177,17 @@ int run() {
     DirectTopicsOptions record = d;
     record.record_only = true;
     ros::NodeHandle record_nh(nh, "sim/measured");
-    measured = std::make_unique<DirectTopics>(record_nh, driver_robot, sim, record, static_tf);
+    measured = std::make_unique<DirectTopics>(record_nh, robot, sim, record);
     tee = std::make_unique<TeeSink>(*emulators, *measured);
     sim.setReadingSink(tee.get());
     for (emu::Board b : emu::kAllBoards)
       ROS_INFO("robot_sim: %s board on %s (%s)", emu::boardName(b), eo.links[b].c_str(),
                emulators->devicePath(b).c_str());
   } else {
-    direct = std::make_unique<DirectTopics>(nh, driver_robot, sim, d, static_tf);
+    direct = std::make_unique<DirectTopics>(nh, robot, sim, d);
     sim.setReadingSink(direct.get());
   }
-  SimTopics topics(nh, sim, driver_robot.base_frame, static_tf);
+  SimTopics topics(nh, sim);
   sim.setObserver(&topics);
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Paused, the clock stands still: a test subscribes (and waits for the driver) first.

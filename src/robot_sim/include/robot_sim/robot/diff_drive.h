@@ -12,7 +12,7 @@
 
 #include "robot_sim/common/pose2.h"
 #include "robot_sim/common/random_stream.h"
-#include "robot_sim/robot/robot_description.h"
+#include "robot_sim/robot/robot_layout.h"
 #include "robot_sim/world/world.h"
 
 namespace robot_sim {
