@@ -1,4 +1,4 @@
-#include "planner_quadtree/core/dijkstra.h"
+#include "planner_quadtree/core/search/dijkstra.h"
 
 #include <gtest/gtest.h>
 
