@@ -1,11 +1,7 @@
 #include "planner_quadtree/core/search/dijkstra.h"
 
-#include <algorithm>
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <queue>
-#include <utility>
+#include <cstddef>
 
 namespace planner_quadtree {
 
@@ -23,47 +19,25 @@ bool WeightedGraph::addEdge(std::size_t a, std::size_t b, double cost) {
   return true;
 }
 
-ShortestPath dijkstra(const WeightedGraph& graph, std::size_t source, std::size_t target) {
-  ShortestPath result;
-  if (source >= graph.size() || target >= graph.size()) {
-    return result;
-  }
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
-  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-  std::vector<double> distance(graph.size(), kInfinity);
-  std::vector<std::size_t> previous(graph.size(), kNone);
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  distance[source] = 0.0;
-  open.push({0.0, source});
-  while (!open.empty()) {
-    const auto [d, node] = open.top();
-    open.pop();
-    if (d > distance[node]) {
-      continue;  // stale queue entry
-    }
-    if (node == target) {
-      break;
-    }
-    for (const WeightedEdge& e : graph.edges(node)) {
-      const double candidate = d + e.cost;
-      if (candidate < distance[e.to]) {
-        distance[e.to] = candidate;
-        previous[e.to] = node;
-        open.push({candidate, e.to});
+void WeightedGraph::popNode() {
+  if (adjacency_.empty()) return;
+  const std::size_t last = adjacency_.size() - 1;
+  for (const WeightedEdge& e : adjacency_[last]) {
+    if (e.to == last) continue;
+    std::vector<WeightedEdge>& other = adjacency_[e.to];
+    // The edge to the last node was added last, so it is near the back.
+    for (std::size_t k = other.size(); k-- > 0;) {
+      if (other[k].to == last) {
+        other.erase(other.begin() + static_cast<std::ptrdiff_t>(k));
+        break;
       }
     }
   }
-  if (distance[target] == kInfinity) {
-    return result;
-  }
-  result.found = true;
-  result.cost = distance[target];
-  for (std::size_t n = target; n != kNone; n = previous[n]) {
-    result.nodes.push_back(n);
-  }
-  std::reverse(result.nodes.begin(), result.nodes.end());
-  return result;
+  adjacency_.pop_back();
+}
+
+ShortestPath dijkstra(const WeightedGraph& graph, std::size_t source, std::size_t target) {
+  return bestFirst(graph, source, target, [](std::size_t) { return 0.0; });
 }
 
 }  // namespace planner_quadtree
