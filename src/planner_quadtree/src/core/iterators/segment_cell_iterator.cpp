@@ -18,7 +18,7 @@ SegmentCellIterator::SegmentCellIterator(const Quadtree& tree, const Vec2& a, co
   d_ = (b - a) / res;
   half_ = half_extent / res;
   const double t = enters(tree.root());
-  if (t >= 0.0) stack_.emplace_back(tree.root(), t);
+  if (t >= 0.0) stack_[top_++] = {tree.root(), t};
   ++*this;
 }
 
@@ -44,9 +44,8 @@ double SegmentCellIterator::enters(int i) const {
 
 SegmentCellIterator& SegmentCellIterator::operator++() {
   current_ = -1;
-  while (!stack_.empty()) {
-    const auto [i, t] = stack_.back();
-    stack_.pop_back();
+  while (top_ > 0) {
+    const auto [i, t] = stack_[--top_];
     const QuadtreeNode& n = tree_.node(i);
     if (n.isLeaf()) {
       current_ = i;
@@ -65,7 +64,7 @@ SegmentCellIterator& SegmentCellIterator::operator++() {
         std::swap(hits[j - 1], hits[j]);
       }
     }
-    for (int k = 0; k < count; ++k) stack_.push_back(hits[k]);
+    for (int k = 0; k < count; ++k) stack_[top_++] = hits[k];
   }
   return *this;
 }

@@ -87,7 +87,9 @@ int Quadtree::refine(const CellRect& rect) {
   const std::size_t before = leafCount();
   refined_.push_back(rect);
   rederive(0, rect);
-  return static_cast<int>((leafCount() - before) / 3);
+  const int split = static_cast<int>((leafCount() - before) / 3);
+  if (split == 0) refined_.pop_back();  // nothing Mixed there: keep the list short
+  return split;
 }
 
 void Quadtree::clearRefinements() {

@@ -17,6 +17,7 @@ void Roadmap::build(const Quadtree& tree, const RoadmapConfig& config,
   config_ = config;
   const Vec2 half(config.robot_size_x / 2.0, config.robot_size_y / 2.0);
   visibility_.emplace(tree, half, config.footprint_visibility);
+  if (!window) visibility_->prepareCellStates();  // many queries over the whole map
   nodes_.clear();
   positions_.clear();
   corners_ = edges_ = 0;

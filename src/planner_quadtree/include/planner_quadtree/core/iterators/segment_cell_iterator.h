@@ -9,7 +9,6 @@
 #include "planner_quadtree/core/quadtree/quadtree.h"
 
 #include <utility>
-#include <vector>
 
 namespace planner_quadtree {
 
@@ -31,7 +30,9 @@ class SegmentCellIterator {
 
   const Quadtree& tree_;
   Vec2 a_, d_, half_;  // in cells
-  std::vector<std::pair<int, double>> stack_;
+  // Depth-first stack: at most three siblings wait per level (a tree of 2^16 cells a side).
+  std::pair<int, double> stack_[64];
+  int top_ = 0;
   int current_ = -1;
   double entry_ = 0.0;
 };
