@@ -4,6 +4,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -18,6 +19,15 @@ list(FILTER PLANNER_CORE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 add_library(planner_quadtree_core ${PLANNER_CORE_SOURCES})
 target_include_directories(planner_quadtree_core PUBLIC include)
 target_link_libraries(planner_quadtree_core PUBLIC Eigen3::Eigen)
+# The parameter loader (src/core/config/) reads config/planner.yaml with yaml-cpp.
+if(TARGET yaml-cpp::yaml-cpp)
+  target_link_libraries(planner_quadtree_core PRIVATE yaml-cpp::yaml-cpp)
+elseif(TARGET yaml-cpp)
+  target_link_libraries(planner_quadtree_core PRIVATE yaml-cpp)
+else()
+  target_link_libraries(planner_quadtree_core PRIVATE ${YAML_CPP_LIBRARIES})
+  target_include_directories(planner_quadtree_core SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+endif()
 set_target_properties(planner_quadtree_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(CATKIN_ENABLE_TESTING)

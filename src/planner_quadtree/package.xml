@@ -12,5 +12,6 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>

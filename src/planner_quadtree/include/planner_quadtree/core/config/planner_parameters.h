@@ -1,0 +1,24 @@
+#pragma once
+// Every parameter of the planner core in one struct, read from config/planner.yaml (the
+// documented defaults). The struct's own defaults equal the file's (a test checks it).
+
+#include "planner_quadtree/core/navigation/motor_control.h"
+#include "planner_quadtree/core/navigation/navigator.h"
+#include "planner_quadtree/core/planners/path_planner.h"
+
+#include <string>
+
+namespace planner_quadtree {
+
+struct PlannerParameters {
+  PathPlannerConfig planner;
+  SafetyZonesConfig zones;
+  NavigatorConfig navigator;
+  MotorControlConfig motor;
+};
+
+// Empty string, or what is wrong (unreadable file, missing or unknown key, bad value).
+std::string loadPlannerParameters(const std::string& path, PlannerParameters& out);
+std::string validatePlannerParameters(const PlannerParameters& p);
+
+}  // namespace planner_quadtree
