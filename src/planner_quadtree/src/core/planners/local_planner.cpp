@@ -108,19 +108,23 @@ LocalRepair repairPath(const Quadtree& tree, const RoadmapConfig& roadmap_config
         break;
       }
     }
-    // Exit: the first node after it outside the zone, or where the path leaves the window.
+    // Exit: the first node after it outside the zone; if the path leaves the window first,
+    // the first free point of the path beyond the zone (the detour may end just outside).
     std::vector<Vec2> tail;
     for (std::size_t j = k + 1; j < p.size() && tail.empty(); ++j) {
       if (outsideZone(p[j])) {
         tail.assign(p.begin() + static_cast<std::ptrdiff_t>(j), p.end());
-      } else if (!w.contains(p[j])) {
-        double t0, t1;
-        const Window inner{w.lo.array() + 1e-6, w.hi.array() - 1e-6};
-        if (!inner.clip(p[j - 1], p[j], t0, t1)) break;
-        const Vec2 exit = p[j - 1] + (p[j] - p[j - 1]) * t1;
-        if (!v.footprintFree(exit) || (exit - obstacle).norm() <= config.safety_radius) break;
-        tail.push_back(exit);
-        tail.insert(tail.end(), p.begin() + static_cast<std::ptrdiff_t>(j), p.end());
+      } else if (!w.contains(p[j]) || j + 1 == p.size()) {
+        const Vec2 d = p[j] - p[j - 1];
+        const int steps = std::max(1, static_cast<int>(std::ceil(d.norm() / res)));
+        for (int i = 1; i <= steps && tail.empty(); ++i) {
+          const Vec2 q = p[j - 1] + d * (static_cast<double>(i) / steps);
+          if ((q - obstacle).norm() > config.safety_radius && v.footprintFree(q)) {
+            tail.push_back(q);
+            tail.insert(tail.end(), p.begin() + static_cast<std::ptrdiff_t>(j) + (i == steps), p.end());
+          }
+        }
+        if (!w.contains(p[j])) break;
       }
     }
     if (tail.empty()) {

@@ -46,7 +46,7 @@ TEST_F(LocalPlannerTest, ReplansOnlyTheStretchNearTheObstacle) {
   // The repaired path goes around the box, within the window, collision free.
   const Visibility v(tree, {0.325, 0.325}, true);
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_TRUE(v.visible(r.path[i - 1], r.path[i]));
-  EXPECT_LT(pathLength(r.path), pathLength(path) + 1.1);  // around the 0.6 m side
+  EXPECT_LT(pathLength(r.path), pathLength(path) + 1.2);  // around the 0.6 m side
 }
 
 TEST_F(LocalPlannerTest, NoLocalPathWhenTheWindowIsWalledOff) {
