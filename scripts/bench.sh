@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds (if needed) and runs every google-benchmark binary of the workspace, each on one
 # core, and prints their figures. Targets are stated in the docs of each area
-# (docs/state_fusion.md, docs/environment_fusion.md, docs/robot_driver.md, docs/simulator.md);
-# every benchmark measures its baseline (e.g. OctoMap's updateNode) in the same run.
+# (docs/state_fusion.md, docs/environment_fusion.md, docs/robot_driver.md, docs/simulator.md,
+# docs/planner.md); every benchmark measures its baseline (e.g. OctoMap's updateNode, or grid A*
+# for the planner) in the same run.
 #   scripts/bench.sh                 all benchmarks
 #   scripts/bench.sh PATTERN         only binaries whose name contains PATTERN
 #   scripts/bench.sh PATTERN -- ARGS extra google-benchmark arguments
