@@ -35,7 +35,7 @@ namespace pq = planner_quadtree;
 namespace {
 
 const pq::Vec2 kStart(1.55, 1.55), kGoal(48.45, 48.45);  // cell centres (for grid A*)
-const pq::Vec2 kHalf(0.325, 0.325);                       // the thesis robot, 65 x 65 cm
+const pq::Vec2 kHalf(0.325, 0.325);                      // the thesis robot, 65 x 65 cm
 
 const pq::test_maps::TestMap& benchMap(int which) {
   static const pq::test_maps::TestMap cluttered = pq::test_maps::clutteredMap(500, 0.1, 300, 1);
@@ -130,7 +130,8 @@ void BM_LocalReplan(benchmark::State& state, int which) {
     double heading = 0.0;
     const pq::Vec2 robot = pq::pointAlong(plan.path, s, &heading);
     const pq::Vec2 box = pq::pointAlong(plan.path, s + 0.6 + 0.1 * (cases.size() % 5));
-    const int cx = static_cast<int>(std::floor(box.x() / 0.1)), cy = static_cast<int>(std::floor(box.y() / 0.1));
+    const int cx = static_cast<int>(std::floor(box.x() / 0.1)),
+              cy = static_cast<int>(std::floor(box.y() / 0.1));
     const pq::CellRect r{cx - 2, cy - 2, cx + 2, cy + 2};
     pq::OccupancyGrid g = m.grid;
     g.fill(r, 100.0f);
@@ -152,8 +153,8 @@ void BM_LocalReplan(benchmark::State& state, int which) {
   }
   std::size_t i = 0, repaired = 0;
   for (auto _ : state) {
-    const pq::LocalRepair repair = pq::repairPath(tree, roadmap, local, pq::SearchAlgorithm::AStar,
-                                                  cases[i++ % cases.size()]);
+    const pq::LocalRepair repair =
+        pq::repairPath(tree, roadmap, local, pq::SearchAlgorithm::AStar, cases[i++ % cases.size()]);
     repaired += repair.status == pq::RepairStatus::Repaired;
     benchmark::DoNotOptimize(repair);
   }

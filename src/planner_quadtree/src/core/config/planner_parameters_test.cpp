@@ -32,14 +32,18 @@ TEST(PlannerParameters, TheYamlFileHoldsTheDefaults) {
   p.navigator.max_speed = 99.0;  // overwritten by the file
   ASSERT_EQ(loadPlannerParameters(kFile, p), "");
   const PlannerParameters d;
-  EXPECT_EQ(p.planner.global.quadtree.thresholds.occupied, d.planner.global.quadtree.thresholds.occupied);
+  EXPECT_EQ(p.planner.global.quadtree.thresholds.occupied,
+            d.planner.global.quadtree.thresholds.occupied);
   EXPECT_EQ(p.planner.global.quadtree.thresholds.free, d.planner.global.quadtree.thresholds.free);
-  EXPECT_EQ(p.planner.global.quadtree.thresholds.unknown_as, d.planner.global.quadtree.thresholds.unknown_as);
+  EXPECT_EQ(p.planner.global.quadtree.thresholds.unknown_as,
+            d.planner.global.quadtree.thresholds.unknown_as);
   EXPECT_EQ(p.planner.global.quadtree.min_cell_size, d.planner.global.quadtree.min_cell_size);
-  EXPECT_EQ(p.planner.global.quadtree.refined_cell_size, d.planner.global.quadtree.refined_cell_size);
+  EXPECT_EQ(p.planner.global.quadtree.refined_cell_size,
+            d.planner.global.quadtree.refined_cell_size);
   EXPECT_EQ(p.planner.global.roadmap.robot_size_x, d.planner.global.roadmap.robot_size_x);
   EXPECT_EQ(p.planner.global.roadmap.robot_size_y, d.planner.global.roadmap.robot_size_y);
-  EXPECT_EQ(p.planner.global.roadmap.footprint_visibility, d.planner.global.roadmap.footprint_visibility);
+  EXPECT_EQ(p.planner.global.roadmap.footprint_visibility,
+            d.planner.global.roadmap.footprint_visibility);
   EXPECT_EQ(p.planner.global.search, d.planner.global.search);
   EXPECT_EQ(p.planner.global.refinement.path_distance, d.planner.global.refinement.path_distance);
   EXPECT_EQ(p.planner.global.refinement.keep_radius, d.planner.global.refinement.keep_radius);

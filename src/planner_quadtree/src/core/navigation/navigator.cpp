@@ -50,8 +50,7 @@ NavigatorCommand Navigator::step(const Pose2& pose, double speed, const std::vec
   }
   const PathProjection at = project(path, p);
   // Look-ahead grows with speed so that there is time to react (5.3.3.2).
-  const double lookahead =
-      config_.lookahead_min + std::max(0.0, speed) * config_.lookahead_time;
+  const double lookahead = config_.lookahead_min + std::max(0.0, speed) * config_.lookahead_time;
   double heading = pose.theta;
   cmd.mode = NavigationMode::Following;
   cmd.speed_limit = config_.max_speed;

@@ -21,8 +21,8 @@ TEST(TrackingController, CorrectionsHaveTheRightSigns) {
   ref.pose = {1.0, 0.1, 0.0};  // ahead and to the left
   ref.speeds = fromTwist(0.05, 0.0, drive.track);
   const WheelSpeeds w = trackingControl({}, drive, ref, {0.9, 0.0, 0.0});
-  EXPECT_GT(w.v, 0.05);  // behind: speed up
-  EXPECT_GT(w.w, 0.0);   // left: turn left
+  EXPECT_GT(w.v, 0.05);         // behind: speed up
+  EXPECT_GT(w.w, 0.0);          // left: turn left
   ref.pose = {10.0, 0.0, 0.0};  // far ahead: the wheel speeds saturate together
   const WheelSpeeds sat = trackingControl({}, drive, ref, {0.0, 0.0, 0.0});
   EXPECT_NEAR(std::max(std::abs(sat.left), std::abs(sat.right)), drive.max_wheel_speed, 1e-12);

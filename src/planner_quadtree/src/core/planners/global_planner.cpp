@@ -74,8 +74,9 @@ int GlobalPlanner::refineAlongPath(const std::vector<Vec2>& path, const Vec2& ro
       if ((p - robot).norm() <= keep + (reach + piece / 2) * std::sqrt(2.0)) continue;
       const Vec2 lo = (p - o).array() / res - (reach + piece / 2) / res;
       const Vec2 hi = (p - o).array() / res + (reach + piece / 2) / res;
-      split += tree_.refine({static_cast<int>(std::floor(lo.x())), static_cast<int>(std::floor(lo.y())),
-                             static_cast<int>(std::ceil(hi.x())), static_cast<int>(std::ceil(hi.y()))});
+      split +=
+          tree_.refine({static_cast<int>(std::floor(lo.x())), static_cast<int>(std::floor(lo.y())),
+                        static_cast<int>(std::ceil(hi.x())), static_cast<int>(std::ceil(hi.y()))});
     }
   }
   if (split > 0) roadmap_stale_ = true;

@@ -22,7 +22,7 @@ TEST(GlobalPlanner, BadGoalsGetAReason) {
   EXPECT_EQ(planner.plan({1, 1}, {2, 12}).status, PlanStatus::GoalOutsideMap);
   EXPECT_EQ(planner.plan({1, 1}, {7.5, 7.5}).status, PlanStatus::GoalInObstacle);
   EXPECT_EQ(planner.plan({4.0, 5.0}, {2, 2}).status, PlanStatus::StartInObstacle);  // too close
-  EXPECT_EQ(planner.plan({1, 1}, {0.1, 5}).status, PlanStatus::GoalInObstacle);   // map edge
+  EXPECT_EQ(planner.plan({1, 1}, {0.1, 5}).status, PlanStatus::GoalInObstacle);     // map edge
   EXPECT_EQ(planner.plan({1, 1}, {8, 2}).status, PlanStatus::Unreachable);
   const Plan ok = planner.plan({1, 1}, {3, 5});
   ASSERT_TRUE(ok.ok()) << toString(ok.status);
@@ -49,8 +49,8 @@ TEST(GlobalPlanner, DijkstraAndAStarAgree) {
 
 TEST(GlobalPlanner, RefinementNearThePathButNotNextToTheRobot) {
   test_maps::TestMap m = test_maps::emptyMap(128, 0.1);
-  test_maps::draw(m, {20, 61, 22, 63});   // a post next to the robot
-  test_maps::draw(m, {90, 61, 92, 63});   // a post near the path, far away
+  test_maps::draw(m, {20, 61, 22, 63});    // a post next to the robot
+  test_maps::draw(m, {90, 61, 92, 63});    // a post near the path, far away
   test_maps::draw(m, {60, 110, 62, 112});  // a post far from the path
   GlobalPlannerConfig c;
   c.quadtree.min_cell_size = 0.8;
@@ -60,8 +60,8 @@ TEST(GlobalPlanner, RefinementNearThePathButNotNextToTheRobot) {
   const std::vector<Vec2> path{robot, {12.0, 5.5}};
   EXPECT_GT(planner.refineAlongPath(path, robot), 0);
   const Quadtree& t = planner.quadtree();
-  EXPECT_EQ(t.node(t.leafAt(90, 61)).size(), 1);  // refined
-  EXPECT_EQ(t.node(t.leafAt(20, 61)).size(), 8);  // within the keep radius: untouched
+  EXPECT_EQ(t.node(t.leafAt(90, 61)).size(), 1);   // refined
+  EXPECT_EQ(t.node(t.leafAt(20, 61)).size(), 8);   // within the keep radius: untouched
   EXPECT_EQ(t.node(t.leafAt(60, 110)).size(), 8);  // far from the path
 }
 

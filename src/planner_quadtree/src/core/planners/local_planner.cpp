@@ -121,7 +121,8 @@ LocalRepair repairPath(const Quadtree& tree, const RoadmapConfig& roadmap_config
           const Vec2 q = p[j - 1] + d * (static_cast<double>(i) / steps);
           if ((q - obstacle).norm() > config.safety_radius && v.footprintFree(q)) {
             tail.push_back(q);
-            tail.insert(tail.end(), p.begin() + static_cast<std::ptrdiff_t>(j) + (i == steps), p.end());
+            tail.insert(tail.end(), p.begin() + static_cast<std::ptrdiff_t>(j) + (i == steps),
+                        p.end());
           }
         }
         if (!w.contains(p[j])) break;

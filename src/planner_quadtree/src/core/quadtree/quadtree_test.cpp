@@ -36,15 +36,15 @@ void expectConsistent(const Quadtree& t, const OccupancyGrid& g, const QuadtreeC
     int free = 0, blocked_full = 0;
     for (int y = n.y; y < n.y + n.size(); ++y) {
       for (int x = n.x; x < n.x + n.size(); ++x) {
-        const CellClass cc = g.contains(x, y) ? classify(g.at(x, y), g.encoding, c.thresholds)
-                                              : CellClass::Occupied;
+        const CellClass cc =
+            g.contains(x, y) ? classify(g.at(x, y), g.encoding, c.thresholds) : CellClass::Occupied;
         free += cc == CellClass::Free;
         blocked_full += cc == CellClass::Occupied ||
                         (cc == CellClass::Unknown && c.thresholds.unknown_as == UnknownAs::Full);
       }
     }
     const int cells = n.size() * n.size();
-    const CellLabel want = free == cells          ? CellLabel::Empty
+    const CellLabel want = free == cells           ? CellLabel::Empty
                            : blocked_full == cells ? CellLabel::Full
                                                    : CellLabel::Mixed;
     ASSERT_EQ(n.label, want) << n.x << "," << n.y << " level " << int(n.level);
@@ -127,7 +127,8 @@ TEST(Quadtree, IncrementalUpdateEqualsRebuild) {
   std::mt19937 rng(3);
   for (int round = 0; round < 30; ++round) {
     const int x = static_cast<int>(rng() % 100), y = static_cast<int>(rng() % 80);
-    const CellRect r{x, y, x + 1 + static_cast<int>(rng() % 12), y + 1 + static_cast<int>(rng() % 12)};
+    const CellRect r{x, y, x + 1 + static_cast<int>(rng() % 12),
+                     y + 1 + static_cast<int>(rng() % 12)};
     const float values[] = {0.0f, 100.0f, -1.0f, 30.0f};
     g.fill(r, values[rng() % 4]);
     ASSERT_EQ(incremental.update(g, r), "");

@@ -34,8 +34,7 @@ void Roadmap::build(const Quadtree& tree, const RoadmapConfig& config,
   }
 }
 
-void Roadmap::collectCorners(const Quadtree& tree, const CellRect& leaves,
-                             const CellRect& window) {
+void Roadmap::collectCorners(const Quadtree& tree, const CellRect& leaves, const CellRect& window) {
   const OccupancyGrid& g = tree.gridGeometry();
   const Vec2 half = visibility_->halfSize();
   const Vec2 wmin = g.toWorld(window.x0, window.y0), wmax = g.toWorld(window.x1, window.y1);

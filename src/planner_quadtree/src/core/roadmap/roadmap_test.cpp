@@ -12,8 +12,8 @@ namespace {
 
 using test_maps::TestMap;
 
-double planLength(const Quadtree& tree, const RoadmapConfig& config, const Vec2& a,
-                  const Vec2& b, std::size_t* nodes = nullptr) {
+double planLength(const Quadtree& tree, const RoadmapConfig& config, const Vec2& a, const Vec2& b,
+                  std::size_t* nodes = nullptr) {
   Roadmap r;
   r.build(tree, config);
   if (nodes) *nodes = r.nodes().size();
@@ -26,7 +26,7 @@ constexpr double kHalf = 0.325;  // the thesis robot: 65 cm square
 
 TEST(Roadmap, AroundASquareTheOptimumIsKnown) {
   TestMap m = test_maps::emptyMap(100, 0.1);  // 10 x 10 m
-  test_maps::draw(m, {40, 40, 60, 60});        // 2 x 2 m box in the middle
+  test_maps::draw(m, {40, 40, 60, 60});       // 2 x 2 m box in the middle
   Quadtree tree;
   ASSERT_EQ(tree.build(m.grid, {}), "");
   const RoadmapConfig config;
@@ -39,7 +39,7 @@ TEST(Roadmap, AroundASquareTheOptimumIsKnown) {
 
 TEST(Roadmap, ThroughADoorTheOptimumIsKnown) {
   TestMap m = test_maps::emptyMap(100, 0.1);
-  test_maps::draw(m, {50, 0, 52, 60});    // wall x in [5, 5.2], door y in [6, 7]
+  test_maps::draw(m, {50, 0, 52, 60});  // wall x in [5, 5.2], door y in [6, 7]
   test_maps::draw(m, {50, 70, 52, 100});
   Quadtree tree;
   ASSERT_EQ(tree.build(m.grid, {}), "");

@@ -7,8 +7,7 @@
 
 namespace planner_quadtree {
 
-Visibility::Visibility(const Quadtree& tree, const Vec2& robot_half_size,
-                       bool footprint_visibility)
+Visibility::Visibility(const Quadtree& tree, const Vec2& robot_half_size, bool footprint_visibility)
     : tree_(tree),
       half_(robot_half_size),
       segment_half_(footprint_visibility ? robot_half_size : Vec2::Zero()) {
@@ -43,7 +42,8 @@ std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& in, int w, int
   }
   for (int x = 0; x < w; ++x) {
     next[h] = kFar;
-    for (int y = h - 1; y >= 0; --y) next[y] = rows[static_cast<std::size_t>(y) * w + x] ? y : next[y + 1];
+    for (int y = h - 1; y >= 0; --y)
+      next[y] = rows[static_cast<std::size_t>(y) * w + x] ? y : next[y + 1];
     int last = -kFar;
     for (int y = 0; y < h; ++y) {
       if (rows[static_cast<std::size_t>(y) * w + x]) last = y;

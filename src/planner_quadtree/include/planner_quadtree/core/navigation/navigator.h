@@ -40,16 +40,15 @@ const char* toString(NavigationMode m);
 
 struct NavigatorCommand {
   NavigationMode mode = NavigationMode::NoPath;
-  Pose2 setpoint;            // the pose motor control heads for
-  double speed_limit = 0.0;  // m/s
-  double obstacle_distance = 0.0;  // m along the path (infinity: none seen)
+  Pose2 setpoint;                    // the pose motor control heads for
+  double speed_limit = 0.0;          // m/s
+  double obstacle_distance = 0.0;    // m along the path (infinity: none seen)
   bool leave_safety_circle = false;  // ask for a new local map and path
 };
 
 class Navigator {
  public:
-  explicit Navigator(const NavigatorConfig& config = {},
-                     const SafetyZonesConfig& zones = {})
+  explicit Navigator(const NavigatorConfig& config = {}, const SafetyZonesConfig& zones = {})
       : config_(config), zones_(zones) {}
   // obstacle_distance: m along the path from the robot to the first obstacle in the
   // corridor (obstacleDistanceAlong), infinity if none.

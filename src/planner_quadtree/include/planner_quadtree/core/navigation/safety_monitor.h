@@ -10,10 +10,10 @@
 namespace planner_quadtree {
 
 struct SafetyMonitorConfig {
-  double setpoint_timeout = 1.5;   // s, three motor-control periods of 0.5 s
-  double pose_timeout = 1.5;       // s, three fused-pose periods of 0.5 s (6.3.1)
-  double max_position_std = 0.5;   // m, sqrt of the larger of var(x), var(y)
-  double max_heading_std = 0.35;   // rad, sqrt of var(theta)
+  double setpoint_timeout = 1.5;  // s, three motor-control periods of 0.5 s
+  double pose_timeout = 1.5;      // s, three fused-pose periods of 0.5 s (6.3.1)
+  double max_position_std = 0.5;  // m, sqrt of the larger of var(x), var(y)
+  double max_heading_std = 0.35;  // rad, sqrt of var(theta)
 };
 
 std::string validateSafetyMonitorConfig(const SafetyMonitorConfig& c);

@@ -24,9 +24,7 @@ class SafetyZones {
   explicit SafetyZones(const SafetyZonesConfig& config = {}) : config_(config) {}
   void recentre(const Vec2& centre) { centre_ = centre; }
   const Vec2& centre() const { return centre_; }
-  bool insideCircle(const Vec2& p) const {
-    return (p - centre_).norm() <= config_.safety_radius;
-  }
+  bool insideCircle(const Vec2& p) const { return (p - centre_).norm() <= config_.safety_radius; }
   bool insideCorridor(const std::vector<Vec2>& path, const Vec2& p) const {
     return project(path, p).distance <= config_.corridor_half_width;
   }

@@ -11,11 +11,11 @@
 namespace planner_quadtree {
 
 struct DifferentialDriveConfig {
-  double track = 0.5;             // m, d of eq. 5.1 (robot_driver's robot.yaml)
-  double max_wheel_speed = 0.2;   // m/s, each wheel
-  double max_yaw_rate = 0.5;      // rad/s
-  double control_period = 0.5;    // s, the thesis's motor-control period (6.3.1)
-  double rotate_in_place = 0.5;   // rad, heading error above which the robot turns on the spot
+  double track = 0.5;            // m, d of eq. 5.1 (robot_driver's robot.yaml)
+  double max_wheel_speed = 0.2;  // m/s, each wheel
+  double max_yaw_rate = 0.5;     // rad/s
+  double control_period = 0.5;   // s, the thesis's motor-control period (6.3.1)
+  double rotate_in_place = 0.5;  // rad, heading error above which the robot turns on the spot
 };
 
 std::string validateDifferentialDriveConfig(const DifferentialDriveConfig& c);

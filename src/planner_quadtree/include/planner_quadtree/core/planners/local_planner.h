@@ -34,9 +34,9 @@ const char* toString(RepairStatus s);
 
 struct LocalRepair {
   RepairStatus status = RepairStatus::Invalid;
-  std::vector<Vec2> path;       // the whole path after the repair (the input when Clear)
-  std::size_t first_kept = 0;   // path[0..first_kept] are unchanged
-  std::size_t replaced = 0;     // number of stretches replanned
+  std::vector<Vec2> path;      // the whole path after the repair (the input when Clear)
+  std::size_t first_kept = 0;  // path[0..first_kept] are unchanged
+  std::size_t replaced = 0;    // number of stretches replanned
 };
 
 // path[0] is the robot's position. tree: the global quadtree (incrementally updated) or one

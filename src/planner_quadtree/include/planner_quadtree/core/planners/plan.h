@@ -11,13 +11,13 @@ namespace planner_quadtree {
 
 enum class PlanStatus : std::uint8_t {
   Ok,
-  NoMap,            // no valid map yet
-  InvalidPoint,     // NaN or infinite coordinates
+  NoMap,         // no valid map yet
+  InvalidPoint,  // NaN or infinite coordinates
   StartOutsideMap,
   GoalOutsideMap,
   StartInObstacle,  // the robot's footprint there overlaps a Full or Mixed cell or the map edge
   GoalInObstacle,
-  Unreachable,      // both free, but no collision-free path joins them
+  Unreachable,  // both free, but no collision-free path joins them
 };
 
 const char* toString(PlanStatus s);

@@ -92,7 +92,7 @@ class Quadtree {
   }
   CellLabel labelOf(const QuadtreeNode& n) const;
   bool splits(const QuadtreeNode& n) const;
-  void derive(int i);                         // (re)builds node i's subtree from scratch
+  void derive(int i);                          // (re)builds node i's subtree from scratch
   void rederive(int i, const CellRect& rect);  // only the nodes over rect
   void makeLeaf(int i);
   void release(int first_child);

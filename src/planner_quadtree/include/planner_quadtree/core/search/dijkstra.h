@@ -2,8 +2,8 @@
 // Dijkstra's shortest path over the roadmap (thesis 5.3.3.2). The roadmap's nodes are the
 // corners of free quadtree cells; its edges join mutually visible corners, weighted by length.
 
-#include <cstddef>
 #include <algorithm>
+#include <cstddef>
 #include <functional>
 #include <limits>
 #include <queue>
