@@ -32,7 +32,8 @@ PlanStatus GlobalPlanner::check(const Vec2& start, const Vec2& goal) {
   const OccupancyGrid& g = tree_.gridGeometry();
   if (!g.containsPoint(start)) return PlanStatus::StartOutsideMap;
   if (!g.containsPoint(goal)) return PlanStatus::GoalOutsideMap;
-  const Visibility& v = roadmap().visibility();
+  // A plain walk: refusing a bad goal must not wait for a roadmap rebuild.
+  const Visibility v = robotVisibility(tree_, config_.roadmap);
   if (!v.footprintFree(start)) return PlanStatus::StartInObstacle;
   if (!v.footprintFree(goal)) return PlanStatus::GoalInObstacle;
   return PlanStatus::Ok;

@@ -58,9 +58,7 @@ ReplanResult PathPlanner::mapChanged(const OccupancyGrid& grid, const CellRect& 
   bool blocked_beyond = false;
   if (repair.status == RepairStatus::Clear || repair.status == RepairStatus::Repaired) {
     // The local planner sees only its window: the rest of the path is checked here.
-    const RoadmapConfig& rc = config_.global.roadmap;
-    const Visibility v(global_.quadtree(), Vec2(rc.robot_size_x, rc.robot_size_y) / 2.0,
-                       rc.footprint_visibility);
+    const Visibility v = robotVisibility(global_.quadtree(), config_.global.roadmap);
     for (std::size_t i = 1; i < repair.path.size() && !blocked_beyond; ++i) {
       blocked_beyond = !v.visible(repair.path[i - 1], repair.path[i]);
     }

@@ -26,6 +26,11 @@ struct RoadmapConfig {
 
 std::string validateRoadmapConfig(const RoadmapConfig& c);
 
+// The visibility test of the robot the configuration describes.
+inline Visibility robotVisibility(const Quadtree& tree, const RoadmapConfig& c) {
+  return Visibility(tree, Vec2(c.robot_size_x, c.robot_size_y) / 2.0, c.footprint_visibility);
+}
+
 struct RoadmapNode {
   Vec2 position;  // map frame, m
   int sx = 0;     // away from the obstacle along x (+1, -1; 0 for an added point)
