@@ -3,9 +3,10 @@
   <name>planner_quadtree</name>
   <version>0.1.0</version>
   <description>
-    Path planning of the thesis (chapter 5.3.3): a quadtree local map built from the
-    occupancy map, a visibility roadmap over the free cells' corners, Dijkstra, local
-    replanning around new obstacles, and the navigator that tracks the path.
+    Path planning and motor control of the thesis (5.3.2-5.3.4): a quadtree of the occupancy
+    map, a visibility roadmap over the convex corners of its occupied cells, Dijkstra and A*,
+    local replanning around new obstacles, the navigator, and the tracking law of the
+    differential drive.
   </description>
   <maintainer email="maintainers@multisensor-fusion.org">Multisensor Fusion Maintainers</maintainer>
   <license>BSD-3-Clause</license>
@@ -14,4 +15,5 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>benchmark</test_depend>
 </package>
