@@ -58,8 +58,8 @@ TEST(SonarBelt, EachTransducerLooksOutwardsFromItsMount) {
 TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
   const RobotDescription robot = loadRobotDescription(testing::robotDescriptionFile());
   SonarParameters p;
-  p.half_angle = robot.belt_field_of_view / 2;
-  p.min_range = robot.belt_min_range;
+  p.half_angle = robot.sonar_belt.field_of_view / 2;
+  p.min_range = robot.sonar_belt.min_range;
   p.spurious_probability = 0.5;  // a false echo never hides the near one
   SonarBelt belt(robot, p, Pattern::kCircular, 1);
   OccupancyGrid g = testing::room(6.0);
@@ -86,7 +86,7 @@ TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
   ASSERT_EQ(decoded.size(), 20u);
   for (const auto& e : decoded) {
     const auto kind =
-        rd::sonar::classifyRange(e.echo, e.range, robot.belt_min_range, robot.belt_max_range);
+        rd::sonar::classifyRange(e.echo, e.range, robot.sonar_belt.min_range, robot.sonar_belt.max_range);
     EXPECT_EQ(kind, rd::sonar::RangeClass::kTooClose);
     const float published = rd::sonar::rep117Range(kind, e.range);
     EXPECT_TRUE(std::isinf(published) && published < 0.0f);

@@ -46,7 +46,7 @@ TEST_F(SonarTurretTest, AnObstacleInTheDeadZoneIsTooCloseAtEveryReceiver) {
   World world(g, SurfaceParameters{}, {});
   DiffDrive drive(robot, MotionParameters{}, {4.8, 5.0, 0.0}, 1);
   SonarParameters p = exact();
-  p.min_range = robot.turret_min_range;
+  p.min_range = robot.turrets.min_range;
   p.spurious_probability = 0.3;
   SonarTurret front(robot, 0, p, TurretParameters{}, 1);
   for (int k = 0; k < 10; ++k) {

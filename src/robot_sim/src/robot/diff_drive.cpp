@@ -34,7 +34,7 @@ DiffDrive::DiffDrive(const RobotDescription& robot, const MotionParameters& para
                      const Pose2& start, uint64_t seed)
     : robot_(robot),
       parameters_(parameters),
-      true_track_(robot.track * parameters.track_scale),
+      true_track_(robot.wheels.track * parameters.track_scale),
       pose_(start),
       random_(seed, "motion"),
       speed_noise_{{parameters.speed_noise_stddev, parameters.speed_noise_correlation_time},

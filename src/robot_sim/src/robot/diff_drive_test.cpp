@@ -27,8 +27,8 @@ class DiffDriveTest : public ::testing::Test {
   }
   // Dead reckoning from the wheel rotations with robot.yaml's radius and track: (distance, yaw).
   std::pair<double, double> odometry(const DiffDrive& d) const {
-    const double l = d.leftAngle() * robot.wheel_radius, r = d.rightAngle() * robot.wheel_radius;
-    return {(l + r) / 2, (r - l) / robot.track};
+    const double l = d.leftAngle() * robot.wheels.radius, r = d.rightAngle() * robot.wheels.radius;
+    return {(l + r) / 2, (r - l) / robot.wheels.track};
   }
   void run(DiffDrive& d, double seconds, double dt = 0.01) {
     for (int i = 0; i < static_cast<int>(std::lround(seconds / dt)); ++i) {
@@ -122,7 +122,7 @@ TEST_F(DiffDriveTest, SystematicErrorsAreOnByDefaultAndMakeDeadReckoningDrift) {
   const auto [distance, odometry_yaw] = odometry(d);
   EXPECT_NEAR(odometry_yaw, 0.0, 1e-9);
   const double true_yaw =
-      distance * (p.radius_scale_right - p.radius_scale_left) / (robot.track * p.track_scale);
+      distance * (p.radius_scale_right - p.radius_scale_left) / (robot.wheels.track * p.track_scale);
   EXPECT_NEAR(d.pose().yaw, true_yaw, 1e-6);
   EXPECT_GT(d.pose().yaw, 0.01);  // 0.6 degrees over 4 m
   // Turning in place: odometry with robot.yaml's narrower track overestimates the rotation.
@@ -150,8 +150,8 @@ TEST_F(DiffDriveTest, WheelsSpinAgainstAnObstacle) {
   EXPECT_EQ(d.pose().yaw, stuck.yaw);
   EXPECT_NEAR(d.linearVelocity(), 0.0, 1e-12);
   // ... while its wheels turn at half the driven speed: the encoders and dynamos see it.
-  EXPECT_NEAR((d.leftAngle() - left) * robot.wheel_radius, 0.5 * 0.5 * 2.0, 1e-3);
-  EXPECT_NEAR((d.rightAngle() - right) * robot.wheel_radius, 0.5 * 0.5 * 2.0, 1e-3);
+  EXPECT_NEAR((d.leftAngle() - left) * robot.wheels.radius, 0.5 * 0.5 * 2.0, 1e-3);
+  EXPECT_NEAR((d.rightAngle() - right) * robot.wheels.radius, 0.5 * 0.5 * 2.0, 1e-3);
   EXPECT_NEAR(d.leftRimSpeed(), 0.25, 1e-3);
   EXPECT_GT(odometry(d).first, (d.pose().x - 18) + 0.7);  // odometry runs ahead of the truth
   // Stalling wheels instead: nothing counts.
