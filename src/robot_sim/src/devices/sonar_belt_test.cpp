@@ -70,8 +70,11 @@ TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
 
   namespace rd = robot_driver;
   std::vector<rd::boards::BeltEcho> decoded;
+  rd::boards::SonarBoardConfig board_config;
+  board_config.belt_transducers = robot.sonar_belt.transducers.size();
   rd::boards::SonarBoard board(
-      {}, {[&](const rd::boards::BeltEcho& e) { decoded.push_back(e); }, nullptr, nullptr});
+      board_config,
+      {[&](const rd::boards::BeltEcho& e) { decoded.push_back(e); }, nullptr, nullptr});
   for (int k = 0; k < 20; ++k) {
     const DeviceContext c{1.0 + k, world, drive, none};
     const auto reading = belt.fire(0, c);
@@ -85,8 +88,8 @@ TEST(SonarBelt, AnObstacleInTheDeadZoneReachesTheDriverAsTooClose) {
   }
   ASSERT_EQ(decoded.size(), 20u);
   for (const auto& e : decoded) {
-    const auto kind =
-        rd::sonar::classifyRange(e.echo, e.range, robot.sonar_belt.min_range, robot.sonar_belt.max_range);
+    const auto kind = rd::sonar::classifyRange(e.echo, e.range, robot.sonar_belt.min_range,
+                                               robot.sonar_belt.max_range);
     EXPECT_EQ(kind, rd::sonar::RangeClass::kTooClose);
     const float published = rd::sonar::rep117Range(kind, e.range);
     EXPECT_TRUE(std::isinf(published) && published < 0.0f);

@@ -121,8 +121,8 @@ TEST_F(DiffDriveTest, SystematicErrorsAreOnByDefaultAndMakeDeadReckoningDrift) {
   run(d, 10.0);
   const auto [distance, odometry_yaw] = odometry(d);
   EXPECT_NEAR(odometry_yaw, 0.0, 1e-9);
-  const double true_yaw =
-      distance * (p.radius_scale_right - p.radius_scale_left) / (robot.wheels.track * p.track_scale);
+  const double true_yaw = distance * (p.radius_scale_right - p.radius_scale_left) /
+                          (robot.wheels.track * p.track_scale);
   EXPECT_NEAR(d.pose().yaw, true_yaw, 1e-6);
   EXPECT_GT(d.pose().yaw, 0.01);  // 0.6 degrees over 4 m
   // Turning in place: odometry with robot.yaml's narrower track overestimates the rotation.
