@@ -1,7 +1,8 @@
 # libFuzzer targets for the driver's parsers: the NMEA stream (compass) and the frame
 # decoder of each board (motor/encoder, sonar, beacon), each with the board handler behind
-# it. A stand-alone CMake project (not a catkin package) because it must be built with
-# clang: fuzz.sh configures it into build_fuzz/ with ASan + UBSan.
+# it, and the wheel counter tracker. A stand-alone CMake project (not a catkin package)
+# because it must be built with clang: fuzz.sh configures it into build_fuzz/ with ASan +
+# UBSan.
 cmake_minimum_required(VERSION 3.10)
 project(robot_driver_fuzz CXX)
 
@@ -29,7 +30,7 @@ add_library(parsers STATIC ${PARSER_SOURCES})
 find_package(Threads REQUIRED)
 target_link_libraries(parsers Threads::Threads)
 
-foreach(_target nmea encoder_frames sonar_frames beacon_frames)
+foreach(_target nmea encoder_frames sonar_frames beacon_frames wheel_counter_tracker)
   add_executable(fuzz_${_target} fuzz_${_target}.cpp)
   target_link_libraries(fuzz_${_target} parsers -fsanitize=fuzzer)
 endforeach()

@@ -1,4 +1,6 @@
 // The beacon board's byte stream: frame decoder, beacon ranges, IDENT clock samples.
+// Oracles: exactly the reference scan's frames are accepted (fuzz_checks.h), a corrupted
+// frame never is, and every range is within its limits and stamped before its reception.
 #include <cmath>
 
 #include "fuzz_checks.h"
@@ -6,9 +8,12 @@
 
 using namespace robot_driver;
 
+namespace {
+fuzz::Tally tally("beacon_frames");
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
-                                [](protocol::FrameError) {});
+  ++tally.inputs;
   boards::BeaconBoardConfig c;
   c.emitters = 3;
   double last_receive = 0.0;
@@ -20,8 +25,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   });
   fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
     last_receive = t;
-    frames.feed(d, n);
     board.onBytes(d, n, t);
   });
+  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
+  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
+  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
+  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kBeacon),
+                "board frames differ from the reference's");
+  fuzz::checkCorruptedFrame(
+      data, size, protocol::BoardId::kBeacon,
+      [&] { return boards::BeaconBoard(c, [](const boards::BeaconRangeOutput&) {}); }, tally);
   return 0;
 }

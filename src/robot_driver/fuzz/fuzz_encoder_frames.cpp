@@ -1,5 +1,7 @@
 // The motor/encoder board's byte stream: frame decoder, wheel samples, counter tracking,
-// odometry.
+// odometry. Oracles: the decoder and the board accept exactly the frames the reference
+// scan finds (fuzz_checks.h), a corrupted frame is never accepted, and the outputs stay
+// physical.
 #include <cmath>
 
 #include "fuzz_checks.h"
@@ -7,14 +9,24 @@
 
 using namespace robot_driver;
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
-                                [](protocol::FrameError) {});
+namespace {
+
+fuzz::Tally tally("encoder_frames");
+
+boards::EncoderBoardConfig config() {
   boards::EncoderBoardConfig c;
   c.counts_per_revolution = 2000;
   c.limits.counts_per_metre = 2000 / (2 * M_PI * 0.1);
   c.limits.max_speed = 1.0;
   c.noise.quantisation_variance = 1e-9;
+  return c;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  ++tally.inputs;
+  const boards::EncoderBoardConfig c = config();
   int64_t last_left = 0;
   bool have_last = false;
   double worst_step = 0.0;
@@ -34,13 +46,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
                                  o.pose.yaw > -M_PI && o.pose.yaw <= M_PI,
                              "pose finite, yaw in (-pi, pi]");
              }});
-  fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
-    frames.feed(d, n);
-    board.onBytes(d, n, t);
-  });
+  fuzz::feedInChunks(data, size,
+                     [&](const uint8_t* d, std::size_t n, double t) { board.onBytes(d, n, t); });
+  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
+  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
+  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
+  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kMotor),
+                "board frames differ from the reference's");
   // The board clock in a frame can claim any interval; a step is still bounded by the
   // 32-bit board time span at the glitch limit (1.5 m/s x 4295 s x 3183 counts/m).
   fuzz::require(worst_step < 2.1e7, "count step within the physical limit");
-  (void)board.wheelSpeedCommand(data[0] * 0.01, -0.5);
+  fuzz::checkCorruptedFrame(
+      data, size, protocol::BoardId::kMotor,
+      [&] {
+        return boards::EncoderBoard(c, boards::EncoderBoard::Outputs{{}, {}});
+      },
+      tally);
+  if (size > 0) (void)board.wheelSpeedCommand(data[0] * 0.01, -0.5);
   return 0;
 }

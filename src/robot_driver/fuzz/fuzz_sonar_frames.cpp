@@ -1,5 +1,6 @@
 // The sonar board's byte stream: frame decoder, belt and turret echoes, turret positions,
-// acknowledgements.
+// acknowledgements. Oracles: exactly the reference scan's frames are accepted
+// (fuzz_checks.h), a corrupted frame never is, and every output field is in range.
 #include <cmath>
 
 #include "fuzz_checks.h"
@@ -7,9 +8,12 @@
 
 using namespace robot_driver;
 
+namespace {
+fuzz::Tally tally("sonar_frames");
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
-                                [](protocol::FrameError) {});
+  ++tally.inputs;
   const auto angle_ok = [](double a) { return a >= 0.0 && a < 2.0 * M_PI; };
   boards::SonarBoard board(
       {}, boards::SonarBoard::Outputs{
@@ -28,10 +32,20 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   uint8_t sequence = 0;
   for (int i = 0; i < 4; ++i)
     (void)board.modeCommand(protocol::BeltPattern::kCircular, 2.0, &sequence);
-  fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
-    frames.feed(d, n);
-    board.onBytes(d, n, t);
-  });
+  fuzz::feedInChunks(data, size,
+                     [&](const uint8_t* d, std::size_t n, double t) { board.onBytes(d, n, t); });
+  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
+  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
+  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
+  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kSonar),
+                "board frames differ from the reference's");
+  fuzz::checkCorruptedFrame(
+      data, size, protocol::BoardId::kSonar,
+      [] {
+        return boards::SonarBoard({}, boards::SonarBoard::Outputs{{}, {}, {}});
+      },
+      tally);
+  if (size == 0) return 0;
   double rounded = 0.0;
   (void)board.turretPointCommand(1, data[0] * 0.1 - 10.0, &rounded, &sequence);
   fuzz::require(angle_ok(rounded), "rounded turret angle in [0, 2 pi)");

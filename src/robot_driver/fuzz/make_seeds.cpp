@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string root = argv[1];
-  for (const char* t : {"nmea", "encoder_frames", "sonar_frames", "beacon_frames"}) {
+  for (const char* t :
+       {"nmea", "encoder_frames", "sonar_frames", "beacon_frames", "wheel_counter_tracker"}) {
     ::mkdir((root + "/" + t).c_str(), 0755);
   }
   {
@@ -103,6 +104,22 @@ int main(int argc, char** argv) {
                       p::encode(r)));
     }
     write(root + "/beacon_frames", 0, s);
+  }
+  {
+    // Config bytes (fuzz_wheel_counter_tracker.cpp), then 8-byte samples: a wheel turning
+    // forward at 0.5 m/s through the counter wrap, read every 50 ms.
+    std::vector<uint8_t> s = {27, 45 | 0x80, 2, 0};
+    uint16_t count = 65000;
+    for (int i = 0; i < 12; ++i) {
+      count = static_cast<uint16_t>(count + 80);
+      append(s, {uint8_t(count & 0xFF), uint8_t(count >> 8), uint8_t(count & 0xFF),
+                 uint8_t(count >> 8), 5, 0, 25, 25});
+    }
+    const std::string path = root + "/wheel_counter_tracker/seed_0";
+    if (FILE* f = std::fopen(path.c_str(), "wb")) {
+      std::fwrite(s.data(), 1, s.size(), f);
+      std::fclose(f);
+    }
   }
   return 0;
 }
