@@ -10,6 +10,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# RelWithDebInfo with line tables only (-g1): backtraces, sanitizer reports and profiles
+# keep file:line, and the build compiles 20-30 % faster than with full -g (ROS headers
+# make large debug sections). -DFUSION_FULL_DEBUG_INFO=ON restores -g, for a debugger.
+option(FUSION_FULL_DEBUG_INFO "RelWithDebInfo with full -g instead of -g1" OFF)
+if(NOT FUSION_FULL_DEBUG_INFO)
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+endif()
 
 # Project code must build without warnings; ROS and Eigen are system headers, so they are
 # not subject to -Werror.
@@ -40,8 +48,12 @@ function(fusion_add_pytest path)
 endfunction()
 
 # fusion_add_gtest(<target> <sources>...)
-# catkin_add_gtest plus gtest's main(), so test files contain only tests.
+# catkin_add_gtest plus gtest's main(), so test files contain only tests. Nothing (and no
+# target) when testing is off (-DCATKIN_ENABLE_TESTING=OFF, the colcon check of test.sh).
 function(fusion_add_gtest target)
+  if(NOT CATKIN_ENABLE_TESTING)
+    return()
+  endif()
   catkin_add_gtest(${target} ${ARGN})
   if(TARGET ${target})
     if(TARGET GTest::gtest_main)
@@ -49,6 +61,22 @@ function(fusion_add_gtest target)
     else()
       target_link_libraries(${target} gtest_main)
     endif()
+    fusion_precompile_test_headers(${target})
+  endif()
+endfunction()
+
+# A test executable of several files parses gtest once, as a precompiled header: a test
+# file compiles about a third faster (4.0 -> 2.6 s CPU) for one header build (2.9 s).
+# Only without ccache (CI): ccache does not cache files that use a precompiled header, and
+# a developer's rebuilds are faster from the cache. Every test file includes what it uses,
+# so it builds either way.
+option(FUSION_PCH "Precompiled gtest header for test executables (when ccache is not used)" ON)
+function(fusion_precompile_test_headers target)
+  get_target_property(_sources ${target} SOURCES)
+  list(LENGTH _sources _count)
+  if(FUSION_PCH AND _count GREATER_EQUAL 4 AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <algorithm> <cmath>
+                              <functional> <map> <memory> <string> <vector>)
   endif()
 endfunction()
 
@@ -56,7 +84,9 @@ endfunction()
 # when it is installed; FUSION_CCACHE=OFF turns it off. CI machines have no ccache.
 option(FUSION_CCACHE "Compile through ccache when it is installed" ON)
 find_program(FUSION_CCACHE_PROGRAM ccache)
-if(FUSION_CCACHE AND FUSION_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+# CCACHE_DISABLE=1 in the environment of the configure step counts as "no ccache" (as on CI).
+if(FUSION_CCACHE AND FUSION_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER
+   AND NOT "$ENV{CCACHE_DISABLE}")
   set(CMAKE_CXX_COMPILER_LAUNCHER "${FUSION_CCACHE_PROGRAM}")
   set(CMAKE_C_COMPILER_LAUNCHER "${FUSION_CCACHE_PROGRAM}")
 endif()

@@ -34,9 +34,20 @@ else
   build=build; devel=devel; build_flags=()
 fi
 
+# Each phase's wall time, printed at the end with the whole command's.
 start=$(date +%s)
+phases=()
+phase_start=$start
+phase_done() {
+  local now
+  now=$(date +%s)
+  phases+=("$(printf '%-28s %5d s' "$1" $(( now - phase_start )))")
+  phase_start=$now
+}
+
 if [ "$build_first" = 1 ]; then
   "$ROOT/scripts/build.sh" "${build_flags[@]}" --tests
+  phase_done "setup, catkin build + tests"
 fi
 
 results="$ROOT/$build/test_results"
@@ -47,32 +58,42 @@ cd "$ROOT"
 format_status=0
 python3 "$ROOT/scripts/check_format.py" "$results/format/format-clang-format.xml" "$ROOT" \
   || format_status=$?
+phase_done "clang-format check"
 
-# The README builds with catkin_make; colcon must build the same sources too (unoptimised:
-# this only checks that it builds, and -O2 would double the test command's build time).
+# The README builds with catkin_make; colcon must build and install every package of the
+# same sources too. The catkin build above already compiled and ran the tests, so colcon
+# builds the packages with testing off, unoptimised (None: no -O, no -g), as a check only.
 if [ "$colcon_check" = 1 ] && [ "$sanitize" = 0 ]; then
   python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" colcon_build \
     -- env FUSION_COLCON_BUILD_TYPE=None "$ROOT/scripts/build.sh" --colcon || true
+  phase_done "colcon build + install"
 fi
 
-# libFuzzer targets of the driver's parsers (clang, ASan + UBSan), about 14 s each.
+# libFuzzer targets of the driver's parsers (clang, ASan + UBSan), about 14 s each; the
+# long run is scripts/fuzz.sh.
 fuzz="$ROOT/src/robot_driver/fuzz/fuzz.sh"
-if python3 "$ROOT/scripts/record_result.py" "$results/fuzz/fuzz-build.xml" fuzz_build \
-    -- "$fuzz" build; then
+if FUZZ_JOBS="$FUSION_JOBS" python3 "$ROOT/scripts/record_result.py" \
+    "$results/fuzz/fuzz-build.xml" fuzz_build -- "$fuzz" build; then
   for target in $("$fuzz" list); do
     python3 "$ROOT/scripts/record_result.py" "$results/fuzz/fuzz-$target.xml" "fuzz_$target" \
       -- "$fuzz" run "$target" 14 || true
   done
 fi
+phase_done "fuzz build + short runs"
 
 # Tests run one at a time (-j1): every rostest starts its own ROS master.
 catkin_make -C "$ROOT" --use-ninja --build "$build" -DCATKIN_DEVEL_PREFIX="$ROOT/$devel" \
   run_tests -j1
+phase_done "gtest, pytest, rostest"
 
 echo
 verdict=0
 catkin_test_results "$results" || verdict=$?
 python3 "$ROOT/scripts/test_summary.py" "$results" || verdict=1
 [ "$format_status" = 0 ] || verdict=1
-echo "tests took $(( $(date +%s) - start )) s"
+echo
+printf '%s\n' "${phases[@]}"
+total=$(( $(date +%s) - start ))
+printf 'test command took %d s (%d min %02d s) in total, on %s cores\n' \
+  "$total" $(( total / 60 )) $(( total % 60 )) "$FUSION_JOBS"
 exit "$verdict"

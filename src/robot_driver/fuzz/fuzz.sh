@@ -4,7 +4,9 @@
 #   fuzz.sh list                    the target names
 #   fuzz.sh run TARGET [SECONDS]    seed and run one target (default 14 s); non-zero on a crash
 #   fuzz.sh long [RUNS] [TARGET..]  RUNS inputs (default 1000000) per target, one after the
-#                                   other (default: all); prints a table of the counts
+#                                   other (default: all); prints a table of the counts.
+#                                   Inputs up to FUZZ_MAX_LEN bytes (default 512: several
+#                                   frames or sentences; longer ones only run slower)
 # scripts/test.sh records every target's short run as a test result; scripts/fuzz.sh is the
 # long run. Crash inputs are written to build_fuzz/artifacts/; reproduce one with
 # build_fuzz/fuzz_TARGET FILE. Every target prints a "fuzz tally" line at its end (how often
@@ -57,7 +59,8 @@ case "${1:-}" in
     for target in "${selected[@]}"; do
       start=$(date +%s)
       status=0
-      fuzz "$target" -runs="$runs" >"$logs/$target.log" 2>&1 || status=$?
+      fuzz "$target" -runs="$runs" -max_len="${FUZZ_MAX_LEN:-512}" >"$logs/$target.log" 2>&1 ||
+        status=$?
       seconds=$(( $(date +%s) - start ))
       inputs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$logs/$target.log" | tail -1)
       tally=$(sed -n 's/^fuzz tally [a-z_]*: //p' "$logs/$target.log" | tail -1)
@@ -71,7 +74,7 @@ case "${1:-}" in
     exit "$failed"
     ;;
   *)
-    sed -n '2,11p' "$0"
+    sed -n '2,14p' "$0"
     exit 2
     ;;
 esac
