@@ -61,18 +61,21 @@ python3 "$ROOT/scripts/check_format.py" "$results/format/format-clang-format.xml
 phase_done "clang-format check"
 
 # The README builds with catkin_make; colcon must build and install every package of the
-# same sources too. The catkin build above already compiled and ran the tests, so colcon
-# builds the packages with testing off, unoptimised (None: no -O, no -g), as a check only.
+# same sources too. The catkin build above already compiled the tests, so colcon builds the
+# packages with testing off, unoptimised (None: no -O, no -g), as a check only. It runs
+# niced in the background while the fuzz targets build and run (one core each), and is
+# waited for before the rostests start, so that it never competes with them.
+colcon_pid=""
 if [ "$colcon_check" = 1 ] && [ "$sanitize" = 0 ]; then
-  python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" colcon_build \
-    -- env FUSION_COLCON_BUILD_TYPE=None "$ROOT/scripts/build.sh" --colcon || true
-  phase_done "colcon build + install"
+  nice -n 19 python3 "$ROOT/scripts/record_result.py" "$results/build/check-colcon_build.xml" \
+    colcon_build -- env FUSION_COLCON_BUILD_TYPE=None "$ROOT/scripts/build.sh" --colcon &
+  colcon_pid=$!
 fi
 
 # libFuzzer targets of the driver's parsers (clang, ASan + UBSan), about 14 s each; the
 # long run is scripts/fuzz.sh.
 fuzz="$ROOT/src/robot_driver/fuzz/fuzz.sh"
-if FUZZ_JOBS="$FUSION_JOBS" python3 "$ROOT/scripts/record_result.py" \
+if FUZZ_JOBS=1 python3 "$ROOT/scripts/record_result.py" \
     "$results/fuzz/fuzz-build.xml" fuzz_build -- "$fuzz" build; then
   for target in $("$fuzz" list); do
     python3 "$ROOT/scripts/record_result.py" "$results/fuzz/fuzz-$target.xml" "fuzz_$target" \
@@ -80,6 +83,13 @@ if FUZZ_JOBS="$FUSION_JOBS" python3 "$ROOT/scripts/record_result.py" \
   done
 fi
 phase_done "fuzz build + short runs"
+
+if [ -n "$colcon_pid" ]; then
+  if ! wait "$colcon_pid"; then
+    echo "colcon build failed; its log: $results/build/check-colcon_build.log" >&2
+  fi
+  phase_done "colcon build + install (rest)"
+fi
 
 # Tests run one at a time (-j1): every rostest starts its own ROS master.
 catkin_make -C "$ROOT" --use-ninja --build "$build" -DCATKIN_DEVEL_PREFIX="$ROOT/$devel" \

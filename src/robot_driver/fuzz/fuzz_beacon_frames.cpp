@@ -27,13 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     last_receive = t;
     board.onBytes(d, n, t);
   });
-  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
-  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
-  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
-  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kBeacon),
-                "board frames differ from the reference's");
-  fuzz::checkCorruptedFrame(
-      data, size, protocol::BoardId::kBeacon,
+  fuzz::checkBoardStream(
+      data, size, board, protocol::BoardId::kBeacon,
       [&] { return boards::BeaconBoard(c, [](const boards::BeaconRangeOutput&) {}); }, tally);
   return 0;
 }

@@ -217,5 +217,19 @@ void checkCorruptedFrame(const uint8_t* data, std::size_t size, protocol::BoardI
   require(corrupted.stats().frames == boardFrames(scan, board), "board accepted a corrupted frame");
 }
 
+// The stream and corruption oracles of a board's fuzz target, after `board` has been fed
+// the input by feedInChunks: the decoder and the board took exactly the reference's frames,
+// and a corrupted frame reaches neither (checkCorruptedFrame).
+template <typename Board, typename MakeBoard>
+void checkBoardStream(const uint8_t* data, std::size_t size, const Board& board,
+                      protocol::BoardId id, MakeBoard&& make_board, Tally& tally) {
+  const std::vector<uint8_t> stream = streamOf(data, size);
+  const ReferenceScan scan = referenceFrames(stream);
+  checkSameFrames(decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
+  require(board.stats().frames == boardFrames(scan, id),
+          "board frames differ from the reference's");
+  checkCorruptedFrame(data, size, id, make_board, tally);
+}
+
 }  // namespace fuzz
 }  // namespace robot_driver

@@ -48,16 +48,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
              }});
   fuzz::feedInChunks(data, size,
                      [&](const uint8_t* d, std::size_t n, double t) { board.onBytes(d, n, t); });
-  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
-  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
-  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
-  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kMotor),
-                "board frames differ from the reference's");
   // The board clock in a frame can claim any interval; a step is still bounded by the
   // 32-bit board time span at the glitch limit (1.5 m/s x 4295 s x 3183 counts/m).
   fuzz::require(worst_step < 2.1e7, "count step within the physical limit");
-  fuzz::checkCorruptedFrame(
-      data, size, protocol::BoardId::kMotor,
+  fuzz::checkBoardStream(
+      data, size, board, protocol::BoardId::kMotor,
       [&] {
         return boards::EncoderBoard(c, boards::EncoderBoard::Outputs{{}, {}});
       },

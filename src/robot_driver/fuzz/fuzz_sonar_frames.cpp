@@ -34,13 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     (void)board.modeCommand(protocol::BeltPattern::kCircular, 2.0, &sequence);
   fuzz::feedInChunks(data, size,
                      [&](const uint8_t* d, std::size_t n, double t) { board.onBytes(d, n, t); });
-  const std::vector<uint8_t> stream = fuzz::streamOf(data, size);
-  const fuzz::ReferenceScan scan = fuzz::referenceFrames(stream);
-  fuzz::checkSameFrames(fuzz::decodeFrames(stream, size == 0 ? 1 : 1 + data[0] % 64), scan, tally);
-  fuzz::require(board.stats().frames == fuzz::boardFrames(scan, protocol::BoardId::kSonar),
-                "board frames differ from the reference's");
-  fuzz::checkCorruptedFrame(
-      data, size, protocol::BoardId::kSonar,
+  fuzz::checkBoardStream(
+      data, size, board, protocol::BoardId::kSonar,
       [] {
         return boards::SonarBoard({}, boards::SonarBoard::Outputs{{}, {}, {}});
       },
