@@ -18,8 +18,9 @@ add_link_options(-fsanitize=address,undefined)
 get_filename_component(PACKAGE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 include_directories(${PACKAGE_DIR}/include)
 
-# The ROS-free parsing code only: no yaml-cpp, no Boost, no transports.
-set(_areas protocol nmea compass encoders sonar timing boards)
+# The ROS-free parsing code only: no Boost, no transports (config/ and yaml-cpp for the
+# files that also read their configuration).
+set(_areas protocol nmea compass encoders sonar timing boards config)
 set(PARSER_SOURCES)
 foreach(_area ${_areas})
   file(GLOB _sources ${PACKAGE_DIR}/src/${_area}/*.cpp)
@@ -28,7 +29,8 @@ foreach(_area ${_areas})
 endforeach()
 add_library(parsers STATIC ${PARSER_SOURCES})
 find_package(Threads REQUIRED)
-target_link_libraries(parsers Threads::Threads)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(parsers yaml-cpp Threads::Threads)
 
 foreach(_target nmea encoder_frames sonar_frames beacon_frames wheel_counter_tracker)
   add_executable(fuzz_${_target} fuzz_${_target}.cpp)
