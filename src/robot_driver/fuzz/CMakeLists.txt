@@ -1,7 +1,8 @@
 # libFuzzer targets for the driver's parsers: the NMEA stream (compass) and the frame
 # decoder of each board (motor/encoder, sonar, beacon), each with the board handler behind
-# it. A stand-alone CMake project (not a catkin package) because it must be built with
-# clang: fuzz.sh configures it into build_fuzz/ with ASan + UBSan.
+# it, and the wheel counter tracker. A stand-alone CMake project (not a catkin package)
+# because it must be built with clang: fuzz.sh configures it into build_fuzz/ with ASan +
+# UBSan.
 cmake_minimum_required(VERSION 3.10)
 project(robot_driver_fuzz CXX)
 
@@ -17,8 +18,9 @@ add_link_options(-fsanitize=address,undefined)
 get_filename_component(PACKAGE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 include_directories(${PACKAGE_DIR}/include)
 
-# The ROS-free parsing code only: no yaml-cpp, no Boost, no transports.
-set(_areas protocol nmea compass encoders sonar timing boards)
+# The ROS-free parsing code only: no Boost, no transports (config/ and yaml-cpp for the
+# files that also read their configuration).
+set(_areas protocol nmea compass encoders sonar timing boards config)
 set(PARSER_SOURCES)
 foreach(_area ${_areas})
   file(GLOB _sources ${PACKAGE_DIR}/src/${_area}/*.cpp)
@@ -27,9 +29,10 @@ foreach(_area ${_areas})
 endforeach()
 add_library(parsers STATIC ${PARSER_SOURCES})
 find_package(Threads REQUIRED)
-target_link_libraries(parsers Threads::Threads)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(parsers yaml-cpp Threads::Threads)
 
-foreach(_target nmea encoder_frames sonar_frames beacon_frames)
+foreach(_target nmea encoder_frames sonar_frames beacon_frames wheel_counter_tracker)
   add_executable(fuzz_${_target} fuzz_${_target}.cpp)
   target_link_libraries(fuzz_${_target} parsers -fsanitize=fuzzer)
 endforeach()

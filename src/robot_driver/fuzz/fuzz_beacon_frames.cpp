@@ -1,4 +1,6 @@
 // The beacon board's byte stream: frame decoder, beacon ranges, IDENT clock samples.
+// Oracles: exactly the reference scan's frames are accepted (fuzz_checks.h), a corrupted
+// frame never is, and every range is within its limits and stamped before its reception.
 #include <cmath>
 
 #include "fuzz_checks.h"
@@ -6,9 +8,12 @@
 
 using namespace robot_driver;
 
+namespace {
+fuzz::Tally tally("beacon_frames");
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
-  protocol::FrameDecoder frames([](const protocol::Frame& f) { fuzz::checkRoundTrip(f); },
-                                [](protocol::FrameError) {});
+  ++tally.inputs;
   boards::BeaconBoardConfig c;
   c.receivers = 2;  // the thesis robot's (robot.yaml)
   c.emitters = 3;
@@ -21,8 +26,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   });
   fuzz::feedInChunks(data, size, [&](const uint8_t* d, std::size_t n, double t) {
     last_receive = t;
-    frames.feed(d, n);
     board.onBytes(d, n, t);
   });
+  fuzz::checkBoardStream(
+      data, size, board, protocol::BoardId::kBeacon,
+      [&] { return boards::BeaconBoard(c, [](const boards::BeaconRangeOutput&) {}); }, tally);
   return 0;
 }
