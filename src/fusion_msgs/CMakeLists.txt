@@ -11,15 +11,19 @@ add_message_files(FILES
   FaultState.msg
   InformationContribution.msg
   LinkState.msg
+  NodeAccounting.msg
   NodeEstimate.msg
   OdometryIncrement.msg
+  PeerCounters.msg
   SensorFault.msg
   SensorStatus.msg
   WheelTicks.msg
 )
 add_service_files(FILES
+  GetAccounting.srv
   SaveMap.srv
   SensorCommand.srv
+  SetPose.srv
   SetSonarMode.srv
   TurretCommand.srv
 )

@@ -4,34 +4,53 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
 set(FUSION_NODES_CATKIN_COMPONENTS
   fusion_core fusion_msgs octomap_msgs roscpp nodelet pluginlib geometry_msgs sensor_msgs
-  nav_msgs map_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs)
+  nav_msgs map_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs std_msgs std_srvs)
 find_package(catkin REQUIRED COMPONENTS ${FUSION_NODES_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
 # The environment fusion's OctoMap output and its PNG map image.
 find_package(octomap REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+# The beacon sensor reads the robot description and the world's beacons file.
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES fusion_nodes_conversions
+  LIBRARIES fusion_nodes_conversions fusion_nodes_state_node
   CATKIN_DEPENDS ${FUSION_NODES_CATKIN_COMPONENTS})
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
-# Message <-> fusion_core conversions, shared by the nodelets and tested on their own.
-file(GLOB FUSION_NODES_CONVERSIONS CONFIGURE_DEPENDS src/conversions/*.cpp)
+# Message <-> fusion_core conversions and the state nodes' filter layer (src/state), shared by
+# the nodelets and tested on their own.
+file(GLOB FUSION_NODES_CONVERSIONS CONFIGURE_DEPENDS src/conversions/*.cpp src/state/*.cpp)
 list(FILTER FUSION_NODES_CONVERSIONS EXCLUDE REGEX "_test\\.cpp$")
 add_library(fusion_nodes_conversions ${FUSION_NODES_CONVERSIONS})
 target_link_libraries(fusion_nodes_conversions ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES}
-  Eigen3::Eigen)
+  Eigen3::Eigen yaml-cpp)
 add_dependencies(fusion_nodes_conversions ${catkin_EXPORTED_TARGETS})
+
+# The state-fusion node (one per logical sensor): a class shared by its nodelet and its
+# stand-alone executable, and the logical-sensor plugins it loads (state_sensor_plugins.xml).
+file(GLOB FUSION_NODES_STATE_NODE CONFIGURE_DEPENDS src/state_node/*.cpp)
+list(FILTER FUSION_NODES_STATE_NODE EXCLUDE REGEX "(_test|_main)\\.cpp$")
+add_library(fusion_nodes_state_node ${FUSION_NODES_STATE_NODE})
+target_link_libraries(fusion_nodes_state_node fusion_nodes_conversions ${catkin_LIBRARIES})
+add_dependencies(fusion_nodes_state_node ${catkin_EXPORTED_TARGETS})
+add_executable(state_fusion_node src/state_node/state_fusion_node_main.cpp)
+target_link_libraries(state_fusion_node fusion_nodes_state_node)
+file(GLOB FUSION_NODES_STATE_SENSORS CONFIGURE_DEPENDS src/sensors/*.cpp)
+list(FILTER FUSION_NODES_STATE_SENSORS EXCLUDE REGEX "_test\\.cpp$")
+add_library(fusion_nodes_state_sensors ${FUSION_NODES_STATE_SENSORS})
+target_link_libraries(fusion_nodes_state_sensors fusion_nodes_conversions ${catkin_LIBRARIES})
+add_dependencies(fusion_nodes_state_sensors ${catkin_EXPORTED_TARGETS})
 
 # Every src/nodelets/*.cpp is one nodelet; all of them live in one plugin library.
 file(GLOB FUSION_NODES_NODELETS CONFIGURE_DEPENDS src/nodelets/*.cpp)
 list(FILTER FUSION_NODES_NODELETS EXCLUDE REGEX "_test\\.cpp$")
 add_library(fusion_nodes_nodelets ${FUSION_NODES_NODELETS})
-target_link_libraries(fusion_nodes_nodelets fusion_nodes_conversions ${catkin_LIBRARIES}
+target_link_libraries(fusion_nodes_nodelets fusion_nodes_conversions fusion_nodes_state_node
+  ${catkin_LIBRARIES}
   ${OCTOMAP_LIBRARIES} ${OpenCV_LIBRARIES})
 add_dependencies(fusion_nodes_nodelets ${catkin_EXPORTED_TARGETS})
 
@@ -41,10 +60,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(fusion_nodes_test fusion_nodes_conversions ${catkin_LIBRARIES})
 endif()
 
-install(TARGETS fusion_nodes_conversions fusion_nodes_nodelets
+install(TARGETS fusion_nodes_conversions fusion_nodes_nodelets fusion_nodes_state_node
+  fusion_nodes_state_sensors state_fusion_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/fusion_nodes DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml state_sensor_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

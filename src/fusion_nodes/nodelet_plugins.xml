@@ -3,8 +3,18 @@
          type="fusion_nodes::BestEstimateSelectorNodelet"
          base_class_type="nodelet::Nodelet">
     <description>
-      Keeps the latest estimate of every state-fusion node and publishes the most precise
-      one (minimum covariance determinant) as the robot's pose.
+      The thesis's "distri": keeps the latest estimate of every state-fusion node and publishes
+      the selected one at a fixed rate as pose, odometry and tf (map -> odom); offers set_pose
+      and reset.
+    </description>
+  </class>
+  <class name="fusion_nodes/StateFusion"
+         type="fusion_nodes::StateFusionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      One state logical sensor's fusion node (no fusion centre): its local Kalman filter,
+      information contributions to and from its peers with internal and external validation,
+      its estimate (fusion_msgs/NodeEstimate), accounting and diagnostics.
     </description>
   </class>
   <class name="fusion_nodes/EnvironmentSensor"

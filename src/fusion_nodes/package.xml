@@ -27,9 +27,13 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
   <depend>eigen</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <fusion_nodes plugin="${prefix}/state_sensor_plugins.xml"/>
   </export>
 </package>

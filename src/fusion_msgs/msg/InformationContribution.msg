@@ -12,11 +12,18 @@
 # sort, assimilate or discard contributions by this stamp (thesis 3.4).
 
 Header header
-string sender            # name of the sending node (its logical sensor)
+string sender            # name of the sending node (its logical sensor); receivers map names to
+                         # their own peer ids, so any name and any order of joining works
 uint32 slot              # sender's measurement slot, counting rejected and missing slots too,
                          # so that receivers can count the contributions they did not receive
-uint8 state_dim          # n; the common state is (x, y, yaw), n = 3
+string layout            # name of the exchanged state layout; a receiver with another one rejects
+                         # (and counts) the contribution: "common" = (x, y, yaw), n = 3 (appendix D
+                         # variant B); "thesis_shared" = (x, y, yaw, yaw_c, x_e, y_e), n = 6 (variant A)
+uint8 state_dim          # n
 uint8 measurement_dim    # m = dim z
 float64[] information_vector   # X, n values
 float64[] information_matrix   # Y, n*n values, row-major
 float64[] observation_matrix   # H, m*n values, row-major
+float64[] reference            # the sender's prior of the n exchanged states, about which X was
+                               # linearised (receivers compare headings on its 2*pi branch);
+                               # n values, NaN where unknown, or empty: unknown

@@ -3,10 +3,17 @@
 #include <ros/serialization.h>
 
 #include <fusion_msgs/CellEvidence.h>
+#include <fusion_msgs/GetAccounting.h>
 #include <fusion_msgs/InformationContribution.h>
+#include <fusion_msgs/NodeAccounting.h>
 #include <fusion_msgs/NodeEstimate.h>
 #include <fusion_msgs/SensorCommand.h>
 #include <fusion_msgs/SensorStatus.h>
+#include <fusion_msgs/SetPose.h>
+#include <ros/message_traits.h>
+
+#include <cmath>
+#include <limits>
 
 #include <set>
 #include <vector>
@@ -36,8 +43,14 @@ TEST(FusionMsgs, InformationContributionKeepsStampAndMatrices) {
   c.information_vector = {0.0, 0.0, 57.3};
   c.information_matrix = {0, 0, 0, 0, 0, 0, 0, 0, 3283.0};
   c.observation_matrix = {0.0, 0.0, 1.0};
+  c.layout = "common";
+  c.reference = {1.0, 2.0, std::numeric_limits<double>::quiet_NaN()};
 
   const auto r = roundTrip(c);
+  EXPECT_EQ(r.layout, "common");
+  ASSERT_EQ(r.reference.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.reference[1], 2.0);
+  EXPECT_TRUE(std::isnan(r.reference[2]));  // unknown entries travel as NaN
   EXPECT_EQ(r.header.stamp, c.header.stamp);
   EXPECT_EQ(r.sender, "compass");
   EXPECT_EQ(r.slot, 42u);
@@ -117,10 +130,61 @@ TEST(FusionMsgs, CellEvidenceKeepsCellsAndRatios) {
 }
 
 TEST(FusionMsgs, SensorCommandsAreDistinct) {
-  const std::set<int> commands = {
-      fusion_msgs::SensorCommand::Request::ENABLE, fusion_msgs::SensorCommand::Request::ANNUL,
-      fusion_msgs::SensorCommand::Request::RESET, fusion_msgs::SensorCommand::Request::REMOVE};
-  EXPECT_EQ(commands.size(), 4u);
+  using R = fusion_msgs::SensorCommand::Request;
+  const std::set<int> commands = {R::ENABLE,     R::ANNUL,    R::RESET, R::REMOVE,
+                                  R::SET_PERIOD, R::SET_MODE, R::FOCUS};
+  EXPECT_EQ(commands.size(), 7u);
+}
+
+TEST(FusionMsgs, NodeAccountingKeepsEveryPair) {
+  fusion_msgs::NodeAccounting a;
+  a.node = "beacons";
+  a.readings = 40;
+  a.internal_rejected = 2;
+  a.future = 1;
+  fusion_msgs::PeerCounters p;
+  p.sender = "compass";
+  p.sender_slots = 60;
+  p.received = 58;
+  p.not_received = 2;
+  p.validated = 55;
+  p.obsolete = 3;
+  p.wrong_layout = 0;
+  a.peers = {p, p};
+  a.peers[1].sender = "odometry";
+  fusion_msgs::GetAccounting::Response response;
+  response.accounting = a;
+
+  const auto r = roundTrip(response).accounting;
+  EXPECT_EQ(r.node, "beacons");
+  EXPECT_EQ(r.internal_rejected, 2u);
+  EXPECT_EQ(r.future, 1u);
+  ASSERT_EQ(r.peers.size(), 2u);
+  EXPECT_EQ(r.peers[0].sender, "compass");
+  EXPECT_EQ(r.peers[1].sender, "odometry");
+  EXPECT_EQ(r.peers[1].not_received, 2u);
+  EXPECT_EQ(r.peers[1].validated, 55u);
+}
+
+// The wire contract between state-fusion nodes, possibly on other hosts or in bags: a change
+// of these definitions must be deliberate (update the sums here and docs/INTERFACES.md).
+TEST(FusionMsgs, StateFusionDefinitionsArePinned) {
+  EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::InformationContribution>(),
+               "INFORMATION_CONTRIBUTION_MD5");
+  EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeEstimate>(), "NODE_ESTIMATE_MD5");
+  EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeAccounting>(),
+               "NODE_ACCOUNTING_MD5");
+}
+
+TEST(FusionMsgs, SetPoseCarriesAStampedPose) {
+  fusion_msgs::SetPose::Request req;
+  req.pose.header.frame_id = "map";
+  req.pose.pose.pose.position.x = 1.2;
+  req.pose.pose.covariance[35] = 0.01;
+  const auto r = roundTrip(req);
+  EXPECT_EQ(r.pose.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(r.pose.pose.pose.position.x, 1.2);
+  EXPECT_DOUBLE_EQ(r.pose.pose.covariance[35], 0.01);
 }
 
 }  // namespace

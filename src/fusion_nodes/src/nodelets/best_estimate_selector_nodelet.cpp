@@ -1,36 +1,126 @@
-// Thin ROS adapter of fusion_core::state::BestEstimateSelector (the thesis's "distri").
+// Thin ROS adapter of fusion_core::state::BestEstimateSelector (the thesis's "distri"): it keeps
+// every state-fusion node's latest estimate and, at a fixed rate, publishes the selected one as
+// the robot's pose (REP-105): best_estimate, pose, odometry, tf map -> odom (and, for a robot
+// without wheel odometry in tf, odom -> base_link). Services: set_pose and reset, forwarded to
+// every node on initialpose and reset.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <fusion_core/state/best_estimate_selector.h>
 #include <fusion_msgs/NodeEstimate.h>
+#include <fusion_msgs/SetPose.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
-#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Empty.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/LinearMath/Transform.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
-#include "fusion_nodes/planar_pose_conversions.h"
-
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <pluginlib/class_list_macros.hpp>
+#include <stdexcept>
+
+#include "fusion_nodes/planar_pose_conversions.h"
+#include "fusion_nodes/state/logical_sensor.h"
+#include "fusion_nodes/state/reading_conversions.h"
+#include "fusion_nodes/state/state_filter.h"
 
 namespace fusion_nodes {
+namespace {
+
+struct SelectorParams {
+  double max_age = 1.0;  // s
+  double rate = 20.0;    // Hz
+  fusion_core::state::EstimateSelection rule = fusion_core::state::EstimateSelection::kMinDeterminant;
+  std::string map_frame = "map";
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  bool publish_map_tf = true;
+  bool publish_odom_tf = false;
+};
+
+SelectorParams readSelectorParams(const ros::NodeHandle& pnh) {
+  SelectorParams p;
+  const auto positive = [&pnh](const std::string& key, double fallback) {
+    const double v = pnh.param(key, fallback);
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw std::runtime_error("parameter " + pnh.resolveName(key) + " must be positive");
+    }
+    return v;
+  };
+  p.max_age = positive("max_age", p.max_age);
+  p.rate = positive("rate", p.rate);
+  const std::string rule = pnh.param<std::string>("rule", "min_det");
+  if (rule == "bhattacharyya") {
+    p.rule = fusion_core::state::EstimateSelection::kBhattacharyya;
+  } else if (rule != "min_det") {
+    throw std::runtime_error("parameter " + pnh.resolveName("rule") +
+                             " must be min_det or bhattacharyya (got '" + rule + "')");
+  }
+  p.map_frame = pnh.param<std::string>("frame_id", p.map_frame);
+  p.odom_frame = pnh.param<std::string>("odom_frame", p.odom_frame);
+  p.base_frame = pnh.param<std::string>("base_frame", p.base_frame);
+  p.publish_map_tf = pnh.param("publish_map_tf", p.publish_map_tf);
+  p.publish_odom_tf = pnh.param("publish_odom_tf", p.publish_odom_tf);
+  return p;
+}
+
+geometry_msgs::TransformStamped toTransform(const tf2::Transform& t, const ros::Time& stamp,
+                                            const std::string& parent, const std::string& child) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = stamp;
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  m.transform = tf2::toMsg(t);
+  return m;
+}
+
+tf2::Transform planarTransform(const Eigen::Vector3d& pose) {
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, pose.z());
+  return tf2::Transform(q, tf2::Vector3(pose.x(), pose.y(), 0.0));
+}
+
+}  // namespace
 
 class BestEstimateSelectorNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    double max_age = pnh.param("max_age", 1.0);
-    if (!(max_age > 0.0)) {
-      NODELET_ERROR("~max_age must be positive, got %f; using 1.0 s", max_age);
-      max_age = 1.0;
+    try {
+      params_ = readSelectorParams(pnh);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("%s", e.what());
+      throw;
     }
-    frame_id_ = pnh.param<std::string>("frame_id", "map");
-    selector_ = std::make_unique<fusion_core::state::BestEstimateSelector>(max_age);
+    selector_ =
+        std::make_unique<fusion_core::state::BestEstimateSelector>(params_.max_age, params_.rule);
 
     best_pub_ = nh.advertise<fusion_msgs::NodeEstimate>("best_estimate", 10);
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
+    odometry_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
+    // Where rviz's "2D Pose Estimate" goes, and where every node listens.
+    initial_pose_pub_ = robotNamespace(nh).advertise<geometry_msgs::PoseWithCovarianceStamped>(
+        "initialpose", 5);
+    reset_pub_ = nh.advertise<std_msgs::Empty>("reset", 5);
     estimate_sub_ = nh.subscribe("estimates", 50, &BestEstimateSelectorNodelet::onEstimate, this);
+    set_pose_srv_ = pnh.advertiseService("set_pose", &BestEstimateSelectorNodelet::onSetPose, this);
+    reset_srv_ = pnh.advertiseService("reset", &BestEstimateSelectorNodelet::onReset, this);
+    if (params_.publish_map_tf && !params_.publish_odom_tf) {
+      tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+      tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    }
+    publish_timer_ = nh.createTimer(ros::Duration(1.0 / params_.rate),
+                                    &BestEstimateSelectorNodelet::onPublish, this);
 
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     diagnostics_->setHardwareID("state_fusion");
@@ -41,26 +131,111 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
 
   void onEstimate(const fusion_msgs::NodeEstimate::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (msg->status == fusion_msgs::NodeEstimate::STATUS_FAILED) {
+      ++failed_estimates_;
+      return;
+    }
     last_message_[msg->node] = msg;
     if (!selector_->offer(toPlanarEstimate(*msg))) {
       NODELET_WARN_THROTTLE(5.0,
                             "rejected an estimate from node '%s' (non-finite, not "
                             "positive definite, or older than its previous one)",
                             msg->node.c_str());
-      return;
     }
+  }
+
+  void onPublish(const ros::TimerEvent&) {
+    std::lock_guard<std::mutex> lock(mutex_);
     const auto best = selector_->best();
-    if (!best) {
-      return;
-    }
+    // A new estimate, or another node's (possibly of the same instant).
+    if (!best || (best->stamp <= last_published_ && best->node == selected_node_)) return;
+    const bool newer = best->stamp > last_published_;
+    last_published_ = std::max(last_published_, best->stamp);
     selected_node_ = best->node;
+    const ros::Time stamp(best->stamp);
     best_pub_.publish(last_message_[best->node]);
 
     geometry_msgs::PoseWithCovarianceStamped pose;
-    pose.header.stamp = ros::Time(best->stamp);
-    pose.header.frame_id = frame_id_;
+    pose.header.stamp = stamp;
+    pose.header.frame_id = params_.map_frame;
     pose.pose = toPoseWithCovariance(best->mean, best->covariance);
     pose_pub_.publish(pose);
+
+    nav_msgs::Odometry odometry;
+    odometry.header = pose.header;
+    odometry.child_frame_id = params_.base_frame;
+    odometry.pose = pose.pose;
+    // The nodes estimate no velocity: the twist is unknown.
+    for (int i = 0; i < 6; ++i) odometry.twist.covariance[i * 7] = 1e6;
+    odometry_pub_.publish(odometry);
+    ++published_;
+
+    if (!newer) return;  // tf must not go back in time
+    const tf2::Transform map_base = planarTransform(best->mean);
+    if (params_.publish_odom_tf) {
+      tf_.sendTransform(toTransform(map_base, stamp, params_.odom_frame, params_.base_frame));
+      if (params_.publish_map_tf) {
+        tf_.sendTransform(toTransform(tf2::Transform::getIdentity(), stamp, params_.map_frame,
+                                      params_.odom_frame));
+      }
+    } else if (params_.publish_map_tf) {
+      publishMapToOdom(map_base, stamp);
+    }
+  }
+
+  // map -> odom = (map -> base) * (odom -> base)^-1, with odom -> base at the estimate's time.
+  void publishMapToOdom(const tf2::Transform& map_base, const ros::Time& stamp) {
+    geometry_msgs::TransformStamped odom_base;
+    try {
+      odom_base = tf_buffer_->lookupTransform(params_.odom_frame, params_.base_frame, stamp);
+    } catch (const tf2::TransformException&) {
+      try {
+        // Not yet (or no longer) buffered at that instant: the latest one.
+        odom_base = tf_buffer_->lookupTransform(params_.odom_frame, params_.base_frame, ros::Time(0));
+        ++tf_latest_used_;
+      } catch (const tf2::TransformException& e) {
+        ++tf_failures_;
+        NODELET_WARN_THROTTLE(5.0, "no %s -> %s transform: %s", params_.odom_frame.c_str(),
+                              params_.base_frame.c_str(), e.what());
+        return;
+      }
+    }
+    tf2::Transform t;
+    tf2::fromMsg(odom_base.transform, t);
+    tf_.sendTransform(
+        toTransform(map_base * t.inverse(), stamp, params_.map_frame, params_.odom_frame));
+  }
+
+  bool onSetPose(fusion_msgs::SetPose::Request& req, fusion_msgs::SetPose::Response& res) {
+    const auto m = planarFromPose(req.pose.pose);
+    if (!req.pose.header.frame_id.empty() && req.pose.header.frame_id != params_.map_frame) {
+      res.success = false;
+      res.message = "the pose must be in frame " + params_.map_frame;
+    } else if (!m || !covarianceHealthy(m->covariance)) {
+      res.success = false;
+      res.message = "the pose must be finite with a positive-definite x, y, yaw covariance";
+    } else {
+      geometry_msgs::PoseWithCovarianceStamped p = req.pose;
+      p.header.frame_id = params_.map_frame;
+      if (p.header.stamp.isZero()) p.header.stamp = ros::Time::now();
+      initial_pose_pub_.publish(p);
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        last_published_ = 0.0;  // the nodes' new estimates may be older than the last output
+        selector_ = std::make_unique<fusion_core::state::BestEstimateSelector>(params_.max_age,
+                                                                               params_.rule);
+      }
+      res.success = true;
+      res.message = "pose sent to every state-fusion node";
+    }
+    return true;
+  }
+
+  bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    reset_pub_.publish(std_msgs::Empty());
+    res.success = true;
+    res.message = "reset sent to every state-fusion node";
+    return true;
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -72,19 +247,28 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
     }
     status.add("nodes", selector_->nodes());
     status.add("rejected estimates", selector_->rejected());
+    status.add("failed estimates (STATUS_FAILED)", failed_estimates_);
     status.add("selected node", selected_node_);
+    status.add("poses published", published_);
+    status.add("map->odom with the latest odom transform", tf_latest_used_);
+    status.add("map->odom not published (no odom transform)", tf_failures_);
   }
 
   std::mutex mutex_;
-  std::string frame_id_;
+  SelectorParams params_;
   std::unique_ptr<fusion_core::state::BestEstimateSelector> selector_;
   std::map<std::string, fusion_msgs::NodeEstimate::ConstPtr> last_message_;
   std::string selected_node_;
-  ros::Publisher best_pub_;
-  ros::Publisher pose_pub_;
+  double last_published_ = 0.0;
+  std::uint64_t published_ = 0, failed_estimates_ = 0, tf_latest_used_ = 0, tf_failures_ = 0;
+  ros::Publisher best_pub_, pose_pub_, odometry_pub_, initial_pose_pub_, reset_pub_;
   ros::Subscriber estimate_sub_;
+  ros::ServiceServer set_pose_srv_, reset_srv_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Timer publish_timer_, diagnostics_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
-  ros::Timer diagnostics_timer_;
 };
 
 }  // namespace fusion_nodes

@@ -1,0 +1,128 @@
+#pragma once
+// The state logical sensor (thesis 2.3.2, 2.4.2: SensorLogico / SenEstado), a pluginlib base
+// class loaded by the state-fusion node (fusion_nodes/StateFusion). A plugin reads its
+// physical sensor's messages (leer_dato), converts them into readings of one measurement model
+// (VectEstado) and hands them to deliver(); this base class does what every sensor shares:
+//   create/add      initialize(): reads the sensor's parameters (~sensor/...), subscribes;
+//   annul/restore   annul(), restore(): readings are counted but not fused, or fused again;
+//   eliminate       eliminate(): the sensor leaves the fusion (restore() rejoins);
+//   time sync       the common clock is ROS time (simulated time under /use_sim_time); a
+//                   reading stamped in the future beyond future_tolerance, a duplicate or one
+//                   older than the previous reading is rejected and counted;
+//   status query    status(): fusion_msgs/SensorStatus (life cycle, period, counts);
+//   commands        sampling period (one reading per period), operating mode, focus
+//                   (sensor-specific: refused unless the plugin overrides them).
+// Plugins list: state_sensor_plugins.xml. Callbacks run one at a time (the node's queue).
+
+#include <fusion_core/state/state_types.h>
+#include <fusion_msgs/SensorStatus.h>
+#include <ros/node_handle.h>
+#include <tf2_ros/buffer.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fusion_nodes/state/state_filter.h"
+
+namespace fusion_nodes {
+
+// One reading in the measurement space of the sensor's model.
+struct StateReading {
+  double stamp = 0.0;  // s, when the physical sensor observed
+  double request_stamp = std::numeric_limits<double>::quiet_NaN();  // polled sensors only
+  fusion_core::state::MeasurementVector z;
+  // The message's own covariance of z (empty when it has none). fusion_core's local node uses
+  // the fixed R of the configuration (measurement_variance); this is kept for diagnostics.
+  fusion_core::state::MeasurementMatrix covariance;
+};
+
+// What the node offers its logical sensor.
+class SensorHost {
+ public:
+  virtual ~SensorHost() = default;
+  virtual void offer(const StateReading& reading) = 0;
+  virtual tf2_ros::Buffer& tfBuffer() = 0;
+  // The node's current common-state estimate (x, y, theta) in the map frame.
+  virtual Eigen::Vector3d currentPose() const = 0;
+};
+
+class LogicalSensor {
+ public:
+  virtual ~LogicalSensor() = default;
+
+  // Create/add. pnh is the sensor's own parameter namespace (~sensor). Throws
+  // std::runtime_error naming a wrong parameter.
+  void initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
+                  SensorHost* host);
+
+  // The measurement model of the readings; fixed once initialised.
+  virtual MeasurementModel model() const = 0;
+  // kBeaconRanges: the receivers and emitters (the plugin reads them at initialisation).
+  virtual fusion_core::state::BeaconGeometry beaconGeometry() const { return {}; }
+
+  void annul();
+  void restore();
+  void eliminate();
+  std::uint8_t lifecycle() const { return lifecycle_; }
+  bool active() const { return lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE ||
+                               lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED; }
+
+  fusion_msgs::SensorStatus status(const ros::Time& now) const;
+  // Rejections by reason (time sync, conversion), for /diagnostics.
+  const std::map<std::string, std::uint64_t>& rejections() const { return rejections_; }
+  std::uint64_t skipped() const { return skipped_; }
+  std::uint64_t annulledReadings() const { return annulled_; }
+  std::uint64_t delivered() const { return delivered_; }
+  double samplingPeriod() const { return sampling_period_; }
+  double lastStamp() const { return last_stamp_; }
+
+  // Commands. False with *why set when refused.
+  bool setSamplingPeriod(double period, std::string* why);
+  virtual bool setMode(const std::string& mode, std::string* why);
+  virtual bool setFocus(const std::vector<double>& focus, std::string* why);
+
+  // The robot's pose in the map was set (set pose, rviz initialpose): a sensor that measures
+  // relative to a start point re-anchors so that its next reading agrees with `pose`.
+  virtual void poseReset(const Eigen::Vector3d& pose) { (void)pose; }
+
+ protected:
+  // Subscribes and reads the plugin's own parameters.
+  virtual void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) = 0;
+
+  // A converted reading: life cycle, time sync and sampling period, then to the node.
+  void deliver(const StateReading& reading);
+  // A message that could not be converted, counted under `reason`.
+  void reject(const std::string& reason);
+
+  const std::string& name() const { return name_; }
+  SensorHost& host() { return *host_; }
+
+ private:
+  std::string name_;
+  SensorHost* host_ = nullptr;
+  std::uint8_t lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
+  double future_tolerance_ = 0.1;  // s
+  double sampling_period_ = 0.0;   // s, 0: every reading
+  double expected_period_ = 1.0;   // s, for the FAILED state
+  double stale_periods_ = 5.0;
+  double last_stamp_ = -std::numeric_limits<double>::infinity();
+  double last_used_ = -std::numeric_limits<double>::infinity();
+  std::uint64_t received_ = 0, delivered_ = 0, skipped_ = 0, annulled_ = 0, rejected_ = 0;
+  std::map<std::string, std::uint64_t> rejections_;
+};
+
+// The namespace above the state-fusion nodes' own (theirs is <robot>/fusion): where the
+// robot's topics (sensors, control, sim/faults, initialpose) are.
+ros::NodeHandle robotNamespace(const ros::NodeHandle& fusion_nh);
+
+// Reads a non-negative number parameter; throws std::runtime_error naming it.
+double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback);
+// Reads a required string parameter.
+std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key);
+
+}  // namespace fusion_nodes

@@ -1,0 +1,145 @@
+#include "fusion_nodes/state/logical_sensor.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fusion_nodes {
+using Status = fusion_msgs::SensorStatus;
+
+ros::NodeHandle robotNamespace(const ros::NodeHandle& fusion_nh) {
+  const std::string& ns = fusion_nh.getNamespace();
+  const auto slash = ns.find_last_of('/');
+  ros::NodeHandle robot(slash == std::string::npos || slash == 0 ? "/" : ns.substr(0, slash));
+  // The same queue: in a nodelet, the callbacks stay serialised with the node's own.
+  robot.setCallbackQueue(fusion_nh.getCallbackQueue());
+  return robot;
+}
+
+double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
+  double v = fallback;
+  pnh.param(key, v, fallback);
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw std::runtime_error("parameter " + pnh.resolveName(key) + " must be zero or positive");
+  }
+  return v;
+}
+
+std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key) {
+  std::string v;
+  if (!pnh.getParam(key, v) || v.empty()) {
+    throw std::runtime_error("parameter " + pnh.resolveName(key) + " is required");
+  }
+  return v;
+}
+
+void LogicalSensor::initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
+                               SensorHost* host) {
+  name_ = name;
+  host_ = host;
+  future_tolerance_ = nonNegativeParam(pnh, "future_tolerance", future_tolerance_);
+  sampling_period_ = nonNegativeParam(pnh, "sampling_period", sampling_period_);
+  expected_period_ = nonNegativeParam(pnh, "expected_period", expected_period_);
+  stale_periods_ = nonNegativeParam(pnh, "stale_periods", stale_periods_);
+  if (!pnh.param("enabled", true)) lifecycle_ = Status::LIFECYCLE_REMOVED;  // eliminated at start
+  onInitialize(nh, pnh);
+}
+
+void LogicalSensor::annul() { lifecycle_ = Status::LIFECYCLE_ANNULLED; }
+void LogicalSensor::restore() {
+  lifecycle_ = delivered_ > 0 ? Status::LIFECYCLE_ACTIVE : Status::LIFECYCLE_CREATED;
+}
+void LogicalSensor::eliminate() { lifecycle_ = Status::LIFECYCLE_REMOVED; }
+
+fusion_msgs::SensorStatus LogicalSensor::status(const ros::Time& now) const {
+  Status s;
+  s.header.stamp = now;
+  s.sensor = name_;
+  s.kind = Status::KIND_STATE;
+  s.lifecycle = lifecycle_;
+  const bool stale = expected_period_ > 0.0 && std::isfinite(last_stamp_) &&
+                     now.toSec() - last_stamp_ > stale_periods_ * expected_period_;
+  if (lifecycle_ == Status::LIFECYCLE_ACTIVE && stale) s.lifecycle = Status::LIFECYCLE_FAILED;
+  s.period = sampling_period_ > 0.0 ? sampling_period_ : expected_period_;
+  if (std::isfinite(last_stamp_)) s.last_measurement.fromSec(last_stamp_);
+  s.measurements = static_cast<std::uint32_t>(received_);
+  s.rejected = static_cast<std::uint32_t>(rejected_);
+  switch (s.lifecycle) {
+    case Status::LIFECYCLE_CREATED:
+      s.message = "waiting for the first reading";
+      break;
+    case Status::LIFECYCLE_ACTIVE:
+      s.message = "fused";
+      break;
+    case Status::LIFECYCLE_ANNULLED:
+      s.message = "annulled: readings are not fused";
+      break;
+    case Status::LIFECYCLE_REMOVED:
+      s.message = "eliminated: out of the fusion";
+      break;
+    default:
+      s.message = "no reading for " + std::to_string(stale_periods_) + " expected periods";
+  }
+  return s;
+}
+
+bool LogicalSensor::setSamplingPeriod(double period, std::string* why) {
+  if (!(period >= 0.0) || !std::isfinite(period)) {
+    *why = "the sampling period must be zero (every reading) or positive";
+    return false;
+  }
+  sampling_period_ = period;
+  return true;
+}
+
+bool LogicalSensor::setMode(const std::string& mode, std::string* why) {
+  *why = "sensor " + name_ + " has no operating mode '" + mode + "'";
+  return false;
+}
+
+bool LogicalSensor::setFocus(const std::vector<double>& focus, std::string* why) {
+  (void)focus;
+  *why = "sensor " + name_ + " cannot focus its attention";
+  return false;
+}
+
+void LogicalSensor::reject(const std::string& reason) {
+  ++received_;
+  ++rejected_;
+  ++rejections_[reason];
+}
+
+void LogicalSensor::deliver(const StateReading& reading) {
+  const double now = ros::Time::now().toSec();
+  if (!std::isfinite(reading.stamp) || reading.stamp <= 0.0) {
+    reject("bad stamp");
+    return;
+  }
+  if (reading.stamp > now + future_tolerance_) {
+    reject("future stamp");
+    return;
+  }
+  if (reading.stamp == last_stamp_) {
+    reject("duplicate");
+    return;
+  }
+  if (reading.stamp < last_stamp_) {
+    reject("out of order");
+    return;
+  }
+  ++received_;
+  last_stamp_ = reading.stamp;
+  if (lifecycle_ == Status::LIFECYCLE_ANNULLED || lifecycle_ == Status::LIFECYCLE_REMOVED) {
+    ++annulled_;
+    return;
+  }
+  if (sampling_period_ > 0.0 && reading.stamp - last_used_ < sampling_period_ - 1e-6) {
+    ++skipped_;
+    return;
+  }
+  last_used_ = reading.stamp;
+  lifecycle_ = Status::LIFECYCLE_ACTIVE;
+  ++delivered_;
+  host_->offer(reading);
+}
+
+}  // namespace fusion_nodes

@@ -1,0 +1,134 @@
+#include "state_node_params.h"
+
+#include <XmlRpcValue.h>
+#include <fusion_core/state/state_fusion_config.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+namespace fusion_nodes {
+namespace {
+
+[[noreturn]] void fail(const ros::NodeHandle& pnh, const std::string& key,
+                       const std::string& what) {
+  throw std::runtime_error("parameter " + pnh.resolveName(key) + " " + what);
+}
+
+double positive(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
+  const double v = pnh.param(key, fallback);
+  if (!(v > 0.0) || !std::isfinite(v)) fail(pnh, key, "must be a positive number");
+  return v;
+}
+
+double number(XmlRpc::XmlRpcValue& v) {
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+  throw std::runtime_error("not a number");
+}
+
+std::vector<double> numbers(const ros::NodeHandle& pnh, const std::string& key,
+                            std::size_t size, bool required, std::vector<double> fallback) {
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam(key, list)) {
+    if (required) fail(pnh, key, "is required");
+    return fallback;
+  }
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray ||
+      (size > 0 && static_cast<std::size_t>(list.size()) != size)) {
+    fail(pnh, key, "must be a list of " + std::to_string(size) + " numbers");
+  }
+  std::vector<double> out;
+  try {
+    for (int i = 0; i < list.size(); ++i) out.push_back(number(list[i]));
+  } catch (const std::exception&) {
+    fail(pnh, key, "must hold numbers only");
+  }
+  return out;
+}
+
+std::map<std::string, double> noiseEntries(const ros::NodeHandle& pnh, const std::string& key) {
+  XmlRpc::XmlRpcValue map;
+  std::map<std::string, double> out;
+  if (!pnh.getParam(key, map)) return out;
+  if (map.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    fail(pnh, key, "must map state names (x, y, theta, theta_c, x_e, y_e) to numbers");
+  }
+  static const std::vector<std::string> kStates{"x", "y", "theta", "theta_c", "x_e", "y_e"};
+  for (auto& entry : map) {
+    if (std::find(kStates.begin(), kStates.end(), entry.first) == kStates.end()) {
+      fail(pnh, key + "/" + entry.first, "is not a state (x, y, theta, theta_c, x_e, y_e)");
+    }
+    try {
+      out[entry.first] = number(entry.second);
+    } catch (const std::exception&) {
+      fail(pnh, key + "/" + entry.first, "must be a number");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::string& name) {
+  StateNodeParams p;
+  p.sensor_type = pnh.param<std::string>("sensor/type", "");
+  if (p.sensor_type.empty()) fail(pnh, "sensor/type", "is required (a state_sensor_plugins.xml class)");
+
+  // Filter options shared by every node: fusion_core's state_fusion.yaml format.
+  std::string filter_config;
+  if (!pnh.getParam("filter_config", filter_config) || filter_config.empty()) {
+    fail(pnh, "filter_config", "is required (a fusion_core state_fusion.yaml)");
+  }
+  fusion_core::state::StateFusionConfig core;
+  try {
+    core = fusion_core::state::loadStateFusionConfig(filter_config);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(filter_config + ": " + e.what());
+  }
+  FilterSpec& f = p.filter;
+  f.name = name;
+  f.process = core.process;
+  f.options = core.node;
+  p.cycle_period = core.listen_window;
+  try {
+    f.layout = parseExchangedLayout(pnh.param<std::string>("layout", "thesis_shared"));
+  } catch (const std::invalid_argument& e) {
+    fail(pnh, "layout", e.what());
+  }
+  f.measurement_variance = numbers(pnh, "measurement_variance", 0, true, {});
+  f.process_noise = noiseEntries(pnh, "process_noise");
+  const auto pose = numbers(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
+  const auto variance = numbers(pnh, "initial_variance", 3, false, {1000.0, 1000.0, 1000.0});
+  f.initial_pose = Eigen::Vector3d(pose[0], pose[1], pose[2]);
+  f.initial_covariance = Eigen::Vector3d(variance[0], variance[1], variance[2]).asDiagonal();
+  f.augmented_variance = positive(pnh, "augmented_variance", 1000.0);
+  f.options.assimilate_peers = pnh.param("assimilate_peers", true);
+
+  p.map_frame = pnh.param<std::string>("map_frame", p.map_frame);
+  const std::string control = pnh.param<std::string>("control/type", "increment");
+  if (control == "increment") {
+    p.control_source = ControlSource::kIncrement;
+  } else if (control == "twist") {
+    p.control_source = ControlSource::kTwist;
+  } else if (control == "odometry") {
+    p.control_source = ControlSource::kOdometry;
+  } else if (control == "none") {
+    p.control_source = ControlSource::kNone;
+  } else {
+    fail(pnh, "control/type", "must be increment, twist, odometry or none (got '" + control + "')");
+  }
+  p.control_topic = pnh.param<std::string>("control/topic", p.control_topic);
+  p.contributions_topic = pnh.param<std::string>("contributions_topic", p.contributions_topic);
+  p.estimates_topic = pnh.param<std::string>("estimates_topic", p.estimates_topic);
+  p.faults_topic = pnh.param<std::string>("faults_topic", p.faults_topic);
+  p.link_name = pnh.param<std::string>("link_name", "");
+  p.peer_timeout = positive(pnh, "peer_timeout", p.peer_timeout);
+  p.sensor_timeout = positive(pnh, "sensor_timeout", p.sensor_timeout);
+  p.diagnostic_period = positive(pnh, "diagnostic_period", p.diagnostic_period);
+  return p;
+}
+
+}  // namespace fusion_nodes

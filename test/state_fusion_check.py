@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""The state fusion on the simulated robot (test/state_fusion_sim.test): the fused pose
+(fusion/pose, from the best-estimate selector) against the simulator's ground truth
+(sim/ground_truth) over a short mission run faster than real time, with one sensor annulled
+and restored at run time through its node's command service.
+
+Checks:
+  - the selector publishes at (nearly) its rate;
+  - after ~settle s, the position error stays below ~position_bound (m) and the heading
+    error below ~heading_bound_deg, also while the sensor is annulled;
+  - while annulled, the sensor's node sends no contribution and reports STATUS_NO_SENSOR;
+    after restoring, it sends again;
+  - the per-pair accounting (~accounting of a node) counts every peer, with validated data;
+  - the map -> odom transform makes map -> base_link the fused pose.
+The simulator starts paused; this node unpauses it once the nodes are up.
+"""
+import bisect
+import math
+import unittest
+
+import rospy
+import rostest
+import tf2_ros
+from fusion_msgs.msg import InformationContribution, NodeEstimate, SensorStatus
+from fusion_msgs.srv import GetAccounting, SensorCommand, SensorCommandRequest
+from geometry_msgs.msg import PoseWithCovarianceStamped
+from nav_msgs.msg import Odometry
+from std_srvs.srv import Empty
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class StateFusionOnTheSimulator(unittest.TestCase):
+    def setUp(self):
+        self.duration = rospy.get_param('~duration', 60.0)
+        self.settle = rospy.get_param('~settle', 5.0)
+        self.position_bound = rospy.get_param('~position_bound', 0.3)
+        self.heading_bound = math.radians(rospy.get_param('~heading_bound_deg', 6.0))
+        self.sensor = rospy.get_param('~annulled_sensor', 'beacons')
+        self.annul_at = rospy.get_param('~annul_at', 25.0)
+        self.restore_at = rospy.get_param('~restore_at', 40.0)
+        self.rate = rospy.get_param('~selector_rate', 20.0)
+        self.nodes = rospy.get_param('~nodes', ['odometry', 'compass', 'beacons'])
+
+        self.truth_t, self.truth = [], []
+        self.poses = []
+        self.contributions = {}  # sender -> list of receive times (sim)
+        self.statuses = {}       # node -> list of (time, status)
+        rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=200)
+        rospy.Subscriber('fusion/pose', PoseWithCovarianceStamped, self.poses.append,
+                         queue_size=200)
+        rospy.Subscriber('fusion/contributions', InformationContribution, self.on_contribution,
+                         queue_size=500)
+        rospy.Subscriber('fusion/estimates', NodeEstimate, self.on_estimate, queue_size=500)
+        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+
+    def on_truth(self, msg):
+        self.truth_t.append(msg.header.stamp.to_sec())
+        p = msg.pose.pose
+        self.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
+
+    def on_contribution(self, msg):
+        self.contributions.setdefault(msg.sender, []).append(msg.header.stamp.to_sec())
+
+    def on_estimate(self, msg):
+        self.statuses.setdefault(msg.node, []).append((msg.header.stamp.to_sec(), msg.status))
+
+    def truth_at(self, t):
+        i = bisect.bisect_left(self.truth_t, t)
+        best = None
+        for j in (i - 1, i):
+            if 0 <= j < len(self.truth_t) and abs(self.truth_t[j] - t) < 0.06:
+                if best is None or abs(self.truth_t[j] - t) < abs(self.truth_t[best] - t):
+                    best = j
+        return None if best is None else self.truth[best]
+
+    def command(self, command):
+        name = 'fusion/%s/command' % self.sensor
+        rospy.wait_for_service(name, 10.0)
+        res = rospy.ServiceProxy(name, SensorCommand)(SensorCommandRequest(command=command))
+        self.assertTrue(res.success, res.message)
+        return res
+
+    def test_fused_pose_follows_the_truth_with_a_sensor_annulled_and_restored(self):
+        for node in self.nodes:
+            rospy.wait_for_service('fusion/%s/accounting' % node, 60.0)
+        rospy.wait_for_service('sim/unpause', 30.0)
+        rospy.ServiceProxy('sim/unpause', Empty)()
+
+        while rospy.Time.now().to_sec() < self.annul_at and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        res = self.command(SensorCommandRequest.ANNUL)
+        self.assertEqual(res.lifecycle, SensorStatus.LIFECYCLE_ANNULLED)
+        annulled = rospy.Time.now().to_sec()
+        while rospy.Time.now().to_sec() < self.restore_at and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        self.command(SensorCommandRequest.ENABLE)
+        restored = rospy.Time.now().to_sec()
+        while rospy.Time.now().to_sec() < self.duration and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        end = rospy.Time.now().to_sec()
+
+        # map -> base_link through the published map -> odom and the odometry's odom -> base_link.
+        tf_pose = None
+        try:
+            t = self.tf_buffer.lookup_transform('map', 'base_link', rospy.Time(0), rospy.Duration(2.0))
+            tf_pose = (t.transform.translation.x, t.transform.translation.y,
+                       yaw_of(t.transform.rotation), t.header.stamp.to_sec())
+        except Exception as e:  # noqa: BLE001, reported below
+            rospy.logerr('no map -> base_link: %s', e)
+
+        accounting = rospy.ServiceProxy('fusion/compass/accounting', GetAccounting)().accounting
+
+        # The selector's rate.
+        stamps = sorted(p.header.stamp.to_sec() for p in self.poses)
+        self.assertGreater(len(stamps), 0, 'no fused pose published')
+        achieved = len(stamps) / (stamps[-1] - stamps[0])
+        self.assertGreater(achieved, 0.8 * self.rate, 'selector rate %.1f Hz' % achieved)
+
+        # The error against the truth.
+        worst_xy, worst_yaw, n = 0.0, 0.0, 0
+        sum_sq = 0.0
+        for p in self.poses:
+            t = p.header.stamp.to_sec()
+            if t < self.settle:
+                continue
+            truth = self.truth_at(t)
+            if truth is None:
+                continue
+            q = p.pose.pose
+            exy = math.hypot(q.position.x - truth[0], q.position.y - truth[1])
+            eyaw = abs(wrap(yaw_of(q.orientation) - truth[2]))
+            worst_xy, worst_yaw = max(worst_xy, exy), max(worst_yaw, eyaw)
+            sum_sq += exy * exy
+            n += 1
+        self.assertGreater(n, 0.5 * self.rate * (end - self.settle), 'too few poses matched the truth')
+        rospy.loginfo('fused pose over %d poses: position RMS %.3f m, max %.3f m; heading max %.2f deg',
+                      n, math.sqrt(sum_sq / n), worst_xy, math.degrees(worst_yaw))
+        self.assertLess(worst_xy, self.position_bound, 'position error %.3f m' % worst_xy)
+        self.assertLess(worst_yaw, self.heading_bound,
+                        'heading error %.2f deg' % math.degrees(worst_yaw))
+
+        # The annulled sensor: silent while annulled, its node on its peers only; back after.
+        sent = self.contributions.get(self.sensor, [])
+        self.assertTrue(any(t < annulled for t in sent), 'no contribution before annulling')
+        during = [t for t in sent if annulled + 0.5 < t < restored]
+        self.assertEqual(during, [], 'contributions while annulled')
+        self.assertTrue(any(t > restored for t in sent), 'no contribution after restoring')
+        statuses = [s for t, s in self.statuses.get(self.sensor, []) if annulled + 0.5 < t < restored]
+        self.assertIn(NodeEstimate.STATUS_NO_SENSOR, statuses)
+
+        # The per-pair accounting of one receiver.
+        senders = {p.sender: p for p in accounting.peers}
+        for node in self.nodes:
+            if node == 'compass':
+                continue
+            self.assertIn(node, senders)
+            self.assertGreater(senders[node].validated, 0, node)
+            self.assertEqual(senders[node].wrong_layout, 0)
+        self.assertGreater(accounting.validated, 0)
+
+        # tf agrees with the fused pose (REP-105 map -> odom -> base_link).
+        self.assertIsNotNone(tf_pose, 'no map -> base_link transform')
+        truth = self.truth_at(tf_pose[3])
+        if truth is not None:
+            self.assertLess(math.hypot(tf_pose[0] - truth[0], tf_pose[1] - truth[1]),
+                            self.position_bound)
+
+
+if __name__ == '__main__':
+    rospy.init_node('state_fusion_check')
+    rostest.rosrun('fusion_bringup', 'state_fusion_sim', StateFusionOnTheSimulator)
