@@ -170,10 +170,11 @@ TEST(FusionMsgs, NodeAccountingKeepsEveryPair) {
 // of these definitions must be deliberate (update the sums here and docs/INTERFACES.md).
 TEST(FusionMsgs, StateFusionDefinitionsArePinned) {
   EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::InformationContribution>(),
-               "INFORMATION_CONTRIBUTION_MD5");
-  EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeEstimate>(), "NODE_ESTIMATE_MD5");
+               "bfde56b87440a3500f90c8d6b1e725ef");
+  EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeEstimate>(),
+               "9d646d211345d4fb7aca8be2e061ec90");
   EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeAccounting>(),
-               "NODE_ACCOUNTING_MD5");
+               "26b12439ef69ed036ab20f628e55e690");
 }
 
 TEST(FusionMsgs, SetPoseCarriesAStampedPose) {

@@ -39,7 +39,8 @@ namespace {
 struct SelectorParams {
   double max_age = 1.0;  // s
   double rate = 20.0;    // Hz
-  fusion_core::state::EstimateSelection rule = fusion_core::state::EstimateSelection::kMinDeterminant;
+  fusion_core::state::EstimateSelection rule =
+      fusion_core::state::EstimateSelection::kMinDeterminant;
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
@@ -109,8 +110,8 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
     odometry_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
     // Where rviz's "2D Pose Estimate" goes, and where every node listens.
-    initial_pose_pub_ = robotNamespace(nh).advertise<geometry_msgs::PoseWithCovarianceStamped>(
-        "initialpose", 5);
+    initial_pose_pub_ =
+        robotNamespace(nh).advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 5);
     reset_pub_ = nh.advertise<std_msgs::Empty>("reset", 5);
     estimate_sub_ = nh.subscribe("estimates", 50, &BestEstimateSelectorNodelet::onEstimate, this);
     set_pose_srv_ = pnh.advertiseService("set_pose", &BestEstimateSelectorNodelet::onSetPose, this);
@@ -191,7 +192,8 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
     } catch (const tf2::TransformException&) {
       try {
         // Not yet (or no longer) buffered at that instant: the latest one.
-        odom_base = tf_buffer_->lookupTransform(params_.odom_frame, params_.base_frame, ros::Time(0));
+        odom_base =
+            tf_buffer_->lookupTransform(params_.odom_frame, params_.base_frame, ros::Time(0));
         ++tf_latest_used_;
       } catch (const tf2::TransformException& e) {
         ++tf_failures_;

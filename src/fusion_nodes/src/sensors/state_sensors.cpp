@@ -1,6 +1,7 @@
 // The state logical sensors (pluginlib, state_sensor_plugins.xml): each subscribes to one
 // message type, converts it with reading_conversions.h and delivers readings of one
-// measurement model. Parameters under the node's ~sensor namespace (config/state_fusion_nodes.yaml).
+// measurement model. Parameters under the node's ~sensor namespace
+// (config/state_fusion_nodes.yaml).
 #include <fusion_msgs/BeaconRange.h>
 #include <fusion_msgs/OdometryIncrement.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -55,8 +56,8 @@ class ImuYawSensor : public LogicalSensor {
     model_ = modelParam(pnh, "compass", {MeasurementModel::kCompass, MeasurementModel::kYaw});
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     use_tf_ = pnh.param("use_tf", true);
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "compass/imu"), 20,
-                        &ImuYawSensor::onImu, this);
+    sub_ = nh.subscribe(pnh.param<std::string>("topic", "compass/imu"), 20, &ImuYawSensor::onImu,
+                        this);
   }
 
   void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -167,8 +168,8 @@ class PoseSensor : public LogicalSensor {
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     model_ = modelParam(pnh, "pose", {MeasurementModel::kPose, MeasurementModel::kPosition});
     map_frame_ = pnh.param<std::string>("map_frame", "map");
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "pose_source"), 20, &PoseSensor::onPose,
-                        this);
+    sub_ =
+        nh.subscribe(pnh.param<std::string>("topic", "pose_source"), 20, &PoseSensor::onPose, this);
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {

@@ -32,6 +32,30 @@ std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key) {
   return v;
 }
 
+StampCheck checkStamp(double stamp, double now, double previous, double future_tolerance) {
+  if (!std::isfinite(stamp) || stamp <= 0.0) return StampCheck::kBad;
+  if (stamp > now + future_tolerance) return StampCheck::kFuture;
+  if (stamp == previous) return StampCheck::kDuplicate;
+  if (stamp < previous) return StampCheck::kOutOfOrder;
+  return StampCheck::kOk;
+}
+
+const char* stampRejection(StampCheck check) {
+  switch (check) {
+    case StampCheck::kBad:
+      return "bad stamp";
+    case StampCheck::kFuture:
+      return "future stamp";
+    case StampCheck::kDuplicate:
+      return "duplicate";
+    case StampCheck::kOutOfOrder:
+      return "out of order";
+    case StampCheck::kOk:
+      break;
+  }
+  return "";
+}
+
 void LogicalSensor::initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
                                SensorHost* host) {
   name_ = name;
@@ -109,21 +133,10 @@ void LogicalSensor::reject(const std::string& reason) {
 }
 
 void LogicalSensor::deliver(const StateReading& reading) {
-  const double now = ros::Time::now().toSec();
-  if (!std::isfinite(reading.stamp) || reading.stamp <= 0.0) {
-    reject("bad stamp");
-    return;
-  }
-  if (reading.stamp > now + future_tolerance_) {
-    reject("future stamp");
-    return;
-  }
-  if (reading.stamp == last_stamp_) {
-    reject("duplicate");
-    return;
-  }
-  if (reading.stamp < last_stamp_) {
-    reject("out of order");
+  const StampCheck check =
+      checkStamp(reading.stamp, ros::Time::now().toSec(), last_stamp_, future_tolerance_);
+  if (check != StampCheck::kOk) {
+    reject(stampRejection(check));
     return;
   }
   ++received_;

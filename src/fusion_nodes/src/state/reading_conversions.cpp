@@ -46,9 +46,11 @@ double imuYawVariance(const sensor_msgs::Imu& imu) {
 
 std::optional<PlanarMeasurement> planarFromPose(const geometry_msgs::PoseWithCovariance& pose) {
   const auto& p = pose.pose;
-  const double norm = std::sqrt(p.orientation.x * p.orientation.x + p.orientation.y * p.orientation.y +
-                                p.orientation.z * p.orientation.z + p.orientation.w * p.orientation.w);
-  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) || std::fabs(norm - 1.0) > 1e-3) {
+  const double norm =
+      std::sqrt(p.orientation.x * p.orientation.x + p.orientation.y * p.orientation.y +
+                p.orientation.z * p.orientation.z + p.orientation.w * p.orientation.w);
+  if (!std::isfinite(p.position.x) || !std::isfinite(p.position.y) ||
+      std::fabs(norm - 1.0) > 1e-3) {
     return std::nullopt;
   }
   PlanarMeasurement m;

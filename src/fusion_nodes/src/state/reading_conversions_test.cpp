@@ -1,5 +1,7 @@
 #include "fusion_nodes/state/reading_conversions.h"
 
+#include "fusion_nodes/state/logical_sensor.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -169,6 +171,18 @@ TEST(Controls, FromAnIncrementAndFromATwist) {
   t.linear.x = 0.3;
   t.angular.z = std::nan("");
   EXPECT_FALSE(controlFromTwist(t));
+}
+
+TEST(TimeSync, FutureDuplicateAndOutOfOrderStampsAreRejected) {
+  const double now = 100.0;
+  EXPECT_EQ(checkStamp(99.0, now, 98.0, 0.1), StampCheck::kOk);
+  EXPECT_EQ(checkStamp(100.05, now, 98.0, 0.1), StampCheck::kOk);  // within the tolerance
+  EXPECT_EQ(checkStamp(100.2, now, 98.0, 0.1), StampCheck::kFuture);
+  EXPECT_EQ(checkStamp(98.0, now, 98.0, 0.1), StampCheck::kDuplicate);
+  EXPECT_EQ(checkStamp(97.0, now, 98.0, 0.1), StampCheck::kOutOfOrder);
+  EXPECT_EQ(checkStamp(0.0, now, -1e300, 0.1), StampCheck::kBad);
+  EXPECT_EQ(checkStamp(std::nan(""), now, 98.0, 0.1), StampCheck::kBad);
+  EXPECT_EQ(std::string(stampRejection(StampCheck::kFuture)), "future stamp");
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
     imu->assimilate();
     const auto a = beacons->estimate();
     const auto b = imu->estimate();
-    EXPECT_TRUE(b.mean.isApprox(a.mean, 1e-9)) << b.mean.transpose() << " vs " << a.mean.transpose();
+    EXPECT_TRUE(b.mean.isApprox(a.mean, 1e-9))
+        << b.mean.transpose() << " vs " << a.mean.transpose();
     EXPECT_TRUE(b.covariance.isApprox(a.covariance, 1e-9));
     EXPECT_LT(b.covariance(0, 0), 0.5);  // it did learn something
 
@@ -74,7 +75,8 @@ TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
 
 TEST(StateFilter, AContributionOfAnotherLayoutIsRefusedAndCounted) {
   auto shared = makeStateFilter(spec("beacons", MeasurementModel::kPose));
-  auto common = makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
+  auto common =
+      makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
   shared->reset(1.0);
   common->reset(1.0);
   fusion_msgs::InformationContribution msg;
@@ -175,7 +177,8 @@ TEST(StateFilter, SpecErrorsNameTheProblem) {
 }
 
 TEST(StateFilter, LayoutsCarryTheirAugmentedStates) {
-  auto compass = makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
+  auto compass =
+      makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
   const auto names = compass->stateNames();
   ASSERT_EQ(names.size(), 4u);
   EXPECT_EQ(names[3], "theta_c");

@@ -60,29 +60,28 @@ StateFusionNode::StateFusionNode(ros::NodeHandle nh, ros::NodeHandle pnh, const 
   accounting_pub_ = nh.advertise<fusion_msgs::NodeAccounting>("accounting", 10);
   status_pub_ = nh.advertise<Lifecycle>("sensor_status", 10, true);
   // Own contributions come back on the same topic and are skipped by sender name.
-  contribution_sub_ = nh.subscribe(params_.contributions_topic, 100,
-                                   &StateFusionNode::onContribution, this,
-                                   ros::TransportHints().tcpNoDelay());
+  contribution_sub_ =
+      nh.subscribe(params_.contributions_topic, 100, &StateFusionNode::onContribution, this,
+                   ros::TransportHints().tcpNoDelay());
   subscribeControl(robot_nh);
-  initial_pose_sub_ =
-      robot_nh.subscribe("initialpose", 5, &StateFusionNode::onInitialPose, this);
+  initial_pose_sub_ = robot_nh.subscribe("initialpose", 5, &StateFusionNode::onInitialPose, this);
   reset_sub_ = nh.subscribe("reset", 5, &StateFusionNode::onReset, this);
   if (!params_.link_name.empty()) {
     faults_sub_ = robot_nh.subscribe(params_.faults_topic, 5, &StateFusionNode::onFaults, this);
   }
   command_srv_ = pnh.advertiseService("command", &StateFusionNode::onCommand, this);
   accounting_srv_ = pnh.advertiseService("accounting", &StateFusionNode::onAccounting, this);
-  cycle_timer_ = nh.createTimer(ros::Duration(params_.cycle_period), &StateFusionNode::onCycle,
-                                this);
+  cycle_timer_ =
+      nh.createTimer(ros::Duration(params_.cycle_period), &StateFusionNode::onCycle, this);
 
   diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, name);
   diagnostics_->setHardwareID("state_fusion");
   diagnostics_->add("state fusion node " + name_, this, &StateFusionNode::diagnose);
-  diagnostics_timer_ = nh.createTimer(ros::Duration(params_.diagnostic_period),
-                                      [this](const ros::TimerEvent&) {
-                                        diagnostics_->update();
-                                        accounting_pub_.publish(accounting(ros::Time::now()));
-                                      });
+  diagnostics_timer_ =
+      nh.createTimer(ros::Duration(params_.diagnostic_period), [this](const ros::TimerEvent&) {
+        diagnostics_->update();
+        accounting_pub_.publish(accounting(ros::Time::now()));
+      });
   publishStatus();
 }
 
@@ -180,11 +179,11 @@ void StateFusionNode::onContribution(const fusion_msgs::InformationContribution:
       break;
     case ReceiveOutcome::kWrongLayout:
       ++counts_.wrong_layout;
-      ROS_WARN_THROTTLE(5.0, "%s: contribution from '%s' with layout '%s' (n = %d) refused: "
-                                  "this node exchanges '%s' (n = %d)",
-                                  name_.c_str(), msg->sender.c_str(), msg->layout.c_str(),
-                                  msg->state_dim, layoutName(params_.filter.layout),
-                                  filter_->exchangedDim());
+      ROS_WARN_THROTTLE(5.0,
+                        "%s: contribution from '%s' with layout '%s' (n = %d) refused: "
+                        "this node exchanges '%s' (n = %d)",
+                        name_.c_str(), msg->sender.c_str(), msg->layout.c_str(), msg->state_dim,
+                        layoutName(params_.filter.layout), filter_->exchangedDim());
       break;
     case ReceiveOutcome::kMalformed:
       ++counts_.malformed;
@@ -238,9 +237,10 @@ void StateFusionNode::publishEstimate(const ros::Time& now) {
     for (int c = 0; c < P.cols(); ++c) msg.state_covariance[r * P.cols() + c] = P(r, c);
   }
   if (!healthy) {
-    ROS_ERROR_THROTTLE(5.0, "%s: covariance not positive definite or estimate not finite; "
-                                 "call reset or set pose",
-                                 name_.c_str());
+    ROS_ERROR_THROTTLE(5.0,
+                       "%s: covariance not positive definite or estimate not finite; "
+                       "call reset or set pose",
+                       name_.c_str());
   }
   estimate_pub_.publish(msg);
 }
@@ -254,24 +254,25 @@ void StateFusionNode::publishStatus() {
 
 void StateFusionNode::onInitialPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   if (!msg->header.frame_id.empty() && msg->header.frame_id != params_.map_frame) {
-    ROS_WARN("%s: initial pose in frame '%s' ignored (expected '%s')",
-                       name_.c_str(), msg->header.frame_id.c_str(), params_.map_frame.c_str());
+    ROS_WARN("%s: initial pose in frame '%s' ignored (expected '%s')", name_.c_str(),
+             msg->header.frame_id.c_str(), params_.map_frame.c_str());
     return;
   }
   const auto m = planarFromPose(msg->pose);
   if (!m || !covarianceHealthy(m->covariance)) {
-    ROS_WARN("%s: initial pose ignored: not finite, or its x, y, yaw covariance is not "
-                       "positive definite",
-                       name_.c_str());
+    ROS_WARN(
+        "%s: initial pose ignored: not finite, or its x, y, yaw covariance is not "
+        "positive definite",
+        name_.c_str());
     return;
   }
-  const double stamp = msg->header.stamp.isZero() ? ros::Time::now().toSec()
-                                                  : msg->header.stamp.toSec();
+  const double stamp =
+      msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
   buildFilter(m->pose, m->covariance, stamp);
   sensor_->poseReset(m->pose);
   ++counts_.pose_resets;
-  ROS_INFO("%s: pose set to (%.3f, %.3f, %.3f)", name_.c_str(),
-                     m->pose.x(), m->pose.y(), m->pose.z());
+  ROS_INFO("%s: pose set to (%.3f, %.3f, %.3f)", name_.c_str(), m->pose.x(), m->pose.y(),
+           m->pose.z());
 }
 
 void StateFusionNode::onReset(const std_msgs::Empty::ConstPtr&) {
@@ -413,7 +414,8 @@ void StateFusionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("readings skipped (sampling period)", sensor_->skipped());
   status.add("readings while annulled", sensor_->annulledReadings());
   for (const auto& r : sensor_->rejections()) status.add("rejected: " + r.first, r.second);
-  for (int o = 0; o < 5; ++o) status.add(std::string("own ") + outcomeName(o), counts_.own_outcomes[o]);
+  for (int o = 0; o < 5; ++o)
+    status.add(std::string("own ") + outcomeName(o), counts_.own_outcomes[o]);
   status.add("last NIS", filter_->stats().last_nis);
   status.add("contributions sent", counts_.sent);
   status.add("peer contributions: wrong layout", counts_.wrong_layout);

@@ -73,7 +73,8 @@ class StateFusionNode : public SensorHost {
   void onFaults(const fusion_msgs::FaultState::ConstPtr& msg);
   bool onCommand(fusion_msgs::SensorCommand::Request& req,
                  fusion_msgs::SensorCommand::Response& res);
-  bool onAccounting(fusion_msgs::GetAccounting::Request&, fusion_msgs::GetAccounting::Response& res);
+  bool onAccounting(fusion_msgs::GetAccounting::Request&,
+                    fusion_msgs::GetAccounting::Response& res);
   fusion_msgs::NodeAccounting accounting(const ros::Time& now) const;
   void publishEstimate(const ros::Time& now);
   void publishStatus();

@@ -29,8 +29,8 @@ double number(XmlRpc::XmlRpcValue& v) {
   throw std::runtime_error("not a number");
 }
 
-std::vector<double> numbers(const ros::NodeHandle& pnh, const std::string& key,
-                            std::size_t size, bool required, std::vector<double> fallback) {
+std::vector<double> numbers(const ros::NodeHandle& pnh, const std::string& key, std::size_t size,
+                            bool required, std::vector<double> fallback) {
   XmlRpc::XmlRpcValue list;
   if (!pnh.getParam(key, list)) {
     if (required) fail(pnh, key, "is required");
@@ -75,7 +75,8 @@ std::map<std::string, double> noiseEntries(const ros::NodeHandle& pnh, const std
 StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::string& name) {
   StateNodeParams p;
   p.sensor_type = pnh.param<std::string>("sensor/type", "");
-  if (p.sensor_type.empty()) fail(pnh, "sensor/type", "is required (a state_sensor_plugins.xml class)");
+  if (p.sensor_type.empty())
+    fail(pnh, "sensor/type", "is required (a state_sensor_plugins.xml class)");
 
   // Filter options shared by every node: fusion_core's state_fusion.yaml format.
   std::string filter_config;

@@ -23,9 +23,9 @@ struct StateNodeParams {
   std::string contributions_topic = "contributions";
   std::string estimates_topic = "estimates";
   std::string faults_topic = "sim/faults";
-  std::string link_name;         // this node's link in sim/faults (empty: links are ignored)
-  double peer_timeout = 2.0;     // s without a peer contribution: STATUS_ISOLATED
-  double sensor_timeout = 5.0;   // s without an own reading: STATUS_NO_SENSOR
+  std::string link_name;           // this node's link in sim/faults (empty: links are ignored)
+  double peer_timeout = 2.0;       // s without a peer contribution: STATUS_ISOLATED
+  double sensor_timeout = 5.0;     // s without an own reading: STATUS_NO_SENSOR
   double diagnostic_period = 1.0;  // s
 };
 

@@ -41,6 +41,12 @@ struct StateReading {
   fusion_core::state::MeasurementMatrix covariance;
 };
 
+// Time synchronisation of one reading against the common clock and the sensor's previous one.
+enum class StampCheck { kOk, kBad, kFuture, kDuplicate, kOutOfOrder };
+StampCheck checkStamp(double stamp, double now, double previous, double future_tolerance);
+// The rejection reason counted for a check that failed ("future stamp", ...).
+const char* stampRejection(StampCheck check);
+
 // What the node offers its logical sensor.
 class SensorHost {
  public:
@@ -69,8 +75,10 @@ class LogicalSensor {
   void restore();
   void eliminate();
   std::uint8_t lifecycle() const { return lifecycle_; }
-  bool active() const { return lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE ||
-                               lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED; }
+  bool active() const {
+    return lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE ||
+           lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
+  }
 
   fusion_msgs::SensorStatus status(const ros::Time& now) const;
   // Rejections by reason (time sync, conversion), for /diagnostics.

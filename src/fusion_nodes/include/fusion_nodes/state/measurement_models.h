@@ -14,8 +14,7 @@ struct YawObservation {
   static constexpr int N = Layout::kDim;
   static constexpr int M = 1;
   static constexpr unsigned kAngularRows = 1u;
-  void evaluate(const fusion_core::state::StateVector<N>& x,
-                fusion_core::state::Measurement<M>& h,
+  void evaluate(const fusion_core::state::StateVector<N>& x, fusion_core::state::Measurement<M>& h,
                 fusion_core::state::Jacobian<M, N>& H) const {
     h(0) = x(fusion_core::state::kTheta);
     H.setZero();
@@ -29,8 +28,7 @@ struct PositionObservation {
   static constexpr int N = Layout::kDim;
   static constexpr int M = 2;
   static constexpr unsigned kAngularRows = 0u;
-  void evaluate(const fusion_core::state::StateVector<N>& x,
-                fusion_core::state::Measurement<M>& h,
+  void evaluate(const fusion_core::state::StateVector<N>& x, fusion_core::state::Measurement<M>& h,
                 fusion_core::state::Jacobian<M, N>& H) const {
     h = x.template head<2>();
     H.setZero();

@@ -54,7 +54,7 @@ struct FilterSpec {
   // ignored.
   std::map<std::string, double> process_noise;
   std::vector<double> measurement_variance;  // diagonal of R, measurementDim(model) values
-  fusion_core::state::BeaconGeometry beacon_geometry;  // kBeaconRanges only
+  fusion_core::state::BeaconGeometry beacon_geometry;      // kBeaconRanges only
   Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();  // x, y, theta
   Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity() * 1000.0;
   double augmented_variance = 1000.0;  // initial variance of theta_c, x_e, y_e
@@ -65,11 +65,11 @@ void checkFilterSpec(const FilterSpec& spec);
 
 enum class ReceiveOutcome {
   kQueued,
-  kOwn,          // our own contribution coming back over the topic
-  kWrongLayout,  // another layout name or state dimension
-  kMalformed,    // inconsistent sizes, non-finite values
-  kTooManyPeers, // more senders than fusion_core's kMaxNodes - 1
-  kOverflow,     // the core's queue was full
+  kOwn,           // our own contribution coming back over the topic
+  kWrongLayout,   // another layout name or state dimension
+  kMalformed,     // inconsistent sizes, non-finite values
+  kTooManyPeers,  // more senders than fusion_core's kMaxNodes - 1
+  kOverflow,      // the core's queue was full
 };
 
 // A peer's accounting: the core's counters plus what was refused before the core.
