@@ -38,8 +38,8 @@
     <param name="beacons/sensor/beacons_file" value="$(arg beacons_file)"/>
     <param name="beacons/sensor/robot_description_file" value="$(arg robot_description_file)"/>
 
-    <node pkg="nodelet" type="nodelet" name="best_estimate_selector"
-          args="load fusion_nodes/BestEstimateSelector /$(arg manager)" output="screen">
+    <node pkg="nodelet" type="nodelet" name="best_estimate_selector" output="screen"
+          args="$(eval ('load fusion_nodes/BestEstimateSelector /' + manager) if as_nodelets else 'standalone fusion_nodes/BestEstimateSelector')">
       <rosparam command="load" file="$(arg selector_config)"/>
       <param name="rate" value="$(arg selector_rate)"/>
       <param name="publish_map_tf" value="$(arg publish_map_tf)"/>

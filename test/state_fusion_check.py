@@ -6,8 +6,12 @@ and restored at run time through its node's command service.
 
 Checks:
   - the selector publishes at (nearly) its rate;
-  - after ~settle s, the position error stays below ~position_bound (m) and the heading
-    error below ~heading_bound_deg, also while the sensor is annulled;
+  - after ~settle s, with every sensor fused, the position error stays below ~position_bound
+    (m) and the heading error below ~heading_bound_deg; while the sensor is annulled and for
+    ~recovery s after it is restored, below ~annulled_position_bound and
+    ~annulled_heading_bound_deg (the others dead-reckon); it reconverges after;
+  - the errors are consistent with the published covariance: the position error is below 3
+    sigma for at least 95 % of the poses;
   - while annulled, the sensor's node sends no contribution and reports STATUS_NO_SENSOR;
     after restoring, it sends again;
   - the per-pair accounting (~accounting of a node) counts every peer, with validated data;
@@ -46,6 +50,10 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         self.annul_at = rospy.get_param('~annul_at', 25.0)
         self.restore_at = rospy.get_param('~restore_at', 40.0)
         self.rate = rospy.get_param('~selector_rate', 20.0)
+        self.recovery = rospy.get_param('~recovery', 3.0)
+        self.annulled_position_bound = rospy.get_param('~annulled_position_bound', 0.6)
+        self.annulled_heading_bound = math.radians(
+            rospy.get_param('~annulled_heading_bound_deg', 10.0))
         self.nodes = rospy.get_param('~nodes', ['odometry', 'compass', 'beacons'])
 
         self.truth_t, self.truth = [], []
@@ -124,28 +132,38 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         achieved = len(stamps) / (stamps[-1] - stamps[0])
         self.assertGreater(achieved, 0.8 * self.rate, 'selector rate %.1f Hz' % achieved)
 
-        # The error against the truth.
-        worst_xy, worst_yaw, n = 0.0, 0.0, 0
-        sum_sq = 0.0
+        # The error against the truth, with every sensor and with one annulled.
+        errors = {True: [], False: []}  # all sensors fused -> [(position, heading, sigma)]
         for p in self.poses:
             t = p.header.stamp.to_sec()
-            if t < self.settle:
-                continue
             truth = self.truth_at(t)
-            if truth is None:
+            if t < self.settle or truth is None:
                 continue
             q = p.pose.pose
             exy = math.hypot(q.position.x - truth[0], q.position.y - truth[1])
             eyaw = abs(wrap(yaw_of(q.orientation) - truth[2]))
-            worst_xy, worst_yaw = max(worst_xy, exy), max(worst_yaw, eyaw)
-            sum_sq += exy * exy
-            n += 1
+            sigma = math.sqrt(p.pose.covariance[0] + p.pose.covariance[7])
+            all_fused = not (annulled <= t <= restored + self.recovery)
+            errors[all_fused].append((exy, eyaw, sigma))
+        n = len(errors[True]) + len(errors[False])
         self.assertGreater(n, 0.5 * self.rate * (end - self.settle), 'too few poses matched the truth')
-        rospy.loginfo('fused pose over %d poses: position RMS %.3f m, max %.3f m; heading max %.2f deg',
-                      n, math.sqrt(sum_sq / n), worst_xy, math.degrees(worst_yaw))
-        self.assertLess(worst_xy, self.position_bound, 'position error %.3f m' % worst_xy)
-        self.assertLess(worst_yaw, self.heading_bound,
-                        'heading error %.2f deg' % math.degrees(worst_yaw))
+        for all_fused, xy_bound, yaw_bound in (
+                (True, self.position_bound, self.heading_bound),
+                (False, self.annulled_position_bound, self.annulled_heading_bound)):
+            e = errors[all_fused]
+            self.assertGreater(len(e), 0)
+            worst_xy = max(x[0] for x in e)
+            worst_yaw = max(x[1] for x in e)
+            label = 'all sensors' if all_fused else '%s annulled' % self.sensor
+            rospy.loginfo('%s: %d poses, position RMS %.3f m, max %.3f m; heading max %.2f deg',
+                          label, len(e), math.sqrt(sum(x[0] ** 2 for x in e) / len(e)), worst_xy,
+                          math.degrees(worst_yaw))
+            self.assertLess(worst_xy, xy_bound, '%s: position error %.3f m' % (label, worst_xy))
+            self.assertLess(worst_yaw, yaw_bound,
+                            '%s: heading error %.2f deg' % (label, math.degrees(worst_yaw)))
+        within = [x for e in errors.values() for x in e if x[0] < 3.0 * x[2]]
+        self.assertGreaterEqual(len(within), 0.95 * n,
+                                'position error beyond 3 sigma for %d of %d poses' % (n - len(within), n))
 
         # The annulled sensor: silent while annulled, its node on its peers only; back after.
         sent = self.contributions.get(self.sensor, [])

@@ -18,7 +18,8 @@
 #                          life cycle FAILED. Default 1.0.
 #   sensor/stale_periods   default 5.
 #   sensor/future_tolerance s, a reading stamped later than now + this is rejected (time
-#                          synchronisation). Default 0.1.
+#                          synchronisation). Default 0.1; 0.5 below: under a simulated clock 10
+#                          times faster than the wall, 10 ms of delivery delay is 0.1 s.
 #   sensor/enabled         false: eliminated at start (SensorCommand ENABLE brings it in). Default true.
 #   layout                 exchanged state layout: thesis_shared (appendix D variant A: every node
 #                          carries and sends x, y, theta, theta_c, x_e, y_e) or common (variant B:
@@ -54,7 +55,9 @@ defaults: &defaults
   augmented_variance: 0.25
   # Odometry-driven prediction: the process noise stands for the odometry's errors (slip,
   # wheel radius). Every node has the same W, so that each alone would be the centralized filter.
-  process_noise: {x: 0.004, y: 0.004, theta: 0.001, theta_c: 0.0, x_e: 0.0005, y_e: 0.0005}
+  # The odometer's biases x_e, y_e wander fast enough to absorb its drift: its readings come
+  # from the same increments as the control input, so they must not pin the position.
+  process_noise: {x: 0.004, y: 0.004, theta: 0.002, theta_c: 0.0, x_e: 0.005, y_e: 0.005}
   control: {type: increment, topic: odometry/increment}
   peer_timeout: 2.0
   sensor_timeout: 5.0
@@ -62,21 +65,22 @@ defaults: &defaults
 
 # The encoders (the thesis's S3): the driver's odometry increments dead-reckoned into a pose,
 # z = (x + x_e, y + y_e, theta). One reading per 0.5 s (the thesis's Ch. 6 cycle): successive
-# dead-reckoned poses are not independent, and R is per reading.
+# dead-reckoned poses are not independent, and R is per reading. R: the thesis's R_e = 0.2 I.
 odometry:
   <<: *defaults
   sensor: {type: fusion_nodes/OdometryIncrementSensor, topic: odometry/increment,
-           sampling_period: 0.5, expected_period: 0.05}
-  measurement_variance: [0.05, 0.05, 0.02]
+           sampling_period: 0.5, expected_period: 0.05, future_tolerance: 0.5}
+  measurement_variance: [0.2, 0.2, 0.2]
   link_name: odometry
 
 # The compass (S1): sensor_msgs/Imu yaw (ENU), the lagged heading theta_c (tau = 4 s).
-# R: the simulator's sigma of 1 deg, widened to 1.5 deg for its deviation residue.
+# R: sigma 3 deg, the simulator's 1 deg of noise plus the lab's magnetic disturbances (up to
+# 5 and 12 deg near the column and the cabinet), which the filter does not model.
 compass:
   <<: *defaults
   sensor: {type: fusion_nodes/ImuYawSensor, topic: compass/imu, model: compass,
-           base_frame: base_link, expected_period: 1.0}
-  measurement_variance: [0.000685]
+           base_frame: base_link, expected_period: 1.0, future_tolerance: 0.5}
+  measurement_variance: [0.0027]
   link_name: compass
 
 # The ultrasonic beacons (S2): the four receiver-emitter ranges (robot.yaml's receivers, the
@@ -86,6 +90,6 @@ compass:
 beacons:
   <<: *defaults
   sensor: {type: fusion_nodes/BeaconRangeSensor, topic: beacons/ranges, set_window: 0.1,
-           expected_period: 1.5}
+           expected_period: 1.5, future_tolerance: 0.5}
   measurement_variance: [0.0004, 0.0004, 0.0004, 0.0004]
   link_name: beacons

@@ -75,8 +75,7 @@ TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
 
 TEST(StateFilter, AContributionOfAnotherLayoutIsRefusedAndCounted) {
   auto shared = makeStateFilter(spec("beacons", MeasurementModel::kPose));
-  auto common =
-      makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
+  auto common = makeStateFilter(spec("imu", MeasurementModel::kYaw, ExchangedLayout::kCommon));
   shared->reset(1.0);
   common->reset(1.0);
   fusion_msgs::InformationContribution msg;
@@ -115,8 +114,8 @@ TEST(StateFilter, MalformedOwnAndSurplusSendersAreRefused) {
   EXPECT_EQ(odometry->receive(bad), ReceiveOutcome::kMalformed);
   EXPECT_EQ(odometry->peers()[0].malformed, 3u);
 
-  // fusion_core counts pairs in fixed arrays: 7 peers at most.
-  for (int i = 0; i < 7; ++i) {
+  // fusion_core counts pairs in fixed arrays: 7 peers at most; beacons is one already.
+  for (int i = 0; i < 6; ++i) {
     msg.sender = "peer" + std::to_string(i);
     EXPECT_EQ(odometry->receive(msg), ReceiveOutcome::kQueued) << i;
   }
