@@ -111,7 +111,7 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
     odometry_pub_ = nh.advertise<nav_msgs::Odometry>("odometry", 10);
     // Where rviz's "2D Pose Estimate" goes, and where every node listens.
     initial_pose_pub_ =
-        robotNamespace(nh).advertise<geometry_msgs::PoseWithCovarianceStamped>("initialpose", 5);
+        nh.advertise<geometry_msgs::PoseWithCovarianceStamped>(robotTopic(nh, "initialpose"), 5);
     reset_pub_ = nh.advertise<std_msgs::Empty>("reset", 5);
     estimate_sub_ = nh.subscribe("estimates", 50, &BestEstimateSelectorNodelet::onEstimate, this);
     set_pose_srv_ = pnh.advertiseService("set_pose", &BestEstimateSelectorNodelet::onSetPose, this);

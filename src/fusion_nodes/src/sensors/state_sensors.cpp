@@ -56,8 +56,8 @@ class ImuYawSensor : public LogicalSensor {
     model_ = modelParam(pnh, "compass", {MeasurementModel::kCompass, MeasurementModel::kYaw});
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     use_tf_ = pnh.param("use_tf", true);
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "compass/imu"), 20, &ImuYawSensor::onImu,
-                        this);
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "compass/imu")), 20,
+                        &ImuYawSensor::onImu, this);
   }
 
   void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -122,7 +122,7 @@ class AnchoredOdometrySensor : public LogicalSensor {
 class OdometryIncrementSensor : public AnchoredOdometrySensor {
  private:
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "odometry/increment"), 50,
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/increment")), 50,
                         &OdometryIncrementSensor::onIncrement, this);
   }
 
@@ -141,7 +141,7 @@ class OdometryIncrementSensor : public AnchoredOdometrySensor {
 class OdometryPoseSensor : public AnchoredOdometrySensor {
  private:
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "odometry/wheel"), 50,
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/wheel")), 50,
                         &OdometryPoseSensor::onOdometry, this);
   }
 
@@ -168,8 +168,8 @@ class PoseSensor : public LogicalSensor {
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
     model_ = modelParam(pnh, "pose", {MeasurementModel::kPose, MeasurementModel::kPosition});
     map_frame_ = pnh.param<std::string>("map_frame", "map");
-    sub_ =
-        nh.subscribe(pnh.param<std::string>("topic", "pose_source"), 20, &PoseSensor::onPose, this);
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "pose_source")), 20,
+                        &PoseSensor::onPose, this);
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
@@ -206,7 +206,7 @@ class BeaconRangeSensor : public LogicalSensor {
     geometry_ = loadBeaconGeometry(requiredParam(pnh, "robot_description_file"),
                                    requiredParam(pnh, "beacons_file"));
     set_ = BeaconRangeSet(nonNegativeParam(pnh, "set_window", 0.1));
-    sub_ = nh.subscribe(pnh.param<std::string>("topic", "beacons/ranges"), 20,
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "beacons/ranges")), 20,
                         &BeaconRangeSensor::onRange, this);
   }
 

@@ -6,13 +6,12 @@
 namespace fusion_nodes {
 using Status = fusion_msgs::SensorStatus;
 
-ros::NodeHandle robotNamespace(const ros::NodeHandle& fusion_nh) {
+std::string robotTopic(const ros::NodeHandle& fusion_nh, const std::string& topic) {
+  if (topic.empty() || topic[0] == '/' || topic[0] == '~') return topic;
   const std::string& ns = fusion_nh.getNamespace();
   const auto slash = ns.find_last_of('/');
-  ros::NodeHandle robot(slash == std::string::npos || slash == 0 ? "/" : ns.substr(0, slash));
-  // The same queue: in a nodelet, the callbacks stay serialised with the node's own.
-  robot.setCallbackQueue(fusion_nh.getCallbackQueue());
-  return robot;
+  const std::string parent = slash == std::string::npos ? "" : ns.substr(0, slash);
+  return parent + "/" + topic;
 }
 
 double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback) {

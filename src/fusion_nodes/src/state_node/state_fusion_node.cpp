@@ -42,8 +42,7 @@ StateFusionNode::StateFusionNode(ros::NodeHandle nh, ros::NodeHandle pnh, const 
                              params_.sensor_type + "': " + e.what());
   }
   ros::NodeHandle sensor_pnh(pnh, "sensor");
-  ros::NodeHandle robot_nh = robotNamespace(nh);
-  sensor_->initialize(name_, robot_nh, sensor_pnh, this);
+  sensor_->initialize(name_, nh, sensor_pnh, this);
   params_.filter.model = sensor_->model();
   params_.filter.beacon_geometry = sensor_->beaconGeometry();
   try {
@@ -63,11 +62,13 @@ StateFusionNode::StateFusionNode(ros::NodeHandle nh, ros::NodeHandle pnh, const 
   contribution_sub_ =
       nh.subscribe(params_.contributions_topic, 100, &StateFusionNode::onContribution, this,
                    ros::TransportHints().tcpNoDelay());
-  subscribeControl(robot_nh);
-  initial_pose_sub_ = robot_nh.subscribe("initialpose", 5, &StateFusionNode::onInitialPose, this);
+  subscribeControl(nh);
+  initial_pose_sub_ =
+      nh.subscribe(robotTopic(nh, "initialpose"), 5, &StateFusionNode::onInitialPose, this);
   reset_sub_ = nh.subscribe("reset", 5, &StateFusionNode::onReset, this);
   if (!params_.link_name.empty()) {
-    faults_sub_ = robot_nh.subscribe(params_.faults_topic, 5, &StateFusionNode::onFaults, this);
+    faults_sub_ =
+        nh.subscribe(robotTopic(nh, params_.faults_topic), 5, &StateFusionNode::onFaults, this);
   }
   command_srv_ = pnh.advertiseService("command", &StateFusionNode::onCommand, this);
   accounting_srv_ = pnh.advertiseService("accounting", &StateFusionNode::onAccounting, this);
@@ -97,7 +98,7 @@ void StateFusionNode::buildFilter(const Eigen::Vector3d& pose, const Eigen::Matr
 }
 
 void StateFusionNode::subscribeControl(ros::NodeHandle& nh) {
-  const std::string& topic = params_.control_topic;
+  const std::string topic = robotTopic(nh, params_.control_topic);
   switch (params_.control_source) {
     case ControlSource::kIncrement:
       control_sub_ = nh.subscribe(topic, 50, &StateFusionNode::onIncrementControl, this);

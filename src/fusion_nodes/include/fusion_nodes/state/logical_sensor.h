@@ -124,9 +124,10 @@ class LogicalSensor {
   std::map<std::string, std::uint64_t> rejections_;
 };
 
-// The namespace above the state-fusion nodes' own (theirs is <robot>/fusion): where the
-// robot's topics (sensors, control, sim/faults, initialpose) are.
-ros::NodeHandle robotNamespace(const ros::NodeHandle& fusion_nh);
+// A relative topic name resolved in the namespace above the state-fusion nodes' own (theirs
+// is <robot>/fusion), where the robot's topics are (sensors, control, sim/faults,
+// initialpose); absolute names are kept.
+std::string robotTopic(const ros::NodeHandle& fusion_nh, const std::string& topic);
 
 // Reads a non-negative number parameter; throws std::runtime_error naming it.
 double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback);
