@@ -15,7 +15,10 @@ Checks:
   - while annulled, the sensor's node sends no contribution and reports STATUS_NO_SENSOR;
     after restoring, it sends again;
   - the per-pair accounting (~accounting of a node) counts every peer, with validated data;
-  - the map -> odom transform makes map -> base_link the fused pose.
+  - the map -> odom transform makes map -> base_link the fused pose;
+  - set pose (the selector's ~set_pose, forwarded on initialpose): 0.4 m off the truth with a
+    0.5 m sigma, the fused pose jumps there, then the beacons bring it back within
+    ~position_bound in ~set_pose_recovery s (with ~set_pose_at > 0).
 The simulator starts paused; this node unpauses it once the nodes are up.
 """
 import bisect
@@ -55,6 +58,8 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         self.annulled_heading_bound = math.radians(
             rospy.get_param('~annulled_heading_bound_deg', 10.0))
         self.nodes = rospy.get_param('~nodes', ['odometry', 'compass', 'beacons'])
+        self.set_pose_at = rospy.get_param('~set_pose_at', 0.0)
+        self.set_pose_recovery = rospy.get_param('~set_pose_recovery', 6.0)
 
         self.truth_t, self.truth = [], []
         self.poses = []
@@ -125,16 +130,19 @@ class StateFusionOnTheSimulator(unittest.TestCase):
             rospy.logerr('no map -> base_link: %s', e)
 
         accounting = rospy.ServiceProxy('fusion/compass/accounting', GetAccounting)().accounting
+        if self.set_pose_at > 0.0:
+            self.check_set_pose()
+        poses = [p for p in self.poses if p.header.stamp.to_sec() <= end]
 
         # The selector's rate.
-        stamps = sorted(p.header.stamp.to_sec() for p in self.poses)
+        stamps = sorted(p.header.stamp.to_sec() for p in poses)
         self.assertGreater(len(stamps), 0, 'no fused pose published')
         achieved = len(stamps) / (stamps[-1] - stamps[0])
         self.assertGreater(achieved, 0.8 * self.rate, 'selector rate %.1f Hz' % achieved)
 
         # The error against the truth, with every sensor and with one annulled.
         errors = {True: [], False: []}  # all sensors fused -> [(position, heading, sigma)]
-        for p in self.poses:
+        for p in poses:
             t = p.header.stamp.to_sec()
             truth = self.truth_at(t)
             if t < self.settle or truth is None:
@@ -190,6 +198,41 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         if truth is not None:
             self.assertLess(math.hypot(tf_pose[0] - truth[0], tf_pose[1] - truth[1]),
                             self.position_bound)
+
+    def check_set_pose(self):
+        from fusion_msgs.srv import SetPose, SetPoseRequest
+        while rospy.Time.now().to_sec() < self.set_pose_at and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        truth = self.truth[-1]
+        request = SetPoseRequest()
+        request.pose.header.frame_id = 'map'
+        request.pose.header.stamp = rospy.Time.now()
+        request.pose.pose.pose.position.x = truth[0] + 0.4
+        request.pose.pose.pose.position.y = truth[1]
+        request.pose.pose.pose.orientation.z = math.sin(truth[2] / 2.0)
+        request.pose.pose.pose.orientation.w = math.cos(truth[2] / 2.0)
+        for i in (0, 7):
+            request.pose.pose.covariance[i] = 0.25
+        request.pose.pose.covariance[35] = 0.01
+        for i in (14, 21, 28):
+            request.pose.pose.covariance[i] = 1.0
+        set_at = rospy.Time.now().to_sec()
+        res = rospy.ServiceProxy('fusion/best_estimate_selector/set_pose', SetPose)(request)
+        self.assertTrue(res.success, res.message)
+        rospy.sleep(0.3)
+        after = [p for p in self.poses if set_at < p.header.stamp.to_sec() < set_at + 0.3]
+        self.assertTrue(after, 'no fused pose after set pose')
+        jumped = [p for p in after if abs(p.pose.pose.position.x - (truth[0] + 0.4)) < 0.1]
+        self.assertTrue(jumped, 'the fused pose did not move to the pose set')
+        while rospy.Time.now().to_sec() < set_at + self.set_pose_recovery and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        # The newest pose the truth has caught up with (poses are predicted to the present).
+        last = [p for p in self.poses if p.header.stamp.to_sec() <= self.truth_t[-1]][-1]
+        truth = self.truth_at(last.header.stamp.to_sec())
+        self.assertIsNotNone(truth)
+        error = math.hypot(last.pose.pose.position.x - truth[0], last.pose.pose.position.y - truth[1])
+        rospy.loginfo('set pose: %.3f m off the truth %.1f s after', error, self.set_pose_recovery)
+        self.assertLess(error, self.position_bound, 'no reconvergence after set pose')
 
 
 if __name__ == '__main__':
