@@ -24,7 +24,9 @@
   <!-- Replayed data carries its own clock. -->
   <param name="use_sim_time" value="true" if="$(eval mode == 'bag')"/>
 
-  <include file="$(dirname)/state_fusion.launch"/>
+  <include file="$(dirname)/state_fusion.launch">
+    <arg name="world" value="$(arg world)"/>
+  </include>
 
   <!-- Environment fusion: the sonar belt and turrets into the global map. Until the state
        fusion publishes map -> base_link, the pose source is the simulator's ground truth

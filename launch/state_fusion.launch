@@ -5,8 +5,9 @@
        config:=FILE              the nodes' parameters (fusion_nodes/config/state_fusion_nodes.yaml)
        filter_config:=FILE       the filter options shared by all (fusion_nodes/config/state_filter.yaml)
        odometry:=, compass:=, beacons:=true|false   which of the robot's sensors take part
-       initial_pose:="[x, y, yaw]"  the robot's start in map (m, rad); default: the lab's start
-       world:=lab                the world whose beacons.yaml gives the emitters (or beacons_file:=)
+       world:=lab                the simulator world: its beacons.yaml gives the emitters (or
+                                 beacons_file:=), its world.yaml's start the initial pose
+       initial_pose:="[x, y, yaw]"  the robot's start in map (m, rad) instead of the world's
        selector_rate:=20         Hz of pose, odometry and tf (2.0: the thesis's 0.5 s)
        publish_map_tf:=true      map -> odom from the fused pose
      Set pose: service fusion/best_estimate_selector/set_pose or rviz's "2D Pose Estimate"
@@ -22,8 +23,9 @@
   <arg name="odometry" default="true"/>
   <arg name="compass" default="true"/>
   <arg name="beacons" default="true"/>
-  <arg name="initial_pose" default="[1.2, 1.6, 0.0]"/>
   <arg name="world" default="lab"/>
+  <arg name="initial_pose" default=""/>
+  <arg name="start_pose_file" default="$(find robot_sim)/worlds/$(arg world)/world.yaml"/>
   <arg name="beacons_file" default="$(find robot_sim)/worlds/$(arg world)/beacons.yaml"/>
   <arg name="robot_description_file" default="$(find robot_driver)/config/robot.yaml"/>
   <arg name="selector_rate" default="20.0"/>
@@ -51,6 +53,7 @@
       <arg name="as_nodelet" value="$(arg as_nodelets)"/>
       <arg name="filter_config" value="$(arg filter_config)"/>
       <arg name="initial_pose" value="$(arg initial_pose)"/>
+      <arg name="start_pose_file" value="$(arg start_pose_file)"/>
     </include>
     <include file="$(dirname)/include/state_fusion_node.launch" if="$(arg compass)">
       <arg name="name" value="compass"/>
@@ -58,6 +61,7 @@
       <arg name="as_nodelet" value="$(arg as_nodelets)"/>
       <arg name="filter_config" value="$(arg filter_config)"/>
       <arg name="initial_pose" value="$(arg initial_pose)"/>
+      <arg name="start_pose_file" value="$(arg start_pose_file)"/>
     </include>
     <include file="$(dirname)/include/state_fusion_node.launch" if="$(arg beacons)">
       <arg name="name" value="beacons"/>
@@ -65,6 +69,7 @@
       <arg name="as_nodelet" value="$(arg as_nodelets)"/>
       <arg name="filter_config" value="$(arg filter_config)"/>
       <arg name="initial_pose" value="$(arg initial_pose)"/>
+      <arg name="start_pose_file" value="$(arg start_pose_file)"/>
     </include>
   </group>
 </launch>

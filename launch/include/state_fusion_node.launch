@@ -6,9 +6,13 @@
   <arg name="manager" default="fusion_manager"/>
   <arg name="as_nodelet" default="true"/>
   <arg name="filter_config"/>
-  <arg name="initial_pose"/>
+  <arg name="initial_pose" default=""/>     <!-- "[x, y, yaw]"; empty: start_pose_file's -->
+  <arg name="start_pose_file" default=""/>  <!-- a world.yaml with start {x, y, yaw_deg} -->
 
-  <rosparam param="$(arg name)/initial_pose" subst_value="true">$(arg initial_pose)</rosparam>
+  <rosparam if="$(eval initial_pose != '')" param="$(arg name)/initial_pose"
+            subst_value="true">$(arg initial_pose)</rosparam>
+  <param if="$(eval initial_pose == '')" name="$(arg name)/start_pose_file"
+         value="$(arg start_pose_file)"/>
   <param name="$(arg name)/filter_config" value="$(arg filter_config)"/>
   <node if="$(arg as_nodelet)" pkg="nodelet" type="nodelet" name="$(arg name)"
         args="load fusion_nodes/StateFusion /$(arg manager)" output="screen">

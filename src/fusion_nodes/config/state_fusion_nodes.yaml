@@ -31,7 +31,9 @@
 #                          R). Required.
 #   process_noise          W per state: {x, y (m^2/s), theta, theta_c (rad^2/s), x_e, y_e (m^2/s)}
 #                          as a density (filter_config noise_scaling: dt). Missing states: 0.
-#   initial_pose           [x, y, yaw] in map, m and rad. Default [0, 0, 0] (the launch sets it).
+#   initial_pose           [x, y, yaw] in map, m and rad. Default [0, 0, 0].
+#   start_pose_file        a simulator world.yaml: its start {x, y, yaw_deg} replaces
+#                          initial_pose (the launch sets it from world:=). Default empty.
 #   initial_variance       [var x, var y, var yaw]. Default [1000, 1000, 1000] (the thesis's P(0|0)).
 #   augmented_variance     initial variance of theta_c, x_e, y_e. Default 1000.
 #   assimilate_peers       false: a standalone node (own sensor only). Default true.

@@ -2,6 +2,7 @@
 
 #include <XmlRpcValue.h>
 #include <fusion_core/state/state_fusion_config.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -101,7 +102,19 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   }
   f.measurement_variance = numbers(pnh, "measurement_variance", 0, true, {});
   f.process_noise = noiseEntries(pnh, "process_noise");
-  const auto pose = numbers(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
+  auto pose = numbers(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
+  // A simulator world's start (world.yaml: start {x, y, yaw_deg}) instead of initial_pose.
+  const std::string start_file = pnh.param<std::string>("start_pose_file", "");
+  if (!start_file.empty()) {
+    try {
+      const YAML::Node start = YAML::LoadFile(start_file)["start"];
+      pose = {start["x"].as<double>(), start["y"].as<double>(),
+              start["yaw_deg"].as<double>() * M_PI / 180.0};
+    } catch (const YAML::Exception& e) {
+      fail(pnh, "start_pose_file",
+           "'" + start_file + "' has no start {x, y, yaw_deg}: " + std::string(e.what()));
+    }
+  }
   const auto variance = numbers(pnh, "initial_variance", 3, false, {1000.0, 1000.0, 1000.0});
   f.initial_pose = Eigen::Vector3d(pose[0], pose[1], pose[2]);
   f.initial_covariance = Eigen::Vector3d(variance[0], variance[1], variance[2]).asDiagonal();
