@@ -15,6 +15,7 @@
   <depend>eigen</depend>
   <depend>liboctomap-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>geographiclib</depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
 

@@ -8,7 +8,7 @@
 #include "fusion_core/state/best_estimate_selector.h"
 #include "fusion_core/state/fusion_node.h"
 #include "fusion_core/state/state_fusion_config.h"
-#include "fusion_core/state/thesis_scenario.h"
+#include "fusion_core/experiments/thesis_scenario.h"
 
 #include <array>
 #include <cstdint>
