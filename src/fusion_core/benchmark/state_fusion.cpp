@@ -11,8 +11,8 @@
 // ratio within one run is the figure to compare).
 //
 //   fusion_core_bench_state_fusion --benchmark_repetitions=5 --benchmark_report_aggregates_only
-#include "fusion_core/state/local_filter_node.h"
 #include "fusion_core/experiments/thesis_nodes.h"
+#include "fusion_core/state/local_filter_node.h"
 #include "fusion_core/state/node_factory.h"
 
 #include <benchmark/benchmark.h>
@@ -120,8 +120,8 @@ BENCHMARK_TEMPLATE(BM_LocalUpdate, 6)->Arg(0)->Arg(1)->Arg(2);
 // odometry twist (speed, yaw rate) with its own covariance per reading.
 void BM_LocalUpdateVelocityTwist(benchmark::State& state) {
   fs::StateFusionConfig config = fs::StateFusionConfig::thesisDefaults();
-  auto node = fs::makeVelocityNode(config, "odom",
-                                   {fs::MeasurementKind::kBodyVelocity, fs::kBodySpeedAndYawRate, {}});
+  auto node = fs::makeVelocityNode(
+      config, "odom", {fs::MeasurementKind::kBodyVelocity, fs::kBodySpeedAndYawRate, {}});
   node->reset(0.0);
   fs::SensorReading r;
   r.z = Eigen::Vector2d(0.5, 0.1);
@@ -287,8 +287,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
                                          : "  (local update, >= 3x: NOT met)")
                          : "");
     }
-    std::printf("every local update >= 3x faster than the baseline: %s\n",
-                all_met ? "yes" : "NO");
+    std::printf("every local update >= 3x faster than the baseline: %s\n", all_met ? "yes" : "NO");
   }
 
  private:

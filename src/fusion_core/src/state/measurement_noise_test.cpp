@@ -54,7 +54,8 @@ TEST(MeasurementNoise, InvalidCovariancesAreRejected) {
   policy.source = CovarianceSource::kReading;
   R2 R;
   EXPECT_EQ(noise(policy, readingCovariance(0.1, 0.5, 0.1), R), NoiseOutcome::kInvalid);  // not PD
-  EXPECT_EQ(noise(policy, readingCovariance(0.0, 0.0, 0.1), R), NoiseOutcome::kInvalid);  // singular
+  EXPECT_EQ(noise(policy, readingCovariance(0.0, 0.0, 0.1), R),
+            NoiseOutcome::kInvalid);  // singular
   EXPECT_EQ(noise(policy, readingCovariance(std::nan(""), 0.0, 0.1), R), NoiseOutcome::kInvalid);
   MeasurementMatrix asymmetric = readingCovariance(0.1, 0.01, 0.1);
   asymmetric(0, 1) = 0.05;

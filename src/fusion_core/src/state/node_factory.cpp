@@ -23,7 +23,8 @@ MeasurementVector pick(const std::vector<double>& values, const std::vector<int>
   MeasurementVector v;
   if (values.empty()) return v;
   v.resize(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) v(static_cast<Eigen::Index>(i)) = values.at(rows[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    v(static_cast<Eigen::Index>(i)) = values.at(rows[i]);
   return v;
 }
 
@@ -86,7 +87,8 @@ std::unique_ptr<FusionNode<Layout::kDim>> make(const StateFusionConfig& config,
         case 7u:
           return pose<Layout, 7u>(config, name);
         default:
-          throw ConfigError(name + ": planar pose components must be a non-empty subset of x, y, yaw");
+          throw ConfigError(name +
+                            ": planar pose components must be a non-empty subset of x, y, yaw");
       }
     case MeasurementKind::kYaw:
       return build<Layout>(config, name, YawObservation<Layout>(), spec.kind, {0});

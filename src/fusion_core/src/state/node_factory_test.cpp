@@ -33,9 +33,9 @@ TEST(NodeFactory, BuildsEveryModelItsLayoutCanMeasure) {
                ConfigError);
   EXPECT_THROW(makeUnicycleNode(config, "pose", {MeasurementKind::kPlanarPose, 0u, {}}),
                ConfigError);
-  EXPECT_EQ(makeUnicycleNode(config, "gnss", {MeasurementKind::kGnssPosition, 0u, {0.3, 0.0}})
-                ->name(),
-            "gnss");
+  EXPECT_EQ(
+      makeUnicycleNode(config, "gnss", {MeasurementKind::kGnssPosition, 0u, {0.3, 0.0}})->name(),
+      "gnss");
 }
 
 TEST(NodeFactory, PerReadingCovarianceDecidesTheWeight) {
@@ -74,7 +74,8 @@ TEST(NodeFactory, PerReadingCovarianceDecidesTheWeight) {
 // noise while dead reckoning on the twist alone drifts.
 TEST(NodeFactory, TwistGyroAndGnssNodesLocaliseTogether) {
   const StateFusionConfig config = velocityRobot();
-  auto odom = makeVelocityNode(config, "odom", {MeasurementKind::kBodyVelocity, kBodySpeedAndYawRate, {}});
+  auto odom =
+      makeVelocityNode(config, "odom", {MeasurementKind::kBodyVelocity, kBodySpeedAndYawRate, {}});
   auto gyro = makeVelocityNode(config, "imu", {MeasurementKind::kYawRate, 0u, {}});
   auto gnss = makeVelocityNode(config, "gnss", {MeasurementKind::kGnssPosition, 0u, {}});
   auto alone = makeVelocityNode(config, "odom_alone",

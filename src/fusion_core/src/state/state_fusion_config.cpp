@@ -23,8 +23,8 @@ StateFusionConfig StateFusionConfig::thesisDefaults() {
   r.process.speed_noise_density = 0.01;
   r.process.turn_rate_noise_density = 0.01;
   r.initial_variance = {{"x", 1.0}, {"y", 1.0}, {"theta", 1.0}, {"v", 1.0}, {"omega", 1.0}};
-  r.measurements[MeasurementKind::kPlanarPose] = {{0.01, 0.01, 0.01}, CovarianceSource::kReading,
-                                                  {}, {1e-6, 1e-6, 1e-6}};
+  r.measurements[MeasurementKind::kPlanarPose] = {
+      {0.01, 0.01, 0.01}, CovarianceSource::kReading, {}, {1e-6, 1e-6, 1e-6}};
   r.measurements[MeasurementKind::kYaw] = {{0.01}, CovarianceSource::kReading, {}, {1e-6}};
   r.measurements[MeasurementKind::kYawRate] = {{1e-4}, CovarianceSource::kReading, {}, {1e-8}};
   r.measurements[MeasurementKind::kBodyVelocity] = {
@@ -295,12 +295,11 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
   c.process.bias_model = choice<BiasModel>(
       process, "bias_model", c.process.bias_model,
       {{"random_walk", BiasModel::kRandomWalk}, {"literal", BiasModel::kLiteral}}, "process.");
-  c.process.noise_scaling = choice<NoiseScaling>(
-      process, "noise_scaling", c.process.noise_scaling,
-      {{"dt_squared", NoiseScaling::kDtSquared},
-       {"dt", NoiseScaling::kDt},
-       {"integrated", NoiseScaling::kIntegrated}},
-      "process.");
+  c.process.noise_scaling = choice<NoiseScaling>(process, "noise_scaling", c.process.noise_scaling,
+                                                 {{"dt_squared", NoiseScaling::kDtSquared},
+                                                  {"dt", NoiseScaling::kDt},
+                                                  {"integrated", NoiseScaling::kIntegrated}},
+                                                 "process.");
   c.initial_variance = positive(process, "initial_variance", c.initial_variance, "process.");
 
   const YAML::Node validation = child(root, "validation");

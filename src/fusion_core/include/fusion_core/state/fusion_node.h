@@ -78,10 +78,10 @@ const char* numericalFailureName(NumericalFailure failure);
 struct PeerCounters {
   std::uint32_t received = 0;
   std::uint32_t validated = 0;
-  std::uint32_t rejected = 0;    // failed external validation, or malformed
-  std::uint32_t obsolete = 0;    // stamp < last update - epsilon
-  std::uint32_t overflow = 0;    // dropped because the queue was full
-  std::uint32_t untestable = 0;  // Rao's S singular (also counted in validated or rejected)
+  std::uint32_t rejected = 0;         // failed external validation, or malformed
+  std::uint32_t obsolete = 0;         // stamp < last update - epsilon
+  std::uint32_t overflow = 0;         // dropped because the queue was full
+  std::uint32_t untestable = 0;       // Rao's S singular (also counted in validated or rejected)
   std::uint32_t layout_mismatch = 0;  // another state layout: dropped at receive()
   std::uint32_t future = 0;           // stamped beyond the clock + future_tolerance: dropped
   std::uint32_t malformed = 0;        // H Y H^T not positive definite (also in rejected)
@@ -228,8 +228,7 @@ class FusionNode {
     if (!c.sender_name.valid() || (c.sender_name.empty() && c.sender < 0)) return -1;
     for (std::size_t i = 0; i < peers_.size(); ++i) {
       const Peer& p = peers_[i];
-      const bool same = c.sender_name.empty() ? p.id == c.sender
-                                              : p.name == c.sender_name;
+      const bool same = c.sender_name.empty() ? p.id == c.sender : p.name == c.sender_name;
       if (same) return static_cast<int>(i);
     }
     Peer p;

@@ -87,10 +87,10 @@ void fillContribution(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<
   }
 }
 
-// X, Y and H from a pseudo-measurement z with the Cholesky factor of its noise R, for an H
-// of full row rank (M <= K, the models of observation_models.h): no inverse, no rank test.
-// With more rows than exchanged states (four ranges over three states) the factorised form
-// is sent instead, so that the receivers' (3.50) applies.
+// X, Y and H from a pseudo-measurement z with the Cholesky factor of its noise R: no
+// inverse. With dependent rows (more rows than exchanged states, or four ranges that see
+// only x, y, theta of six states) the factorised form is sent instead, so that the
+// receivers' (3.50) applies; the rank is read from the Cholesky pivots of H H^T (m x m).
 template <int K, int M>
 void fillContributionFactored(const Eigen::Matrix<double, M, 1>& z,
                               const Eigen::LLT<Eigen::Matrix<double, M, M>>& R_llt,
@@ -101,6 +101,14 @@ void fillContributionFactored(const Eigen::Matrix<double, M, 1>& z,
   out.H = H;
   if constexpr (M > K) {
     factorizeInformation(out);
+  } else {
+    const Eigen::Matrix<double, M, M> G = H * H.transpose();
+    const Eigen::LLT<Eigen::Matrix<double, M, M>> g_llt(G);
+    const auto pivots = g_llt.matrixLLT().diagonal();
+    if (g_llt.info() != Eigen::Success ||
+        !(pivots.minCoeff() > 1e-6 * std::sqrt(G.diagonal().maxCoeff()))) {
+      factorizeInformation(out);
+    }
   }
 }
 

@@ -7,10 +7,11 @@
 // these calls works on fixed-size Eigen types and fixed-capacity buffers: no heap allocation
 // (a peer's first contribution adds it to the peer table, once).
 //
-// The update is the Kalman form of the thesis's information update (3.30-3.32): with the
-// Cholesky factor of S = H P H^T + R (m x m, m <= 6) it needs no n x n inverse. observe()
-// and advanceTo() first assimilate the queued data stamped before their time, so no call
-// order loses received data.
+// The own update is the thesis's information form (3.30-3.32); received data are added one
+// after the other in Kalman form with the Cholesky factor of each m x m innovation
+// covariance (no n x n inverse), which equals the joint information update. observe() and
+// advanceTo() first assimilate the queued data stamped before their time, so no call order
+// loses received data.
 
 #include "fusion_core/state/fusion_node.h"
 #include "fusion_core/state/measurement_noise.h"
@@ -36,8 +37,8 @@ class LocalFilterNode final : public FusionNode<K> {
   using Vector = StateVector<N>;
   using Matrix = StateMatrix<N>;
   using MeasurementNoise = Eigen::Matrix<double, M, M>;
-  using typename Base::ContributionType;
   using Base::receive;
+  using typename Base::ContributionType;
 
   LocalFilterNode(int id, std::string name, const NodeOptions& options,
                   const ProcessModel<Layout>& process, const Observation& observation,
@@ -85,6 +86,7 @@ class LocalFilterNode final : public FusionNode<K> {
     // A node that has not updated for a long time (its sensor silent, no peers) would
     // overflow the schedule: predict past the oldest control first, so that none is lost.
     if (controls_.full()) {
+      assimilateUpTo(controls_.stamp(1));
       predictTo(controls_.stamp(1));
     }
     return controls_.add(stamp, u);
@@ -140,8 +142,7 @@ class LocalFilterNode final : public FusionNode<K> {
       this->noteFailure(NumericalFailure::kInnovationCovariance, stamp);
       return ObservationOutcome::kInvalid;
     }
-    const Measurement<M> S_inv_nu = s_llt.solve(nu);
-    const double nis = nu.dot(S_inv_nu);
+    const double nis = nu.dot(s_llt.solve(nu));
     this->stats_.last_nis = nis;
     this->stats_.last_nis_dof = M;
     if (!this->options_.internal_gate.accepts(nis, M)) {
@@ -149,14 +150,27 @@ class LocalFilterNode final : public FusionNode<K> {
       return ObservationOutcome::kInternalRejected;
     }
 
-    // Local update (3.30-3.32) in Kalman form: K = P H^T S^-1, x+ = x- + K nu,
-    // P+ = P- - K S K^T, which equals (P-^-1 + H^T R^-1 H)^-1.
+    // Local update in the thesis's information form (3.30-3.32):
+    //   P+^-1 = P-^-1 + H^T R^-1 H,  K = P+ H^T R^-1,  x+ = x- + K nu.
+    // The Kalman form P- - P H^T S^-1 H P is cheaper, but with the thesis's P(0) = 1000 I
+    // and unobserved augmented states it drifted enough to change the compass node's gate
+    // decisions in the chapter-3 experiments; the information form reproduces them.
     const Vector prior_mean = x_;
     const Matrix prior_cov = P_;
-    const Eigen::Matrix<double, M, N> Kt = s_llt.solve(PHt.transpose());
-    x_.noalias() += PHt * S_inv_nu;
-    P_.noalias() -= PHt * Kt;
+    const Matrix I = Matrix::Identity();
+    const Eigen::Matrix<double, N, M> Ht_R_inv = R_llt.solve(H).transpose();
+    const Eigen::LLT<Matrix> prior_llt(P_);
+    Matrix info = prior_llt.solve(I);
+    info.noalias() += Ht_R_inv * H;
+    const Eigen::LLT<Matrix> info_llt(info);
+    if (prior_llt.info() != Eigen::Success || info_llt.info() != Eigen::Success) {
+      ++this->stats_.invalid;
+      this->noteFailure(NumericalFailure::kInnovationCovariance, stamp);
+      return ObservationOutcome::kInvalid;
+    }
+    P_ = info_llt.solve(I);
     P_ = 0.5 * (P_ + P_.transpose()).eval();
+    x_ += P_ * (Ht_R_inv * nu);
     if (!x_.allFinite() || !P_.allFinite()) {
       x_ = prior_mean;
       P_ = prior_cov;
@@ -293,13 +307,12 @@ class LocalFilterNode final : public FusionNode<K> {
         this->noteFailure(NumericalFailure::kMarginalCovariance, stamp);
         return false;
       }
-      const Eigen::Matrix<double, K, M> B = PHt.template topRows<K>();
-      const Eigen::Matrix<double, K, M> A_inv_B = A_llt.solve(B);
-      const Jacobian<M, K> Hc = A_inv_B.transpose();
-      const MeasurementNoise Rc = S - B.transpose() * A_inv_B;
-      const Eigen::LLT<MeasurementNoise> Rc_llt(Rc);
-      const double scale = Hc.cwiseAbs().maxCoeff();
       if constexpr (M <= K) {
+        const Eigen::Matrix<double, K, M> B = PHt.template topRows<K>();
+        const Eigen::Matrix<double, K, M> A_inv_B = A_llt.solve(B);
+        const Jacobian<M, K> Hc = A_inv_B.transpose();
+        const Eigen::LLT<MeasurementNoise> Rc_llt(S - B.transpose() * A_inv_B);
+        const double scale = Hc.cwiseAbs().maxCoeff();
         // Full row rank (the usual case): the direct form. A rank-deficient H_c falls back
         // to the eigen-factorised increment below.
         if (Rc_llt.info() == Eigen::Success && scale > 0.0 && std::isfinite(scale)) {

@@ -78,7 +78,9 @@ struct OdometerObservation {
 // or an IMU's orientation (yaw only) is one of these.
 enum PoseComponents : unsigned { kPoseX = 1u, kPoseY = 2u, kPoseYaw = 4u, kPoseXYYaw = 7u };
 
-constexpr int countBits(unsigned mask) { return mask == 0u ? 0 : int(mask & 1u) + countBits(mask >> 1); }
+constexpr int countBits(unsigned mask) {
+  return mask == 0u ? 0 : int(mask & 1u) + countBits(mask >> 1);
+}
 
 // Row of component bit `bit` in z for a component mask (-1 if absent).
 constexpr int componentRow(unsigned mask, unsigned bit) {
@@ -112,7 +114,11 @@ using YawObservation = PlanarPoseObservation<Layout, kPoseYaw>;
 
 // Components of a body-velocity reading: forward speed (m/s) and yaw rate (rad/s), in that
 // order in z (a nav_msgs/Odometry twist: linear.x, angular.z).
-enum VelocityComponents : unsigned { kBodySpeed = 1u, kBodyYawRate = 2u, kBodySpeedAndYawRate = 3u };
+enum VelocityComponents : unsigned {
+  kBodySpeed = 1u,
+  kBodyYawRate = 2u,
+  kBodySpeedAndYawRate = 3u
+};
 
 // Body velocity as a measurement of the velocity states (VelocityLayout).
 template <typename Layout, unsigned Components = kBodySpeedAndYawRate>

@@ -205,8 +205,8 @@ class ProcessModel {
       const double lag_error = wrapAngle(theta - x(l));
       double a, b;
       lagWeights(dt, a, b);
-      const bool literal = !integrated() &&
-                           parameters_.compass_discretisation == CompassDiscretisation::kLiteral;
+      const bool literal =
+          !integrated() && parameters_.compass_discretisation == CompassDiscretisation::kLiteral;
       next(l) = literal ? wrapAngle(a * lag_error) : wrapAngle(x(l) + a * lag_error);
     }
     if constexpr (Layout::kBiasX >= 0) {

@@ -45,8 +45,9 @@ struct MeasurementNoiseConfig {
 struct RobotFilterConfig {
   StateLayoutChoice layout = StateLayoutChoice::kUnicycle;
   // noise_scaling is `integrated` by default: the covariance does not depend on the call rate.
-  ProcessModelParameters process{4.0, CompassDiscretisation::kExact, BiasModel::kRandomWalk,
-                                 NoiseScaling::kIntegrated, 0.0, 0.0};
+  ProcessModelParameters process{
+      4.0, CompassDiscretisation::kExact, BiasModel::kRandomWalk, NoiseScaling::kIntegrated, 0.0,
+      0.0};
   std::map<std::string, double> process_noise_density;  // state -> W (unit^2 / s)
   std::map<std::string, double> initial_variance;       // state -> P(0) (unit^2)
   std::map<MeasurementKind, MeasurementNoiseConfig> measurements;

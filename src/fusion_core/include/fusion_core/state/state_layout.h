@@ -29,8 +29,10 @@ const char* layoutName(LayoutId id);
 
 // The layout of a K-state exchange when the sender does not say (K = 3, 5, 6).
 constexpr LayoutId defaultExchangedLayout(int k) {
-  return k == 3 ? LayoutId::kCommon
-                : k == 5 ? LayoutId::kVelocity : k == 6 ? LayoutId::kThesisShared : LayoutId::kUnknown;
+  return k == 3   ? LayoutId::kCommon
+         : k == 5 ? LayoutId::kVelocity
+         : k == 6 ? LayoutId::kThesisShared
+                  : LayoutId::kUnknown;
 }
 
 constexpr int kCommonDim = 3;
