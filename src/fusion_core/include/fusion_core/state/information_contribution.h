@@ -90,7 +90,8 @@ void fillContribution(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<
 // X, Y and H from a pseudo-measurement z with the Cholesky factor of its noise R: no
 // inverse. With dependent rows (more rows than exchanged states, or four ranges that see
 // only x, y, theta of six states) the factorised form is sent instead, so that the
-// receivers' (3.50) applies; the rank is read from the Cholesky pivots of H H^T (m x m).
+// receivers' (3.50) applies. Rank by full-pivot LU of H (as fillContribution): a
+// Cholesky-pivot test of H H^T passed the rank-3 four-range H as full rank.
 template <int K, int M>
 void fillContributionFactored(const Eigen::Matrix<double, M, 1>& z,
                               const Eigen::LLT<Eigen::Matrix<double, M, M>>& R_llt,
@@ -102,11 +103,9 @@ void fillContributionFactored(const Eigen::Matrix<double, M, 1>& z,
   if constexpr (M > K) {
     factorizeInformation(out);
   } else {
-    const Eigen::Matrix<double, M, M> G = H * H.transpose();
-    const Eigen::LLT<Eigen::Matrix<double, M, M>> g_llt(G);
-    const auto pivots = g_llt.matrixLLT().diagonal();
-    if (g_llt.info() != Eigen::Success ||
-        !(pivots.minCoeff() > 1e-6 * std::sqrt(G.diagonal().maxCoeff()))) {
+    Eigen::FullPivLU<Eigen::Matrix<double, M, K>> lu(H);
+    lu.setThreshold(1e-9);
+    if (lu.rank() < M) {
       factorizeInformation(out);
     }
   }
