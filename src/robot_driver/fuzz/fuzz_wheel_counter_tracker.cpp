@@ -86,8 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
     right += u.right_delta;
     fuzz::require(tracker.left() == left && tracker.right() == right,
                   "cumulative counts are not the sum of the increments");
+    // A gap re-anchors too: the tracker resynchronises on it instead of guessing wraps.
     if (u.status == Tracker::Status::kOk || u.status == Tracker::Status::kFirst ||
-        u.status == Tracker::Status::kResynced) {
+        u.status == Tracker::Status::kResynced || u.status == Tracker::Status::kGap) {
       anchored = true;
       anchor_left = left_raw;
       anchor_right = right_raw;
