@@ -471,18 +471,18 @@ class EnvironmentMapCheck(unittest.TestCase):
         command = rospy.ServiceProxy('environment_turrets/command', SensorCommand)
         # Readings fused since the last evidence message are still in the local map: annul and
         # enable once so that the global map holds all of it.
-        self.assertTrue(command(SensorCommandRequest.ANNUL).success)
-        self.assertTrue(command(SensorCommandRequest.ENABLE).success)
+        self.assertTrue(command(command=SensorCommandRequest.ANNUL).success)
+        self.assertTrue(command(command=SensorCommandRequest.ENABLE).success)
         time.sleep(0.5)
         before = self.save_and_get_map('before_annul')
-        annul = command(SensorCommandRequest.ANNUL)
+        annul = command(command=SensorCommandRequest.ANNUL)
         self.assertTrue(annul.success, annul.message)
         self.assertEqual(annul.lifecycle, SensorStatus.LIFECYCLE_ANNULLED)
         time.sleep(0.5)  # the withdrawal reaches the fusion node
         annulled = self.save_and_get_map('annulled')
         occupied = lambda grid: int((grid >= self.occupied_value).sum())
         self.assertLess(occupied(annulled), occupied(before))
-        enable = command(SensorCommandRequest.ENABLE)
+        enable = command(command=SensorCommandRequest.ENABLE)
         self.assertTrue(enable.success, enable.message)
         self.assertEqual(enable.lifecycle, SensorStatus.LIFECYCLE_ACTIVE)
         time.sleep(0.5)

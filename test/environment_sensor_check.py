@@ -136,7 +136,7 @@ class EnvironmentSensorCheck(unittest.TestCase):
 
     def test_4_commands(self):
         del self.evidence[:]
-        r = self.command(SensorCommandRequest.ANNUL)
+        r = self.command(command=SensorCommandRequest.ANNUL)
         self.assertTrue(r.success)
         self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_ANNULLED)
         time.sleep(0.3)
@@ -147,20 +147,20 @@ class EnvironmentSensorCheck(unittest.TestCase):
         time.sleep(0.6)
         self.assertFalse(self.evidence)
         # Enabled: its whole local map goes again, as a reset message.
-        r = self.command(SensorCommandRequest.ENABLE)
+        r = self.command(command=SensorCommandRequest.ENABLE)
         self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_ACTIVE)
         time.sleep(0.3)
         self.assertTrue(self.evidence and self.evidence[-1].reset)
         self.assertGreater(len(self.evidence[-1].cell_x), 10)
         # Reset: the local map is empty, the global map is told.
         del self.evidence[:]
-        self.assertTrue(self.command(SensorCommandRequest.RESET).success)
+        self.assertTrue(self.command(command=SensorCommandRequest.RESET).success)
         time.sleep(0.3)
         self.assertTrue(self.evidence and self.evidence[-1].reset and not self.evidence[-1].cell_x)
         self.assertFalse(self.command(42).success)
-        r = self.command(SensorCommandRequest.REMOVE)
+        r = self.command(command=SensorCommandRequest.REMOVE)
         self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_REMOVED)
-        self.assertFalse(self.command(SensorCommandRequest.ENABLE).success)
+        self.assertFalse(self.command(command=SensorCommandRequest.ENABLE).success)
         time.sleep(0.3)
         self.assertEqual(self.status[-1].lifecycle, SensorStatus.LIFECYCLE_REMOVED)
 

@@ -57,8 +57,10 @@ class LayoutCheck(unittest.TestCase):
         deadline = time.time() + 60.0
         while time.time() < deadline and rospy.get_time() - start < duration:
             time.sleep(0.1)
+        # The driver's Range topics; sim/measured/ is the simulator's record of each reading
+        # (its ground truth of measurement instants), not a sensor of the robot.
         cls.published = {name for name, kind in rospy.get_published_topics()
-                         if kind == 'sensor_msgs/Range'}
+                         if kind == 'sensor_msgs/Range' and not name.startswith('/sim/measured/')}
 
     def test_range_topics_are_the_layouts(self):
         self.assertEqual(self.published, {'/' + t for t in self.expected})

@@ -27,7 +27,7 @@ from std_srvs.srv import Empty
 
 MAX_SKIP = 3  # records the driver may drop between two of its messages (rejections, losses)
 # Streams of the encoder board whose content repeats at rest (counts, zero increments): they
-# are told apart by the dynamo speeds of the same sample (wheels/joint_states, same stamp).
+# are told apart by the dynamo speeds of the same sample (joint_states, same stamp).
 WITH_DYNAMOS = ('wheels/ticks',)
 
 
@@ -64,6 +64,7 @@ class SimStampsCheck(unittest.TestCase):
         cls.min_rtf = rospy.get_param('~min_real_time_factor', 0.0)
         robot = yaml.safe_load(open(rospy.get_param('~robot_description_file')))
         radius = robot['wheels']['radius']
+        wheel_joints = {robot['wheels']['left_joint'], robot['wheels']['right_joint']}
         belt = robot['sonar_belt']
         turrets = robot['turrets']
 
@@ -72,7 +73,9 @@ class SimStampsCheck(unittest.TestCase):
             'wheels/ticks': (WheelTicks, lambda m: (m.left_raw, m.right_raw),
                              lambda a, b: a == b),
             # The dynamos: mm/s on the wire.
-            'wheels/joint_states': (JointState, lambda m: tuple(m.velocity),
+            # joint_states also carries the turrets' angles: only the wheels' messages count.
+            'joint_states': (JointState,
+                             lambda m: tuple(m.velocity) if set(m.name) == wheel_joints else None,
                                     lambda a, b: all(abs(x - y) * radius <= 0.0006
                                                      for x, y in zip(a, b))),
             # NMEA prints tenths of a degree.
@@ -113,8 +116,11 @@ class SimStampsCheck(unittest.TestCase):
                 cls.data[(side, name)] = []
 
                 def keep(m, key=(side, name), content=content):
+                    c = content(m)
+                    if c is None:
+                        return
                     with cls.lock:
-                        cls.data[key].append((stamp(m), content(m)))
+                        cls.data[key].append((stamp(m), c))
                 subs.append(rospy.Subscriber(topic, kind, keep, queue_size=1000))
 
         # Start once every topic is connected and the driver had time to open the ptys.
@@ -142,9 +148,9 @@ class SimStampsCheck(unittest.TestCase):
             driver = list(self.data[('driver', name)])
             truth = list(self.data[('truth', name)])
         if name in WITH_DYNAMOS:
-            same = self.streams['wheels/joint_states'][2]
+            same = self.streams['joint_states'][2]
             with self.lock:
-                speeds = {side: dict(self.data[(side, 'wheels/joint_states')])
+                speeds = {side: dict(self.data[(side, 'joint_states')])
                           for side in ('driver', 'truth')}
             driver = [(t, (c, speeds['driver'].get(t))) for t, c in driver]
             truth = [(t, (c, speeds['truth'].get(t))) for t, c in truth]
