@@ -12,7 +12,6 @@
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/Range.h>
 
-
 #include "robot_driver/compass/heading_converter.h"
 #include "robot_driver/sonar/range_limits.h"
 #include "ros_helpers.h"
