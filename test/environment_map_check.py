@@ -490,7 +490,7 @@ class EnvironmentMapCheck(unittest.TestCase):
         self.assertEqual(restored.shape, before.shape)
         self.assertTrue(np.array_equal(restored, before),
                         '%d cells differ' % int((restored != before).sum()))
-        self.assertFalse(command(99).success)
+        self.assertFalse(command(command=99).success)
 
     def test_saved_files_and_octomap(self):
         self.assertTrue(self.saved.success, self.saved.message)

@@ -157,7 +157,7 @@ class EnvironmentSensorCheck(unittest.TestCase):
         self.assertTrue(self.command(command=SensorCommandRequest.RESET).success)
         time.sleep(0.3)
         self.assertTrue(self.evidence and self.evidence[-1].reset and not self.evidence[-1].cell_x)
-        self.assertFalse(self.command(42).success)
+        self.assertFalse(self.command(command=42).success)
         r = self.command(command=SensorCommandRequest.REMOVE)
         self.assertEqual(r.lifecycle, SensorStatus.LIFECYCLE_REMOVED)
         self.assertFalse(self.command(command=SensorCommandRequest.ENABLE).success)
