@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "fusion_nodes/state/measurement_models.h"
 #include "fusion_nodes/state/state_filter.h"
 
 namespace fusion_nodes {
@@ -177,9 +176,9 @@ std::unique_ptr<StateFilter> makeFor(const FilterSpec& spec) {
     case MeasurementModel::kCompass:
       return make<CompassL, fc::CompassObservation<CompassL>, K>(spec);
     case MeasurementModel::kYaw:
-      return make<CommonL, YawObservation<CommonL>, K>(spec);
+      return make<CommonL, fc::YawObservation<CommonL>, K>(spec);
     case MeasurementModel::kPosition:
-      return make<CommonL, PositionObservation<CommonL>, K>(spec);
+      return make<CommonL, fc::PositionObservation<CommonL>, K>(spec);
     case MeasurementModel::kPose:
       return make<CommonL, fc::PoseObservation<CommonL>, K>(spec);
     case MeasurementModel::kOdometer:

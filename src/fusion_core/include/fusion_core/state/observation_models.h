@@ -53,6 +53,32 @@ struct PoseObservation {
   }
 };
 
+// A heading without the compass lag (an IMU's yaw): z = theta. H = [0 0 1 0 ...].
+template <typename Layout>
+struct YawObservation {
+  static constexpr int N = Layout::kDim;
+  static constexpr int M = 1;
+  static constexpr unsigned kAngularRows = 1u;
+  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
+    h(0) = x(kTheta);
+    H.setZero();
+    H(0, kTheta) = 1.0;
+  }
+};
+
+// A position without heading (a GNSS-like or pose source giving x, y): z = (x, y). H = [I_2 0].
+template <typename Layout>
+struct PositionObservation {
+  static constexpr int N = Layout::kDim;
+  static constexpr int M = 2;
+  static constexpr unsigned kAngularRows = 0u;
+  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
+    h = x.template head<2>();
+    H.setZero();
+    H.template leftCols<2>().setIdentity();
+  }
+};
+
 // Odometer: integrated pose with random-walk position bias, z = (x + x_e, y + y_e, theta).
 // Without bias states in the layout it reduces to z = (x, y, theta).
 template <typename Layout>
