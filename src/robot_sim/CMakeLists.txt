@@ -8,6 +8,9 @@ set(ROBOT_SIM_CATKIN_COMPONENTS
 find_package(catkin REQUIRED COMPONENTS ${ROBOT_SIM_CATKIN_COMPONENTS})
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+# The GNSS model maps the map frame to WGS-84 (Debian libgeographiclib-dev, in scripts/setup.sh).
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 # The core links robot_driver's ROS-free libraries only, not everything robot_driver
 # brings (roscpp): a target under catkin_make, a file path under colcon.
@@ -46,9 +49,9 @@ add_library(robot_sim_core ${ROBOT_SIM_CORE_SOURCES})
 # fusion_core (plain C++17 + Eigen) is the one home of the grid geometry, the cone walk and the
 # map_server loader; robot_driver's core of the robot description and the board conventions.
 target_include_directories(robot_sim_core SYSTEM PUBLIC ${robot_driver_INCLUDE_DIRS}
-  ${fusion_core_INCLUDE_DIRS})
+  ${fusion_core_INCLUDE_DIRS} ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(robot_sim_core ${ROBOT_DRIVER_CORE_LIBRARY} ${fusion_core_LIBRARIES}
-  Eigen3::Eigen yaml-cpp)
+  Eigen3::Eigen yaml-cpp ${GeographicLib_LIBRARIES})
 set_target_properties(robot_sim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The ROS node: a thin adapter around the core.

@@ -30,6 +30,7 @@
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>geographiclib</depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

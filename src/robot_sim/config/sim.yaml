@@ -92,6 +92,41 @@ cameras:                    # the vision sensor's stereo pair (4.7.3: 45 degrees
     - {name: right, fov_deg: 45.0, width: 320, height: 240, rate: 1.0, max_range: 15.0,
        noise_stddev: 2.0, depth: true}
 
+# A generic robot's sensors, not the thesis's: to test the fusion on the messages any ROS robot
+# gives (docs/simulator.md "Generic IMU and GNSS"). Off by default; the launch's imu:=true and
+# gnss:=true (node parameters ~imu, ~gnss) enable them over this file. Both publish in direct
+# and pty mode, and their mounts as static transforms base_link -> frame (frame prefix applied).
+imu:                        # sensor_msgs/Imu on imu/data: orientation and gyro, no accelerometer
+  enabled: false
+  frame: imu_link
+  rate: 100.0               # Hz
+  phase: 0.005              # s, instant of the first reading
+  position: [0.0, 0.0, 0.2] # m, imu_link's origin in base_link
+  roll_deg: 180.0           # the mount, fixed axes x, y, z as URDF rpy: upside down and
+  pitch_deg: 0.0            #   turned left, to test rotated mounts (choice)
+  yaw_deg: 90.0
+  gyro_noise_density_deg: 0.01    # deg/s/sqrt(Hz), white (angle random walk 0.6 deg/sqrt(h));
+                                  #   per reading sigma = density x sqrt(rate) = 0.1 deg/s
+  gyro_bias_deg: [0.0, 0.0, 0.05] # deg/s, constant, in imu_link's axes (not in the covariance)
+  roll_pitch_stddev_deg: 0.5      # white noise of the orientation's roll and pitch
+  yaw_stddev_deg: 1.0             # white noise of its yaw
+  yaw_drift_rate_deg: 0.005       # deg/s, a constant yaw drift (18 deg/h, a MEMS AHRS without
+                                  #   magnetometer; choice); not in the covariance, as on a
+                                  #   real device: the covariance holds the white parts only
+
+gnss:                       # sensor_msgs/NavSatFix on gps/fix, status STATUS_FIX
+  enabled: false
+  frame: gps_link
+  rate: 5.0                 # Hz
+  phase: 0.1                # s
+  position: [0.0, 0.0, 0.6] # m, the antenna in base_link (lever arm)
+  datum:                    # the WGS-84 point of the map frame's origin; map x east, y north
+    latitude: 40.4509       # deg (Madrid, Ciudad Universitaria; choice)
+    longitude: -3.7275      # deg, east positive
+    altitude: 650.0         # m above the ellipsoid
+  horizontal_stddev: 0.5    # m, white, east and north each (an SBAS-aided fix; choice)
+  vertical_stddev: 1.0      # m, white; position_covariance is diag(h^2, h^2, v^2) ENU, known
+
 route:                      # built-in waypoint follower for the world's route
   enabled: true
   control_period: 0.1       # s (the real robot: 0.5 s, 6.3.1)

@@ -8,6 +8,9 @@
        duration:=S                  stop after S simulated seconds (0: never)
        route:=false                 do not drive the world's scripted route
        cameras:=false               do not render camera images
+       imu:=true|false              the generic robot's IMU on imu/data (default: sim.yaml's
+                                    imu.enabled, off)
+       gnss:=true|false             its GNSS receiver on gps/fix (default: gnss.enabled, off)
        paused:=true                 start with the clock stopped; call sim/unpause
        clock_step:=S                simulated seconds per /clock message (0.01)
        robot_description_file:=F    the robot's layout (robot_driver/config/robot.yaml, or
@@ -26,6 +29,8 @@
   <arg name="duration" default="0"/>
   <arg name="route" default="true"/>
   <arg name="cameras" default="true"/>
+  <arg name="imu" default=""/>
+  <arg name="gnss" default=""/>
   <arg name="config" default="$(find robot_sim)/config/sim.yaml"/>
   <arg name="robot_description_file" default="$(find robot_driver)/config/robot.yaml"/>
   <arg name="device_dir" default="/tmp/robot_sim"/>
@@ -48,6 +53,8 @@
     <param name="duration" value="$(arg duration)"/>
     <param name="route" value="$(arg route)"/>
     <param name="cameras" value="$(arg cameras)"/>
+    <param if="$(eval arg('imu') != '')" name="imu" type="bool" value="$(arg imu)"/>
+    <param if="$(eval arg('gnss') != '')" name="gnss" type="bool" value="$(arg gnss)"/>
     <param name="device_dir" value="$(arg device_dir)"/>
     <param name="paused" value="$(arg paused)"/>
     <param name="clock_step" value="$(arg clock_step)"/>

@@ -169,6 +169,12 @@ void DirectTopics::onWheels(const emu::WheelReading& r) {
                                 odom.pose.covariance);
   odom.twist.twist.linear.x = (r.left_speed + r.right_speed) / 2;
   odom.twist.twist.angular.z = (r.right_speed - r.left_speed) / robot_.wheels.track;
+  // As the driver (robot_driver's EncoderBoard): the dynamos' noise through the wheel mean and
+  // difference, and the unobserved axes at the unobserved variance.
+  const double speed_variance = options_.dynamo_speed_stddev * options_.dynamo_speed_stddev;
+  odom.twist.covariance[0] = 0.5 * speed_variance;
+  odom.twist.covariance[35] = 2.0 * speed_variance / (robot_.wheels.track * robot_.wheels.track);
+  for (int i : {7, 14, 21, 28}) odom.twist.covariance[i] = options_.pose_unobserved_variance;
   odometry_pub_.publish(odom);
   if (options_.record_only) return;
   tf_.sendTransform(ros_helpers::planarTransform("odom", robot_.baseFrame(), odometry_.x,

@@ -121,6 +121,15 @@ NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& p
   return o;
 }
 
+// An optional boolean parameter: absent keeps `value`; anything but true/false is an error.
+void strictBool(const ros::NodeHandle& pnh, const std::string& name, bool& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+    throw std::runtime_error("parameter ~" + name + " must be true or false");
+  value = static_cast<bool>(v);
+}
+
 std::string required(const ros::NodeHandle& pnh, const std::string& name) {
   std::string value;
   if (!pnh.getParam(name, value) || value.empty())
@@ -146,6 +155,9 @@ int run() {
   pnh.param("route", config.route_enabled, config.route_enabled);
   bool cameras = true;
   if (pnh.getParam("cameras", cameras) && !cameras) config.cameras.clear();
+  // The generic robot's sensors, on top of sim.yaml's imu.enabled and gnss.enabled.
+  strictBool(pnh, "imu", config.imu.enabled);
+  strictBool(pnh, "gnss", config.gnss.enabled);
   const NodeOptions options = nodeOptions(config_file, pnh);
   WorldDescription world = loadWorld(world_dir);
   FaultSchedule faults = faults_file.empty() ? FaultSchedule() : FaultSchedule::load(faults_file);

@@ -5,6 +5,8 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cstring>
@@ -35,6 +37,29 @@ nav_msgs::OccupancyGrid occupancyMessage(const OccupancyGrid& grid) {
   return m;
 }
 
+geometry_msgs::Quaternion quaternionMessage(const Eigen::Quaterniond& q) {
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
+geometry_msgs::TransformStamped mountTransform(const std::string& parent, const std::string& child,
+                                               const Eigen::Vector3d& position,
+                                               const Eigen::Quaterniond& rotation, ros::Time t) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = t;
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  m.transform.translation.x = position.x();
+  m.transform.translation.y = position.y();
+  m.transform.translation.z = position.z();
+  m.transform.rotation = quaternionMessage(rotation);
+  return m;
+}
+
 }  // namespace
 
 SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator)
@@ -56,7 +81,59 @@ SimTopics::SimTopics(ros::NodeHandle& nh, const Simulator& simulator)
       if (robot.cameras[i].name == c.name) t.frame = robot.cameraOpticalFrame(i);
     cameras_[c.name] = t;
   }
+  if (simulator.imu()) {
+    imu_ = nh.advertise<sensor_msgs::Imu>("imu/data", 200);
+    imu_frame_ = robot.frame_prefix + simulator.imu()->parameters().frame;
+  }
+  if (simulator.gnss()) {
+    gnss_ = nh.advertise<sensor_msgs::NavSatFix>("gps/fix", 20);
+    gnss_frame_ = robot.frame_prefix + simulator.gnss()->parameters().frame;
+  }
+  publishMounts();
   publishMaps();
+}
+
+void SimTopics::publishMounts() {
+  std::vector<geometry_msgs::TransformStamped> mounts;
+  const ros::Time t = stamp(simulator_.time());
+  if (const ImuModel* imu = simulator_.imu())
+    mounts.push_back(
+        mountTransform(base_frame_, imu_frame_, imu->parameters().position, imu->mount(), t));
+  if (const GnssModel* gnss = simulator_.gnss())
+    mounts.push_back(mountTransform(base_frame_, gnss_frame_, gnss->parameters().position,
+                                    Eigen::Quaterniond::Identity(), t));
+  if (!mounts.empty()) static_tf_.sendTransform(mounts);
+}
+
+void SimTopics::onImu(const ImuReading& r) {
+  sensor_msgs::Imu m;
+  m.header.stamp = stamp(r.stamp);
+  m.header.frame_id = imu_frame_;
+  m.orientation = quaternionMessage(r.orientation);
+  const double rp = r.roll_pitch_stddev * r.roll_pitch_stddev;
+  const double g = r.gyro_stddev * r.gyro_stddev;
+  m.orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, r.yaw_stddev * r.yaw_stddev};
+  m.angular_velocity.x = r.angular_velocity.x();
+  m.angular_velocity.y = r.angular_velocity.y();
+  m.angular_velocity.z = r.angular_velocity.z();
+  m.angular_velocity_covariance = {g, 0, 0, 0, g, 0, 0, 0, g};
+  m.linear_acceleration_covariance[0] = -1;  // REP-145: no accelerometer
+  imu_.publish(m);
+}
+
+void SimTopics::onGnss(const GnssReading& r) {
+  sensor_msgs::NavSatFix m;
+  m.header.stamp = stamp(r.stamp);
+  m.header.frame_id = gnss_frame_;
+  m.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  m.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
+  m.latitude = r.position.latitude;
+  m.longitude = r.position.longitude;
+  m.altitude = r.position.altitude;
+  const double h = r.horizontal_stddev * r.horizontal_stddev;
+  m.position_covariance = {h, 0, 0, 0, h, 0, 0, 0, r.vertical_stddev * r.vertical_stddev};
+  m.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
+  gnss_.publish(m);
 }
 
 void SimTopics::publishMaps() {

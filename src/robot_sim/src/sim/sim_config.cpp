@@ -1,6 +1,7 @@
 #include "robot_sim/sim/sim_config.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "robot_driver/config/yaml_reader.h"
 
@@ -41,6 +42,64 @@ void readSonar(const YamlReader& s, SonarParameters& p) {
   p.spurious_probability = s.number("spurious_probability", p.spurious_probability, 0.0, 1.0);
 }
 
+// [x, y, z] of finite numbers.
+Eigen::Vector3d readVector3(const YamlReader& r, const std::string& key,
+                            const Eigen::Vector3d& fallback) {
+  if (!r.has(key)) return fallback;
+  const auto v = r.get<std::vector<double>>(key);
+  if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    r.fail(key, "must be [x, y, z] of three finite numbers");
+  return {v[0], v[1], v[2]};
+}
+
+std::string readFrame(const YamlReader& r, const std::string& fallback) {
+  const std::string frame = r.get<std::string>("frame", fallback);
+  if (frame.empty() || frame.find_first_of(" /") != std::string::npos)
+    r.fail("frame", "must be a frame name without spaces or slashes");
+  return frame;
+}
+
+void readImu(const YamlReader& u, ImuParameters& p) {
+  u.expectKeys({"enabled", "frame", "rate", "phase", "position", "roll_deg", "pitch_deg",
+                "yaw_deg", "gyro_noise_density_deg", "gyro_bias_deg", "roll_pitch_stddev_deg",
+                "yaw_stddev_deg", "yaw_drift_rate_deg"});
+  p.enabled = u.get<bool>("enabled", p.enabled);
+  p.frame = readFrame(u, p.frame);
+  p.rate = u.number("rate", p.rate, 0.1, 1000.0);
+  p.phase = u.number("phase", p.phase, 1e-6, 100.0);
+  p.position = readVector3(u, "position", p.position);
+  p.roll = degToRad(u.number("roll_deg", radToDeg(p.roll), -360.0, 360.0));
+  p.pitch = degToRad(u.number("pitch_deg", radToDeg(p.pitch), -360.0, 360.0));
+  p.yaw = degToRad(u.number("yaw_deg", radToDeg(p.yaw), -360.0, 360.0));
+  p.gyro_noise_density =
+      degToRad(u.number("gyro_noise_density_deg", radToDeg(p.gyro_noise_density), 0.0, 10.0));
+  p.gyro_bias = readVector3(u, "gyro_bias_deg", p.gyro_bias * (180.0 / kPi)) * (kPi / 180.0);
+  if (p.gyro_bias.cwiseAbs().maxCoeff() > degToRad(100.0))
+    u.fail("gyro_bias_deg", "must be within +-100 deg/s per axis");
+  p.roll_pitch_stddev =
+      degToRad(u.number("roll_pitch_stddev_deg", radToDeg(p.roll_pitch_stddev), 0.0, 90.0));
+  p.yaw_stddev = degToRad(u.number("yaw_stddev_deg", radToDeg(p.yaw_stddev), 0.0, 180.0));
+  p.yaw_drift_rate =
+      degToRad(u.number("yaw_drift_rate_deg", radToDeg(p.yaw_drift_rate), -10.0, 10.0));
+}
+
+void readGnss(const YamlReader& g, GnssParameters& p) {
+  g.expectKeys({"enabled", "frame", "rate", "phase", "position", "datum", "horizontal_stddev",
+                "vertical_stddev"});
+  p.enabled = g.get<bool>("enabled", p.enabled);
+  p.frame = readFrame(g, p.frame);
+  p.rate = g.number("rate", p.rate, 0.01, 100.0);
+  p.phase = g.number("phase", p.phase, 1e-6, 100.0);
+  p.position = readVector3(g, "position", p.position);
+  const YamlReader d = g.childOrEmpty("datum");
+  d.expectKeys({"latitude", "longitude", "altitude"});
+  p.datum.latitude = d.number("latitude", p.datum.latitude, -90.0, 90.0);
+  p.datum.longitude = d.number("longitude", p.datum.longitude, -180.0, 180.0);
+  p.datum.altitude = d.number("altitude", p.datum.altitude, -1000.0, 1e5);
+  p.horizontal_stddev = g.number("horizontal_stddev", p.horizontal_stddev, 0.0, 1e4);
+  p.vertical_stddev = g.number("vertical_stddev", p.vertical_stddev, 0.0, 1e4);
+}
+
 }  // namespace
 
 robot_driver::compass::DeviationTable loadDeviationTable(const std::string& path) {
@@ -51,7 +110,7 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   SimConfig c = defaultSimConfig(robot);
   const YamlReader doc = YamlReader::loadFile(path);
   doc.expectKeys({"seed", "physics_step", "truth_rate", "motion", "wheel_board", "compass",
-                  "beacons", "sonar", "turrets", "cameras", "route", "links", "node"});
+                  "beacons", "sonar", "turrets", "cameras", "imu", "gnss", "route", "links", "node"});
   c.seed = static_cast<uint64_t>(doc.number("seed", 1.0, 0.0, 9.0e15));
   c.physics_step = doc.number("physics_step", c.physics_step, 1e-4, 0.1);
   c.truth_rate = doc.number("truth_rate", c.truth_rate, 0.1, 1000.0);
@@ -137,6 +196,9 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
       degToRad(t.number("turn_rate_deg", radToDeg(c.turret_mechanism.turn_rate), 0.0, 1e5));
   c.turret_mechanism.missed_step_probability =
       t.number("missed_step_probability", c.turret_mechanism.missed_step_probability, 0.0, 1.0);
+
+  readImu(doc.childOrEmpty("imu"), c.imu);
+  readGnss(doc.childOrEmpty("gnss"), c.gnss);
 
   const YamlReader cams = doc.childOrEmpty("cameras");
   cams.expectKeys({"phase", "units"});

@@ -40,6 +40,18 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
   // The sonar's amplitude model, the same for the belt and the turrets.
   EXPECT_DOUBLE_EQ(c.belt.beam_edge_loss_db, 20.0);
   EXPECT_DOUBLE_EQ(c.turret.amplitude_fluctuation_db, 3.0);
+  // The generic robot's sensors are off, their mounts rotated (upside down, turned left).
+  EXPECT_FALSE(c.imu.enabled);
+  EXPECT_FALSE(c.gnss.enabled);
+  EXPECT_DOUBLE_EQ(c.imu.rate, 100.0);
+  EXPECT_NEAR(c.imu.roll, M_PI, 1e-12);
+  EXPECT_NEAR(c.imu.yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(c.imu.gyro_bias.z(), 0.05 * M_PI / 180, 1e-12);
+  EXPECT_EQ(c.imu.frame, "imu_link");
+  EXPECT_DOUBLE_EQ(c.gnss.rate, 5.0);
+  EXPECT_EQ(c.gnss.frame, "gps_link");
+  EXPECT_DOUBLE_EQ(c.gnss.datum.latitude, 40.4509);
+  EXPECT_DOUBLE_EQ(c.gnss.position.z(), 0.6);
 }
 
 TEST_F(SimConfigTest, DefaultsComeFromTheRobot) {
@@ -63,6 +75,16 @@ TEST_F(SimConfigTest, RejectsMisspeltKeysAndBadValues) {
   expectError("sonar: {miss_probability: 1.5}\n", "miss_probability");
   expectError("physics_step: .nan\n", "physics_step");
   expectError("sonar: {pattern: spiral}\n", "pattern");
+  expectError("imu: {rate: -100}\n", "rate");
+  expectError("imu: {gyro_noise_density_deg: .nan}\n", "gyro_noise_density_deg");
+  expectError("imu: {position: [0, 1]}\n", "position");
+  expectError("imu: {gyro_bias_deg: [0, .inf, 0]}\n", "gyro_bias_deg");
+  expectError("imu: {frame: ''}\n", "frame");
+  expectError("imu: {enabled: maybe}\n", "enabled");
+  expectError("gnss: {horizontal_stddev: -1}\n", "horizontal_stddev");
+  expectError("gnss: {datum: {latitude: 95}}\n", "latitude");
+  expectError("gnss: {datum: {lat: 40}}\n", "lat");
+  expectError("gnss: {rate: 0}\n", "rate");
   std::ofstream("/tmp/robot_sim_bad_compass.yaml") << "deviation_table: [[0, 50]]\n";
   expectError("compass: {calibration_file: /tmp/robot_sim_bad_compass.yaml}\n", "deviation_table");
   std::remove("/tmp/robot_sim_bad_compass.yaml");

@@ -38,6 +38,8 @@ Simulator::Simulator(RobotDescription robot, SimConfig config, WorldDescription 
   for (std::size_t i = 0; i < robot_.turrets.units.size(); ++i)
     turrets_.emplace_back(robot_, i, config_.turret, config_.turret_mechanism, config_.seed);
   for (const auto& c : config_.cameras) cameras_.emplace_back(c, config_.seed);
+  if (config_.imu.enabled) imu_.emplace(config_.imu, config_.seed);
+  if (config_.gnss.enabled) gnss_.emplace(config_.gnss, config_.seed);
   if (config_.route_enabled && !description_.route.waypoints.empty())
     route_.emplace(description_.route, config_.route, robot_.wheels.track, robot_.wheels.max_speed);
   const std::set<std::string> links(config_.links.begin(), config_.links.end());
@@ -120,6 +122,18 @@ void Simulator::schedule() {
                       if (observer_) observer_->onCamera(*frame);
                     }
                   });
+  if (imu_)
+    events_.every(config_.imu.phase, 1.0 / config_.imu.rate, kMeasure, [this](double t) {
+      const ImuReading r = imu_->read(t, drive_.pose().yaw, drive_.angularVelocity());
+      ++counts_["imu"];
+      if (observer_) observer_->onImu(r);
+    });
+  if (gnss_)
+    events_.every(config_.gnss.phase, 1.0 / config_.gnss.rate, kMeasure, [this](double t) {
+      const GnssReading r = gnss_->read(t, drive_.pose());
+      ++counts_["gnss"];
+      if (observer_) observer_->onGnss(r);
+    });
   for (double t : faults_.transitions())
     events_.at(t, kFaults, [this](double) {
       if (observer_) observer_->onFaults(faultState());

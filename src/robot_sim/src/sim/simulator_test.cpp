@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "../testing/test_worlds.h"
@@ -92,6 +93,70 @@ TEST_F(SimulatorTest, EverySensorRunsAtItsOwnRate) {
   // The route drove the robot round the room without touching anything.
   EXPECT_EQ(sim.drive().collisions(), 0u);
   EXPECT_GT((rec.truth.back().pose.position() - Eigen::Vector2d(2, 2)).norm(), 3.0);
+}
+
+// The generic robot's IMU and GNSS receiver read the truth at their own instants.
+class GenericSensors : public SimObserver {
+ public:
+  void onTruth(const TruthSample& s) override { truth.push_back(s); }
+  void onImu(const ImuReading& r) override { imu.push_back(r); }
+  void onGnss(const GnssReading& r) override { gnss.push_back(r); }
+  std::vector<TruthSample> truth;
+  std::vector<ImuReading> imu;
+  std::vector<GnssReading> gnss;
+};
+
+TEST_F(SimulatorTest, TheGenericImuAndGnssAreOffUnlessEnabled) {
+  Simulator off(robot, config(), worldWithRoute());
+  GenericSensors none;
+  off.setObserver(&none);
+  off.advanceTo(5.0);
+  EXPECT_TRUE(none.imu.empty());
+  EXPECT_TRUE(none.gnss.empty());
+  EXPECT_EQ(off.imu(), nullptr);
+
+  SimConfig c = config();
+  c.imu.enabled = c.gnss.enabled = true;
+  c.imu.gyro_bias.setZero();
+  Simulator sim(robot, c, worldWithRoute());
+  GenericSensors rec;
+  sim.setObserver(&rec);
+  sim.advanceTo(40.0 + 1e-9);
+  EXPECT_EQ(rec.imu.size(), 4000u);  // 100 Hz from 0.005 s
+  EXPECT_EQ(rec.gnss.size(), 200u);  // 5 Hz from 0.1 s
+  EXPECT_EQ(sim.readingCounts().at("imu"), 4000u);
+  EXPECT_NEAR(rec.imu[1].stamp - rec.imu[0].stamp, 0.01, 1e-9);
+  // Each reading against the truth sample of the same instant (GNSS at 0.1 + 0.2 k falls on
+  // the 50 Hz truth): the fix within 5 sigma, the body rate back through the mount.
+  const LocalTangentFrame frame(c.gnss.datum);
+  double max_rate = 0.0;
+  for (const auto& fix : rec.gnss) {
+    const auto truth = std::find_if(rec.truth.begin(), rec.truth.end(), [&](const auto& s) {
+      return std::abs(s.stamp - fix.stamp) < 1e-6;
+    });
+    ASSERT_NE(truth, rec.truth.end()) << fix.stamp;
+    const Eigen::Vector3d e =
+        frame.toEnu(fix.position) - antennaPosition(truth->pose, c.gnss.position);
+    EXPECT_LT(e.head<2>().cwiseAbs().maxCoeff(), 5 * c.gnss.horizontal_stddev);
+    EXPECT_LT(std::abs(e.z()), 5 * c.gnss.vertical_stddev);
+  }
+  // The yaw rate is constant within each 10 ms physics step, and IMU i at 0.005 + 0.01 i is in
+  // the middle of one; truth k at 0.02 (k + 1) is on a step's edge, where the tick may run just
+  // before or just after it, but the pose there is exact. So the two readings between truth k
+  // and k + 1, back through the mount, average to the yaw turned between them over 20 ms.
+  const double sigma = sim.imu()->gyroStddev();
+  for (std::size_t k = 0; k + 1 < rec.truth.size() && 2 * k + 3 < rec.imu.size(); ++k) {
+    const ImuReading& a = rec.imu[2 * k + 2];
+    const ImuReading& b = rec.imu[2 * k + 3];
+    ASSERT_NEAR(a.stamp - rec.truth[k].stamp, 0.005, 1e-6);
+    ASSERT_NEAR(rec.truth[k + 1].stamp - b.stamp, 0.005, 1e-6);
+    const double measured =
+        (sim.imu()->mount() * (a.angular_velocity + b.angular_velocity)).z() / 2;
+    const double turned = wrapAngle(rec.truth[k + 1].pose.yaw - rec.truth[k].pose.yaw);
+    EXPECT_NEAR(measured, turned / 0.02, 5 * sigma / std::sqrt(2.0)) << k;
+    max_rate = std::max(max_rate, std::abs(rec.truth[k].angular));
+  }
+  EXPECT_GT(max_rate, 0.3);  // the route turned: the check saw a yaw rate
 }
 
 TEST_F(SimulatorTest, ASeedReproducesARunExactlyWhateverTheStepping) {

@@ -16,6 +16,8 @@
 #include "robot_sim/sensors/beacon_model.h"
 #include "robot_sim/sensors/camera_model.h"
 #include "robot_sim/sensors/compass_model.h"
+#include "robot_sim/sensors/gnss_model.h"
+#include "robot_sim/sensors/imu_model.h"
 #include "robot_sim/sensors/sonar_model.h"
 #include "robot_sim/sensors/turret_mechanism.h"
 
@@ -51,6 +53,10 @@ struct SimConfig {
 
   std::vector<CameraParameters> cameras;
   double camera_phase = 0.21;
+
+  // A generic robot's sensors, not the thesis's (off unless sim.yaml enables them).
+  ImuParameters imu;
+  GnssParameters gnss;
 
   bool route_enabled = true;
   RouteFollowerParameters route;

@@ -54,6 +54,10 @@ class SimObserver {
   virtual ~SimObserver() = default;
   virtual void onTruth(const TruthSample&) {}
   virtual void onCamera(const CameraFrame&) {}
+  // The generic robot's sensors (sim.yaml imu, gnss): not the thesis's boards, so not readings
+  // the driver's emulators take; published by the node in both modes.
+  virtual void onImu(const ImuReading&) {}
+  virtual void onGnss(const GnssReading&) {}
   virtual void onFaults(const FaultState&) {}
 };
 
@@ -92,6 +96,8 @@ class Simulator : public robot_driver::emulation::BoardCommandListener {
   const SonarBelt& belt() const { return belt_; }
   const std::vector<SonarTurret>& turrets() const { return turrets_; }
   const BeaconBoard& beacons() const { return beacons_; }
+  const ImuModel* imu() const { return imu_ ? &*imu_ : nullptr; }      // null: not enabled
+  const GnssModel* gnss() const { return gnss_ ? &*gnss_ : nullptr; }  // null: not enabled
   const FaultSchedule& faults() const { return faults_; }
   FaultState faultState() const;
   TruthSample truth() const;
@@ -123,6 +129,8 @@ class Simulator : public robot_driver::emulation::BoardCommandListener {
   SonarBelt belt_;
   std::vector<SonarTurret> turrets_;
   std::vector<CameraDevice> cameras_;
+  std::optional<ImuModel> imu_;
+  std::optional<GnssModel> gnss_;
   std::optional<RouteFollower> route_;
   EventQueue events_;
   robot_driver::emulation::ReadingSink* sink_ = nullptr;
