@@ -3,9 +3,11 @@
 (test/sim_generic_sensors.test; parameters from ~sim_config, robot_sim's sim.yaml):
   - imu/data in imu_link at its rate; its angular velocity rotated back into base_link through
     the static transform base_link -> imu_link, less the configured bias, is the true yaw rate
-    of sim/ground_truth: mean error within 4 standard errors, RMS within 20 % of the configured
-    sigma (density x sqrt(rate)), the covariance that sigma squared, linear acceleration "not
-    given" (REP-145), and the base's yaw from the orientation within 4 sigma plus the drift;
+    of sim/ground_truth (the two readings between truth samples 20 ms apart against the yaw
+    turned between them): mean error within 4 standard errors, RMS within 20 % of the
+    configured sigma (density x sqrt(rate), over two readings / sqrt(2)), the covariance that
+    sigma squared, linear acceleration "not given" (REP-145), and the base's yaw from the
+    orientation within 5 sigma of the truth 5 ms before, once the drift is taken off;
   - gps/fix in gps_link at its rate with a diagonal known ENU covariance; each fix, mapped
     back to the map frame about the datum, against the antenna's true position (the lever arm
     from the static transform base_link -> gps_link): mean per axis within 4 standard errors,
@@ -13,8 +15,7 @@
   - odometry/wheel carries its twist (linear.x, angular.z) and a twist covariance.
 The fix is mapped back with the exact WGS-84 geodetic -> ECEF -> ENU formulas written here
 (python3-geographiclib is not a dependency), independent of the simulator's GeographicLib.
-An IMU reading is compared with the truth sample of the same 10 ms physics step (the velocity
-is constant within one): the one 5 ms before it. The simulator starts paused; this node
+The simulator starts paused; this node
 unpauses it once it is subscribed.
 """
 import bisect
@@ -115,33 +116,51 @@ class GenericSensorsCheck(unittest.TestCase):
         _, r_base_imu = self.mount(c['frame'])
         sigma = math.radians(c['gyro_noise_density_deg']) * math.sqrt(rate)
         bias = np.radians(np.array(c['gyro_bias_deg'], dtype=float))
-        errors, yaw_errors, turning = [], [], 0
+        yaw_rate = {}  # ms of the stamp -> the reading's yaw rate in base_link
+        yaw_errors = []
+        truth_yaw = {round(t * 1000): yaw_of(m.pose.pose.orientation)
+                     for t, m in zip(self.truth_stamps, self.truth)}
         for m in self.imu:
             self.assertEqual(m.header.frame_id, c['frame'])
             self.assertAlmostEqual(m.angular_velocity_covariance[0], sigma ** 2, delta=1e-12)
             self.assertAlmostEqual(m.angular_velocity_covariance[8], sigma ** 2, delta=1e-12)
             self.assertEqual(m.linear_acceleration_covariance[0], -1.0)
             t = m.header.stamp.to_sec()
-            truth = self.truth_at(t, 0.005, 1e-4)
-            if truth is None:
-                continue
             w = np.array([m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z])
-            errors.append((r_base_imu @ (w - bias))[2] - truth.twist.twist.angular.z)
-            turning += abs(truth.twist.twist.angular.z) > 0.2
-            # The base's orientation: the reading's (world -> imu) times imu -> base.
-            r_world_base = rotation(m.orientation) @ r_base_imu.T
-            base_yaw = math.atan2(r_world_base[1, 0], r_world_base[0, 0])
-            yaw_error = math.atan2(math.sin(base_yaw - yaw_of(truth.pose.pose.orientation)),
-                                   math.cos(base_yaw - yaw_of(truth.pose.pose.orientation)))
-            yaw_errors.append(yaw_error - math.radians(c['yaw_drift_rate_deg']) * t)
+            yaw_rate[round(t * 1000)] = (r_base_imu @ (w - bias))[2]
+            # The base's yaw: the reading's orientation (world -> imu) times imu -> base,
+            # against the truth 5 ms before (the robot turns at most 1.5 rad/s: 7.5 mrad).
+            truth = truth_yaw.get(round(t * 1000) - 5)
+            if truth is not None:
+                r_world_base = rotation(m.orientation) @ r_base_imu.T
+                error = math.atan2(r_world_base[1, 0], r_world_base[0, 0]) - truth
+                error = math.atan2(math.sin(error), math.cos(error))
+                yaw_errors.append(error - math.radians(c['yaw_drift_rate_deg']) * t)
+        # The yaw rate is constant within each 10 ms physics step, and the readings are in the
+        # middle of one; the truth comes on steps' edges, where its velocity may be either
+        # step's, but its pose is exact. So the two readings between truth samples k and k + 1
+        # average to the yaw turned between them over their 20 ms: sigma / sqrt(2).
+        errors, turning = [], 0
+        for (t0, m0), (t1, m1) in zip(zip(self.truth_stamps, self.truth),
+                                      zip(self.truth_stamps[1:], self.truth[1:])):
+            ms = round(t0 * 1000)
+            a, b = yaw_rate.get(ms + 5), yaw_rate.get(ms + 15)
+            if a is None or b is None or round(t1 * 1000) != ms + 20:
+                continue
+            turned = yaw_of(m1.pose.pose.orientation) - yaw_of(m0.pose.pose.orientation)
+            turned = math.atan2(math.sin(turned), math.cos(turned))
+            errors.append((a + b) / 2 - turned / (t1 - t0))
+            turning += abs(m0.twist.twist.angular.z) > 0.2
         n = len(errors)
-        self.assertGreater(n, 0.4 * rate * self.duration)  # half the readings, less the edges
+        self.assertGreater(n, 0.45 * rate * self.duration)  # every 20 ms, less the edges
         self.assertGreater(turning, 100, 'the route should turn the robot')
         errors = np.array(errors)
-        self.assertLess(abs(errors.mean()), 4 * sigma / math.sqrt(n))
-        self.assertAlmostEqual(math.sqrt((errors ** 2).mean()), sigma, delta=0.2 * sigma)
+        sigma_pair = sigma / math.sqrt(2)
+        self.assertLess(abs(errors.mean()), 4 * sigma_pair / math.sqrt(n))
+        self.assertAlmostEqual(math.sqrt((errors ** 2).mean()), sigma_pair, delta=0.2 * sigma_pair)
+        self.assertGreater(len(yaw_errors), 0.45 * rate * self.duration)
         yaw_sigma = math.radians(c['yaw_stddev_deg'])
-        self.assertLess(np.abs(np.array(yaw_errors)).max(), 5 * yaw_sigma)
+        self.assertLess(np.abs(np.array(yaw_errors)).max(), 5 * yaw_sigma + 0.0075)
 
     def test_gnss_fix_is_the_antenna_in_the_map(self):
         c = self.gnss_config
