@@ -32,7 +32,7 @@ struct DirectTopicsOptions {
   // cmd_vel, services or transforms, which belong to the driver then.
   bool record_only = false;
   double pose_unobserved_variance = 1e6;  // z, roll, pitch of odometry/wheel, as the driver's
-  double dynamo_speed_stddev = 0.01;  // m/s per wheel: the twist covariance, as driver.yaml's
+  double dynamo_speed_stddev = 0.01;      // m/s per wheel: the twist covariance, as driver.yaml's
 };
 
 class DirectTopics : public robot_driver::emulation::ReadingSink {

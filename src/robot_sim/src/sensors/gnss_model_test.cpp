@@ -23,8 +23,8 @@ TEST(GnssModel, TheMapFrameMapsToWgs84AndBack) {
   EXPECT_NEAR(origin.latitude, datum.latitude, 1e-12);
   EXPECT_NEAR(origin.longitude, datum.longitude, 1e-12);
   EXPECT_NEAR(origin.altitude, datum.altitude, 1e-6);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(100.0, -50.0, 3.0),
-                                  Eigen::Vector3d(-2000.0, 1500.0, -20.0)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(100.0, -50.0, 3.0), Eigen::Vector3d(-2000.0, 1500.0, -20.0)}) {
     const Eigen::Vector3d back = frame.toEnu(frame.toGeodetic(p));
     EXPECT_LT((back - p).norm(), 1e-6) << p.transpose();
   }
@@ -34,8 +34,7 @@ TEST(GnssModel, TheMapFrameMapsToWgs84AndBack) {
   const double w = std::sqrt(1 - e2 * s * s);
   const double meridian = a * (1 - e2) / (w * w * w), normal = a / w;
   const GeodeticPoint north = frame.toGeodetic({0.0, 100.0, 0.0});
-  EXPECT_NEAR(north.latitude - datum.latitude, radToDeg(100.0 / (meridian + datum.altitude)),
-              1e-8);
+  EXPECT_NEAR(north.latitude - datum.latitude, radToDeg(100.0 / (meridian + datum.altitude)), 1e-8);
   EXPECT_NEAR(north.longitude, datum.longitude, 1e-12);
   const GeodeticPoint east = frame.toGeodetic({100.0, 0.0, 0.0});
   const double parallel = (normal + datum.altitude) * std::cos(degToRad(datum.latitude));

@@ -31,8 +31,7 @@ ImuReading ImuModel::read(double t, double yaw, double yaw_rate) {
   const double pitch_error = random_.gaussian(p.roll_pitch_stddev);
   const double yaw_error = p.yaw_drift_rate * t + random_.gaussian(p.yaw_stddev);
   const Eigen::Quaterniond truth(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  r.orientation =
-      (mountRotation(roll_error, pitch_error, yaw_error) * truth * mount_).normalized();
+  r.orientation = (mountRotation(roll_error, pitch_error, yaw_error) * truth * mount_).normalized();
   r.angular_velocity = inMountAxes(mount_, Eigen::Vector3d(0.0, 0.0, yaw_rate)) + p.gyro_bias;
   for (int i = 0; i < 3; ++i) r.angular_velocity[i] += random_.gaussian(r.gyro_stddev);
   return r;

@@ -10,8 +10,8 @@ namespace robot_sim {
 namespace {
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol) {
-  EXPECT_LT((actual - expected).norm(), tol) << actual.transpose() << " vs "
-                                             << expected.transpose();
+  EXPECT_LT((actual - expected).norm(), tol)
+      << actual.transpose() << " vs " << expected.transpose();
 }
 
 TEST(ImuModel, TheMountRotatesTheBodyRateIntoTheSensorAxes) {

@@ -60,8 +60,8 @@ std::string readFrame(const YamlReader& r, const std::string& fallback) {
 }
 
 void readImu(const YamlReader& u, ImuParameters& p) {
-  u.expectKeys({"enabled", "frame", "rate", "phase", "position", "roll_deg", "pitch_deg",
-                "yaw_deg", "gyro_noise_density_deg", "gyro_bias_deg", "roll_pitch_stddev_deg",
+  u.expectKeys({"enabled", "frame", "rate", "phase", "position", "roll_deg", "pitch_deg", "yaw_deg",
+                "gyro_noise_density_deg", "gyro_bias_deg", "roll_pitch_stddev_deg",
                 "yaw_stddev_deg", "yaw_drift_rate_deg"});
   p.enabled = u.get<bool>("enabled", p.enabled);
   p.frame = readFrame(u, p.frame);
@@ -110,7 +110,8 @@ SimConfig loadSimConfig(const std::string& path, const RobotDescription& robot) 
   SimConfig c = defaultSimConfig(robot);
   const YamlReader doc = YamlReader::loadFile(path);
   doc.expectKeys({"seed", "physics_step", "truth_rate", "motion", "wheel_board", "compass",
-                  "beacons", "sonar", "turrets", "cameras", "imu", "gnss", "route", "links", "node"});
+                  "beacons", "sonar", "turrets", "cameras", "imu", "gnss", "route", "links",
+                  "node"});
   c.seed = static_cast<uint64_t>(doc.number("seed", 1.0, 0.0, 9.0e15));
   c.physics_step = doc.number("physics_step", c.physics_step, 1e-4, 0.1);
   c.truth_rate = doc.number("truth_rate", c.truth_rate, 0.1, 1000.0);

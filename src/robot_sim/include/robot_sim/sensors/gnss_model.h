@@ -5,8 +5,8 @@
 // ellipsoidal altitude about that datum (GeographicLib's LocalCartesian, exact, not a flat
 // earth approximation), plus white noise of the given standard deviations in east, north, up.
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Core>
+#include <GeographicLib/LocalCartesian.hpp>
 #include <string>
 
 #include "robot_sim/common/pose2.h"
@@ -21,9 +21,9 @@ struct GeodeticPoint {
 
 struct GnssParameters {
   bool enabled = false;
-  std::string frame = "gps_link";  // the frame prefix is prepended
-  double rate = 5.0;               // Hz
-  double phase = 0.1;              // s
+  std::string frame = "gps_link";                // the frame prefix is prepended
+  double rate = 5.0;                             // Hz
+  double phase = 0.1;                            // s
   Eigen::Vector3d position{0.0, 0.0, 0.6};       // m, the antenna in base_link (lever arm)
   GeodeticPoint datum{40.4509, -3.7275, 650.0};  // the map frame's origin
   double horizontal_stddev = 0.5;                // m, east and north each

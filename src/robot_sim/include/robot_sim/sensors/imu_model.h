@@ -18,9 +18,9 @@ namespace robot_sim {
 
 struct ImuParameters {
   bool enabled = false;
-  std::string frame = "imu_link";  // the frame prefix is prepended
-  double rate = 100.0;             // Hz
-  double phase = 0.005;            // s, instant of the first reading
+  std::string frame = "imu_link";           // the frame prefix is prepended
+  double rate = 100.0;                      // Hz
+  double phase = 0.005;                     // s, instant of the first reading
   Eigen::Vector3d position{0.0, 0.0, 0.2};  // m, imu_link's origin in base_link
   double roll = 3.14159265358979323846;     // rad, the mount (fixed axes x, y, z: as URDF rpy)
   double pitch = 0.0;
