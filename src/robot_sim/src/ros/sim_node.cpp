@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <thread>
 
@@ -316,6 +317,9 @@ int main(int argc, char** argv) {
     return robot_sim::run();
   } catch (const std::exception& e) {
     ROS_FATAL("robot_sim: %s", e.what());
+    // rosconsole's log4cxx backend here loses the last messages of a process that exits at
+    // once: a configuration error must still be seen.
+    std::fprintf(stderr, "robot_sim: %s\n", e.what());
     return 1;
   }
 }
