@@ -47,6 +47,7 @@ TEST_F(SimConfigTest, TheShippedFileHasTheThesisFigures) {
   EXPECT_NEAR(c.imu.roll, M_PI, 1e-12);
   EXPECT_NEAR(c.imu.yaw, M_PI / 2, 1e-12);
   EXPECT_NEAR(c.imu.gyro_bias.z(), 0.05 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(c.imu.yaw_drift_rate, ImuParameters().yaw_drift_rate, 1e-8);  // same default
   EXPECT_EQ(c.imu.frame, "imu_link");
   EXPECT_DOUBLE_EQ(c.gnss.rate, 5.0);
   EXPECT_EQ(c.gnss.frame, "gps_link");

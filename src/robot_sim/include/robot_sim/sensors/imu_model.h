@@ -29,7 +29,7 @@ struct ImuParameters {
   Eigen::Vector3d gyro_bias{0.0, 0.0, 8.727e-4};  // rad/s, in imu_link's axes
   double roll_pitch_stddev = 0.00873;             // rad, white, per reading
   double yaw_stddev = 0.01745;                    // rad, white, per reading
-  double yaw_drift_rate = 0.0;                    // rad/s, constant
+  double yaw_drift_rate = 8.727e-5;               // rad/s, constant (0.005 deg/s)
 };
 
 // Rotation of the mounted frame in its parent: R = Rz(yaw) Ry(pitch) Rx(roll).
