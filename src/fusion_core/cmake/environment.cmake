@@ -7,7 +7,10 @@ list(APPEND FUSION_CORE_EXTRA_INCLUDE_DIRS ${OCTOMAP_INCLUDE_DIRS})
 # sensor models (environment_models.yaml) and maps (environment_map.yaml).
 add_compile_definitions(
   FUSION_CORE_ENVIRONMENT_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_models.yaml"
-  FUSION_CORE_ENVIRONMENT_MAP_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml")
+  FUSION_CORE_ENVIRONMENT_MAP_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/environment_map.yaml"
+  # The environment nodes' mapping configuration, whose forgetting values map_building_test
+  # checks (the ROS adapter's file, read as plain YAML).
+  FUSION_NODES_ENVIRONMENT_FUSION_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/../fusion_nodes/config/environment_fusion.yaml")
 # The local map's message loop is written to vectorise (bit operations, no selects); GCC's -O2
 # cost model does not vectorise it unless asked.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -19,11 +19,15 @@ prior:
   occupied: 0.5
   # Forgetting of the a-priori information (thesis 4.6.1.1): pi <- M_x pi every period_s, with
   # M_x = [[s, 1-s], [1-s, s]], s = exp(-period_s / time_constant_s) (eq. 4.25). The thesis's 4.6
-  # examples use tau0 = 5.85 s at 0.3 s, i.e. M_x = [[0.95, 0.05], [0.05, 0.95]] (eq. 4.26).
-  # A prior of 0.5 is unaffected; time_constant_s: .inf disables it.
+  # examples use tau0 = 5.85 s at 0.3 s (M_x = [[0.95, 0.05], [0.05, 0.95]], eq. 4.26), which
+  # forgets a loaded map in about 13 s; a map is loaded to serve a whole mission, so here
+  # tau0 = 7200 s: a map's 0.8 / 0.2 priors are still 0.68 / 0.32 (occupied / free at the 0.64 /
+  # 0.36 thresholds) after the robot's 30 min autonomy (App. C) unless sensors contradict them,
+  # and fade over hours (global_map_test: AprioriMapOutlivesAMissionUnlessContradicted). A prior
+  # of 0.5 is unaffected; time_constant_s: .inf disables it.
   forgetting:
-    time_constant_s: 5.85
-    period_s: 0.3
+    time_constant_s: 7200.0
+    period_s: 1.0
 
 # One entry per environment sensor (a sensing unit: the whole sonar ring is one sensor).
 # model: sonar | vision | tabulated

@@ -35,6 +35,20 @@ environment_fusion:
   # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
   sensor_timeout: 10.0
   drop_silent_sensors: false
+  # The network's judgement of each sensor (fusion_core sensor_agreement.h), one status per
+  # sensor on /diagnostics ("<node>: sensor <name>"; ERROR = contradicts the rest of the
+  # network). Each cell a sensor reports is compared with the prior times the other sensors'
+  # messages where both are confident (|log ratio| >= agreement_confident_log_ratio, no unit;
+  # 0.5754 = ln(0.64/0.36), an opinion that alone would pass the occupied / free threshold);
+  # counts are remembered with agreement_time_constant_s (s); a sensor is judged after
+  # agreement_min_cells compared cells (count, decayed) and flagged when its contradicting share
+  # exceeds agreement_contradiction_threshold (fraction). A sensor all of whose compared cells
+  # turn contradictory is flagged within time_constant * ln 2 = 3.5 s (sensor_agreement_test,
+  # test/environment_sensor_judgement.test).
+  agreement_confident_log_ratio: 0.5754
+  agreement_time_constant_s: 5.0
+  agreement_min_cells: 30.0
+  agreement_contradiction_threshold: 0.5
   # Robot path for rviz (`~robot_path`, nav_msgs/Path): the pose source's frame, sampled every
   # path_period s (0 disables it) when it moved 2 cm; at most path_max_poses poses (count),
   # the oldest tenth dropped when full (2000 at 0.5 s: the last 1000 s or more).
@@ -63,14 +77,17 @@ environment_fusion:
 #                    (the driver's fusion_msgs/TurretCommand); one angle: pointed once; unset:
 #                    left where it is
 # Overrides of fusion_core's values for this sensor (unset: fusion_core's):
-#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off). The
-#                    models file reads Table 6-2's 10 s / 20 s as tau0 applied every second,
-#                    which halves a cell's evidence in a few seconds: right for tracking
-#                    moving objects, too fast to build a map on a 70 s route (the thesis: "for
-#                    map building the forgetting must be slower"). The mission keeps a map, so
-#                    10 times slower; moving objects are still cleared quickly by the free
-#                    space later readings see (the evidence bound ln 19 lets ~3 readings flip a
-#                    cell).
+#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off), applied
+#                    every period_s of the model. Explained by fusion_core's
+#                    map_building_test.cpp (SensorForgettingClearsATrailFreeSpaceCannot), which
+#                    reads these values: where later readings see no echo (open space; no echo is
+#                    no evidence here) free space never clears a moving obstacle's trail, the
+#                    thesis's sensor forgetting does (4.6). The models file's Table 6-2 values
+#                    (tau0 10 s belt, 20 s turrets) clear it in seconds but also lose a wall not
+#                    re-seen for a minute (the thesis: "for map building the forgetting must be
+#                    slower"). 600 s / 1200 s (60 times Table 6-2, its 1:2 ratio) keep a wall seen
+#                    from the 3 m mapping range above 0.64 for the 72 s corridor mission and clear
+#                    a trail within 10 minutes; free space clears trails where it is seen sooner.
 #   no_echo_is_free  whether a reading without echo (+Inf, REP 117) clears its cone up to
 #                    max_range. The sonar misses a plane seen more than ~20 deg off its normal
 #                    (specular reflection): along a corridor the 45-degree transducers see no
@@ -91,7 +108,7 @@ environment_sonar_belt:
   max_stamp_age: 3.0
   tf_wait: 1.0
   silence_timeout: 5.0
-  forgetting_time_constant: 0.0
+  forgetting_time_constant: 600.0   # s; see forgetting_time_constant above (map_building_test)
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0
@@ -108,7 +125,7 @@ environment_turrets:
   max_stamp_age: 3.0
   tf_wait: 1.0
   silence_timeout: 5.0
-  forgetting_time_constant: 0.0
+  forgetting_time_constant: 1200.0  # s; see forgetting_time_constant above (map_building_test)
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0

@@ -56,6 +56,7 @@ void CellNetwork::removeSensor(int id) {
 bool CellNetwork::observe(int id, const Likelihood& reading, const Reliability& reliability) {
   Sensor& s = sensor(id);
   if (!isUsable(reading)) return false;
+  const double log_ratio_before = std::log(s.occupied) - std::log(s.free);
   // A.21 on the normalised vector: Lambda <- Lambda * lambda_ext, renormalised.
   const double occupied = s.occupied * reading.occupied;
   const double free = s.free * reading.free;
@@ -69,7 +70,10 @@ bool CellNetwork::observe(int id, const Likelihood& reading, const Reliability& 
     s.occupied = 1.0 / (1.0 + std::exp(-sign * bound_));
     s.free = 1.0 / (1.0 + std::exp(sign * bound_));
   }
-  s.reliability = reliability;
+  // The stored CPT follows keepsReadingDirection (cell_belief.h): a confirming reading never
+  // lowers the belief.
+  s.reliability = reliabilityAfterReading(log_ratio_before, std::log(s.occupied) - std::log(s.free),
+                                          reading, s.reliability, reliability);
   dirty_ = true;
   return true;
 }

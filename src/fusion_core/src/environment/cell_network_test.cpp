@@ -53,8 +53,10 @@ TEST(CellNetwork, CompactFormEqualsThePolytree) {
         const Likelihood reading{0.05 + u(rng), 0.05 + u(rng)};
         const Reliability r = randomReliability(rng);
         ASSERT_TRUE(net.observe(k, reading, r));
-        compact.log_ratio[k] = accumulateLogRatio(compact.log_ratio[k], reading, bound);
-        compact.reliability[k] = r;
+        const double before = compact.log_ratio[k];
+        compact.log_ratio[k] = accumulateLogRatio(before, reading, bound);
+        compact.reliability[k] = reliabilityAfterReading(before, compact.log_ratio[k], reading,
+                                                         compact.reliability[k], r);
       } else if (action < 0.85) {
         net.forgetSensor(k, m);
         compact.log_ratio[k] = forgetEvidenceLogRatio(compact.log_ratio[k], m);
@@ -78,9 +80,11 @@ TEST(CellNetwork, FloatStoreFollowsTheReference) {
   Reliability r = kUninformative;
   for (int step = 0; step < 200; ++step) {
     const Likelihood reading{0.05 + u(rng), 0.05 + u(rng)};
-    r = randomReliability(rng);
-    net.observe(s, reading, r);
+    const float before = l;
     l = accumulate(l, reading);
+    const Reliability current = randomReliability(rng);
+    net.observe(s, reading, current);
+    r = reliabilityAfterReading(before, l, reading, r, current);
     const CellMessage m = message(l, r);
     EXPECT_NEAR(belief(0.5, &m, 1), net.belief(), 1e-6);
   }

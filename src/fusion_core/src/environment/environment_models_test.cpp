@@ -13,7 +13,8 @@ TEST(EnvironmentModels, LoadsTheVersionedDefaults) {
   EXPECT_NEAR(m.evidence_bound, std::log(19.0), 1e-5);
   EXPECT_DOUBLE_EQ(m.occupied_threshold, 0.64);
   EXPECT_DOUBLE_EQ(m.prior_occupied, 0.5);
-  EXPECT_NEAR(m.prior_forgetting.perPeriod().stay, 0.95, 5e-5);
+  EXPECT_DOUBLE_EQ(m.prior_forgetting.time_constant, 7200.0);  // a map outlives a mission
+  EXPECT_DOUBLE_EQ(m.prior_forgetting.period, 1.0);
   const SensorSettings& ring = m.sensor("sonar_ring");
   EXPECT_EQ(ring.kind, "sonar");
   EXPECT_DOUBLE_EQ(ring.forgetting.time_constant, 10.0);

@@ -265,6 +265,23 @@ bool GlobalMap::known(CellIndex cell) const {
   return false;
 }
 
+float GlobalMap::othersLogit(const std::string& sensor_name, CellIndex cell) const {
+  const Sensor* sensor = findSensor(sensor_name);
+  if (!sensor || !bounds_.contains(cell)) return kNone;
+  const std::size_t offset = prior_logit_.offset(cell);
+  const float p = prior_logit_.values()[offset];
+  bool informed = !std::isnan(p);
+  float l = informed ? p : default_prior_logit_;
+  for (const auto& s : sensors_) {
+    if (s.get() == sensor) continue;
+    const float m = s->message.values()[offset];
+    if (std::isnan(m)) continue;
+    l += m;
+    informed = true;
+  }
+  return informed ? l : kNone;
+}
+
 MapChanges GlobalMap::takeChanges() {
   MapChanges changes{changed_.intersection(bounds_), resized_};
   changed_ = CellBox{};

@@ -1,5 +1,7 @@
 #include "fusion_core/environment/global_map.h"
 
+#include "fusion_core/environment/environment_map_config.h"
+
 #include "fusion_core/environment/local_map.h"
 #include "fusion_core/environment/map_server_io.h"
 #include "fusion_core/environment/sensor_model.h"
@@ -248,6 +250,50 @@ TEST_F(MovedObstacle, NotReobservedItFadesThroughForgetting) {
   EXPECT_GT(seconds, 1);
   forget(120.0);
   EXPECT_NEAR(global_.belief(obstacle_), 0.5, 1e-3);  // back to the prior: total ignorance
+}
+
+// An a-priori map under the default prior forgetting (config/environment_models.yaml): its
+// walls and free cells keep their classes (>= 0.64, <= 0.36) through the robot's 30 min autonomy
+// (thesis App. C) with the forgetting applied every second, unless a sensor contradicts them: a
+// wall that is no longer there (a sonar sees through it) is free within a few readings. The
+// thesis's own example value (tau0 5.85 s, eq. 4.26) would have lost the map in 13 s.
+TEST(GlobalMap, AprioriMapOutlivesAMissionUnlessContradicted) {
+  const EnvironmentMapConfig config = EnvironmentMapConfig::thesisDefaults();
+  const EnvironmentModels models = loadEnvironmentModels(defaultEnvironmentModelsPath());
+  const GridGeometry g = config.grid.geometry();
+  GlobalMap map(g, config.globalParams(models));
+  ASSERT_TRUE(map.addSensor("sonar_ring"));
+  OccupancyRaster apriori;  // 6 x 1 m: free, with a wall across x = 3.0 .. 3.1
+  apriori.resolution = 0.1;
+  apriori.width = 60;
+  apriori.height = 10;
+  apriori.data.assign(600, 0);
+  for (int y = 0; y < 10; ++y) apriori.data[static_cast<std::size_t>(y * 60 + 30)] = 100;
+  ASSERT_EQ(map.setPrior(apriori, config.prior_map), 600u);
+  const CellIndex wall = g.cellOf(3.05, 0.55), removed = g.cellOf(3.05, 0.05);
+  const CellIndex free = g.cellOf(1.55, 0.55);
+  ASSERT_NEAR(map.belief(wall), 0.8, 1e-6);
+  // The wall cell at y = 0.05 is gone: a sonar 1 m before it sees the far end through it. (From
+  // 3 m this sonar's CPT is too weak to overturn a 0.8 prior alone: its free-space message is
+  // at most ln 0.43, the prior's logit ln 4.)
+  const SensorSettings& ring = models.sensor("sonar_ring");
+  LocalMap local(g, config.localParams(models, ring));
+  SonarEvidence evidence = config.sonarEvidence(ring);
+  RangeReading through = config.sonarReading(3.5, {2.05, 0.05, 0.0});
+  through.field_of_view = 2.0 * M_PI / 180.0;  // a narrow beam, along y = 0.05 only
+  int readings = 0;
+  for (; readings < 20 && map.belief(removed) >= 0.5; ++readings) {
+    local.assimilate(evidence, through);
+    ASSERT_TRUE(map.applyPatch("sonar_ring", local.takeChanges()));
+  }
+  EXPECT_LE(readings, 5);
+  for (int second = 0; second < 1800; ++second) map.forgetPrior(1.0);
+  EXPECT_GE(map.belief(wall), 0.64);  // still a wall after 30 min
+  EXPECT_LE(map.belief(free), 0.36);  // still free
+  EXPECT_LT(map.belief(removed), 0.5);
+  EXPECT_NEAR(map.prior(wall), 0.5 + 0.3 * std::exp(-0.5), 2e-3);  // (2s-1)^1800 ~ e^-1800*2/tau
+  for (int second = 0; second < 4 * 3600; ++second) map.forgetPrior(1.0);
+  EXPECT_LT(map.belief(wall), 0.55);  // a day-old map has faded
 }
 
 TEST(GlobalMap, PriorFromAMapServerFile) {

@@ -76,6 +76,32 @@ FUSION_CORE_HOT float messageFor(float evidence, QuantizedReliability r) {
 
 }  // namespace
 
+FUSION_CORE_HOT void LocalMap::updateReliability(std::size_t i, bool seen, float before,
+                                                 float after, float reading_log_ratio,
+                                                 QuantizedReliability reliability) {
+  QuantizedReliability& stored = reliability_.values()[i];
+  // A new range's CPT is taken unless the message would move against the reading; at a constant
+  // range (same CPT) nothing is computed.
+  if (!seen || (!(stored == reliability) &&
+                keepsReadingDirection(messageFor(before, stored), messageFor(after, reliability),
+                                      reading_log_ratio))) {
+    stored = reliability;
+  }
+}
+
+FUSION_CORE_HOT void LocalMap::accumulateStored(CellIndex cell, float log_ratio,
+                                                QuantizedReliability reliability) {
+  const std::size_t i = evidence_.offset(cell);
+  float& e = evidence_.values()[i];
+  const bool seen = e == e;              // NaN = never observed
+  const float before = seen ? e : 0.0f;  // never observed starts at 0
+  const float sum = before + log_ratio;
+  const float bound = params_.evidence_bound;
+  e = sum > bound ? bound : (sum < -bound ? -bound : sum);
+  updateReliability(i, seen, before, e, log_ratio, reliability);
+  markChanged(cell);
+}
+
 void LocalMapParams::validate(const std::string& where) const {
   if (!(evidence_bound > 0.0f)) throw std::invalid_argument(where + "evidence_bound must be > 0");
   if (!(forgetting.time_constant > 0.0) || !(forgetting.period > 0.0) ||
@@ -140,9 +166,12 @@ bool LocalMap::assimilate(CellIndex cell, const Likelihood& reading,
     }
     growFor(CellBox::of(cell, cell));
   }
-  float& e = evidence_[cell];
-  e = accumulate(std::isnan(e) ? 0.0f : e, reading, params_.evidence_bound);
-  reliability_[cell] = QuantizedReliability::from(reliability);
+  const std::size_t i = evidence_.offset(cell);
+  float& e = evidence_.values()[i];
+  const bool seen = !std::isnan(e);
+  const float before = seen ? e : 0.0f;
+  e = accumulate(before, reading, params_.evidence_bound);
+  updateReliability(i, seen, before, e, logRatio(reading), QuantizedReliability::from(reliability));
   markChanged(cell);
   return true;
 }

@@ -1,5 +1,6 @@
 #include "fusion_core/environment/local_map.h"
 
+#include "fusion_core/environment/cell_network.h"
 #include "fusion_core/environment/sensor_model.h"
 
 #include <gtest/gtest.h>
@@ -28,22 +29,107 @@ TEST(LocalMap, AccumulatesExactlyAsTheCellNetwork) {
   EXPECT_FALSE(map.observed(cell));
   EXPECT_TRUE(std::isnan(map.messageLogRatio(cell)));
   float reference = 0.0f;
+  Reliability reference_cpt = kUninformative;
+  int kept = 0;
   for (int k = 0; k < 200; ++k) {
     const Likelihood reading{lambda(rng), lambda(rng)};
     float a = prob(rng), b = prob(rng);
-    const Reliability reliability{std::max(a, b), std::min(a, b)};
+    // Quantised as the map stores it, so the CPT rule decides on the same numbers.
+    const Reliability reliability =
+        QuantizedReliability::from({std::max(a, b), std::min(a, b)}).value();
     ASSERT_TRUE(map.assimilate(cell, reading, reliability));
+    const float before = reference;
     reference = accumulate(reference, reading);
     ASSERT_FLOAT_EQ(map.evidence(cell), reference);
+    // The stored CPT follows cell_belief.h's rule (keepsReadingDirection).
+    reference_cpt = k == 0 ? reliability
+                           : reliabilityAfterReading(before, reference, reading, reference_cpt,
+                                                     reliability);
+    kept += reference_cpt.hit != reliability.hit;
     // The message is cell_belief.h's message() with the stored (2-byte) reliability.
     const Reliability stored = map.reliability(cell);
-    EXPECT_NEAR(stored.hit, reliability.hit, 0.5f / 255.0f + 1e-6f);
+    EXPECT_NEAR(stored.hit, reference_cpt.hit, 1e-6f) << k;
+    EXPECT_NEAR(stored.false_alarm, reference_cpt.false_alarm, 1e-6f) << k;
     const CellMessage m = message(reference, stored);
     EXPECT_NEAR(map.messageLogRatio(cell), std::log(m.occupied / m.free), 2e-5);
   }
+  EXPECT_GT(kept, 10);  // the sequence exercises both branches of the rule
+  EXPECT_LT(kept, 190);
   EXPECT_FALSE(map.assimilate(cell, Likelihood{NAN, 0.2}, Reliability{}));
   EXPECT_FALSE(map.assimilate(cell, Likelihood{0.7, 0.0}, Reliability{}));
   EXPECT_FLOAT_EQ(map.evidence(cell), reference);
+}
+
+// P(occupied) of a cell whose only information is this map's message (prior 0.5).
+double beliefOf(const LocalMap& map, CellIndex cell) {
+  return 1.0 / (1.0 + std::exp(-static_cast<double>(map.messageLogRatio(cell))));
+}
+
+// Issue 12: a wall cell saturated from 1 m is not lowered by a confirming reading from 4 m (with
+// eq. 4.14's "current CPT" it fell from 0.84 to 0.64); disconfirming readings still lower it.
+TEST(LocalMap, AConfirmingReadingFromFarDoesNotLowerACellSaturatedFromNear) {
+  const SonarModel sonar;
+  const Reliability near = sonar.reliability(1.0, 0.0), far = sonar.reliability(4.0, 0.0);
+  const Likelihood confirming{0.7, 0.2}, disconfirming{0.2, 0.7};
+  LocalMap map(GridGeometry(0.1), LocalMapParams{});
+  const CellIndex wall{10, 0};
+  for (int t = 0; t < 50; ++t) ASSERT_TRUE(map.assimilate(wall, confirming, near));
+  const double saturated = beliefOf(map, wall);
+  EXPECT_NEAR(saturated, 0.844, 0.005);
+  // What eq. 4.14 would give: the saturated Lambda through the 4 m CPT.
+  const CellMessage thesis = messageFromLogRatio(kDefaultEvidenceBound, far);
+  EXPECT_NEAR(thesis.occupied / (thesis.occupied + thesis.free), 0.64, 0.01);
+  ASSERT_TRUE(map.assimilate(wall, confirming, far));
+  EXPECT_GE(beliefOf(map, wall), saturated - 1e-6);
+  EXPECT_NEAR(map.reliability(wall).hit, near.hit, 0.5f / 255.0f);  // the 1 m CPT stays
+  // Disconfirming readings lower it, from either range.
+  ASSERT_TRUE(map.assimilate(wall, disconfirming, far));
+  const double once = beliefOf(map, wall);
+  EXPECT_LT(once, saturated - 0.01);
+  ASSERT_TRUE(map.assimilate(wall, disconfirming, near));
+  EXPECT_LT(beliefOf(map, wall), once - 0.01);
+}
+
+// Property over random sequences (ranges 0.3-5 m, off-axis up to 12.5 deg, random confirming
+// likelihoods): the belief never decreases under confirming evidence, then never increases under
+// disconfirming evidence and falls below 0.5. Local map (float) and cell network (double) alike.
+TEST(LocalMap, ConfirmingEvidenceNeverLowersTheBelief) {
+  const SonarModel sonar;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> range(0.3, 5.0), angle(-0.22, 0.22), weak(0.2, 0.95),
+      ratio(1.01, 8.0);
+  constexpr double kFloat = 1e-6;  // float rounding of the stored log ratios
+  for (int trial = 0; trial < 200; ++trial) {
+    LocalMap map(GridGeometry(0.1), LocalMapParams{});
+    CellNetwork net(0.5);
+    const int s = net.addSensor("sonar");
+    const CellIndex cell{1, 2};
+    double map_previous = 0.5, net_previous = 0.5;
+    for (int step = 0; step < 60; ++step) {
+      const bool confirming = step < 40;
+      const double a = weak(rng), b = a / ratio(rng);  // a > b
+      const Likelihood reading = confirming ? Likelihood{a, b} : Likelihood{b, a};
+      const Reliability r = sonar.reliability(range(rng), angle(rng));
+      ASSERT_TRUE(map.assimilate(cell, reading, r));
+      ASSERT_TRUE(net.observe(s, reading, r));
+      const double map_now = beliefOf(map, cell), net_now = net.belief();
+      if (confirming) {
+        ASSERT_GE(map_now, map_previous - kFloat) << "trial " << trial << " step " << step;
+        ASSERT_GE(net_now, net_previous - 1e-12) << "trial " << trial << " step " << step;
+      } else {
+        ASSERT_LE(map_now, map_previous + kFloat) << "trial " << trial << " step " << step;
+        ASSERT_LE(net_now, net_previous + 1e-12) << "trial " << trial << " step " << step;
+        if (step == 40) {
+          ASSERT_LT(map_now, map_previous) << trial;
+          ASSERT_LT(net_now, net_previous) << trial;
+        }
+      }
+      map_previous = map_now;
+      net_previous = net_now;
+    }
+    EXPECT_LT(map_previous, 0.5) << trial;
+    EXPECT_LT(net_previous, 0.5) << trial;
+  }
 }
 
 TEST(LocalMap, TakeChangesReportsTheChangedBoxOnce) {

@@ -6,12 +6,16 @@
 // map_server's trinary/scale mode (~map, nav_msgs/OccupancyGrid, latched; also by
 // nav_msgs/GetMap ~static_map) and the belief in percent (~map_probability), their changed cells
 // (~map_updates, ~map_probability_updates), OctoMaps (~octomap_binary, ~octomap_full), the
-// robot's bounded path, and saves the map on request (fusion_msgs/SaveMap).
+// robot's bounded path, and saves the map on request (fusion_msgs/SaveMap). It judges each
+// sensor against the rest of the network (fusion_core SensorAgreement) and publishes one
+// diagnostic status per sensor on /diagnostics.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <fusion_core/environment/environment_map_config.h>
 #include <fusion_core/environment/global_map.h>
 #include <fusion_core/environment/map_server_io.h>
 #include <fusion_core/environment/octomap_output.h>
+#include <fusion_core/environment/sensor_agreement.h>
 #include <fusion_msgs/CellEvidence.h>
 #include <fusion_msgs/SaveMap.h>
 #include <map_msgs/OccupancyGridUpdate.h>
@@ -80,6 +84,19 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     path_frame_ = pnh.param<std::string>("path_frame", "truth/base_link");
     const double path_period = pnh.param("path_period", 0.5);
     path_max_poses_ = pnh.param("path_max_poses", 2000);
+    env::SensorAgreementParams agreement;
+    agreement.confident_log_ratio =
+        pnh.param("agreement_confident_log_ratio", agreement.confident_log_ratio);
+    agreement.time_constant_s = pnh.param("agreement_time_constant_s", agreement.time_constant_s);
+    agreement.min_cells = pnh.param("agreement_min_cells", agreement.min_cells);
+    agreement.contradiction_threshold =
+        pnh.param("agreement_contradiction_threshold", agreement.contradiction_threshold);
+    try {
+      agreement_ = std::make_unique<env::SensorAgreement>(agreement);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("environment fusion: ~agreement_*: %s", e.what());
+      throw;
+    }
     if (path_max_poses_ < 1) {
       NODELET_FATAL("environment fusion: ~path_max_poses must be >= 1, got %d", path_max_poses_);
       throw std::invalid_argument("~path_max_poses must be >= 1");
@@ -144,9 +161,11 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     diagnostics_->setHardwareID("environment_fusion");
     diagnostics_->add("environment fusion", this, &EnvironmentFusionNodelet::diagnose);
+    sensor_diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
       checkSilentSensors();
       diagnostics_->update();
+      publishSensorJudgements();
     });
     NODELET_INFO("environment fusion: %.2f m cells, map in '%s'", map_->geometry().resolution(),
                  frame_id_.c_str());
@@ -180,6 +199,7 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     } else if (msg->reset) {
       map_->removeSensor(msg->sensor);
       map_->addSensor(msg->sensor);
+      agreement_->forget(msg->sensor);
       ++record.resets;
     }
     record.dropped = false;
@@ -187,6 +207,8 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     if (msg->header.stamp > record.last_stamp) record.last_stamp = msg->header.stamp;
     ++record.messages;
     record.cells += msg->cell_x.size();
+    // Judged before the patch replaces the sensor's previous messages.
+    if (!patch_.empty()) agreement_->assess(msg->sensor, patch_, *map_, ros::Time::now().toSec());
     if (!patch_.empty() && !map_->applyPatch(msg->sensor, patch_)) {
       ++rejected_messages_;
       NODELET_WARN_THROTTLE(5.0, "environment fusion: the map refused a patch of '%s'",
@@ -428,6 +450,43 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     }
   }
 
+  // One status per sensor: the network's judgement of it (OK agrees, ERROR contradicts the rest
+  // of the network, WARN not judged yet: alone, or only new ground seen).
+  void publishSensorJudgements() {
+    diagnostic_msgs::DiagnosticArray array;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const double now = ros::Time::now().toSec();
+      for (const env::SensorJudgement& j : agreement_->judgements(now)) {
+        diagnostic_updater::DiagnosticStatusWrapper status;
+        status.name = getName() + ": sensor " + j.sensor;
+        status.hardware_id = j.sensor;
+        const double share = 100.0 * j.contradictionShare();
+        switch (j.verdict) {
+          case env::SensorVerdict::kAgrees:
+            status.summary(diagnostic_msgs::DiagnosticStatus::OK, "agrees with the network");
+            break;
+          case env::SensorVerdict::kContradicts:
+            status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,
+                            "contradicts the network on %.0f %% of the compared cells", share);
+            break;
+          case env::SensorVerdict::kUnjudged:
+            status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                           "not judged: too few cells also known to the rest of the network");
+            break;
+        }
+        status.add("verdict", env::toString(j.verdict));
+        status.add("contradicting share", j.contradictionShare());
+        status.add("compared cells (decayed)", j.compared());
+        status.add("compared cells (total)", j.compared_total);
+        array.status.push_back(status);
+      }
+    }
+    if (array.status.empty()) return;
+    array.header.stamp = ros::Time::now();
+    sensor_diagnostics_pub_.publish(array);
+  }
+
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
@@ -480,6 +539,7 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
   env::EnvironmentMapConfig config_;
   env::GlobalMapParams global_params_;
   std::unique_ptr<env::GlobalMap> map_;
+  std::unique_ptr<env::SensorAgreement> agreement_;
   env::MapPatch patch_;
   env::OccupancyRaster part_;
   std::map<std::string, SensorRecord> sensors_;
@@ -491,7 +551,7 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_;
+  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_, sensor_diagnostics_pub_;
   ros::Subscriber evidence_sub_, prior_sub_;
   ros::ServiceServer save_srv_, get_map_srv_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;

@@ -1,8 +1,9 @@
 // The per-cell Bayesian network of thesis chapter 4 (Fig 4-11), in the compact form the maps store:
 // one cell-state node (occupied / free) with a prior, and one child node per environment sensor.
 // Each sensor child keeps its accumulated evidence (the thesis's accumulated lambda, A.21) as the
-// bounded log ratio ln(Lambda(+)/Lambda(-)), and the reliability (CPT, 4.18/4.21) at which that
-// cell was last observed by that sensor. The belief is alpha * pi * prod_k lambda_k (4.10, A.20).
+// bounded log ratio ln(Lambda(+)/Lambda(-)), and a reliability (CPT, 4.18/4.21): the one of the
+// cell's last observation unless that would move the belief against the reading
+// (keepsReadingDirection below). The belief is alpha * pi * prod_k lambda_k (4.10, A.20).
 // This is the hot path of the maps: header-only, no allocation.
 #pragma once
 
@@ -77,6 +78,40 @@ inline CellMessage messageFromLogRatio(double log_ratio, const Reliability& reli
 
 inline CellMessage message(float log_ratio, const Reliability& reliability) {
   return messageFromLogRatio(log_ratio, reliability);
+}
+
+// ln(lambda(occ)/lambda(free)) of messageFromLogRatio().
+inline double messageLogRatio(double log_ratio, const Reliability& reliability) {
+  const CellMessage m = messageFromLogRatio(log_ratio, reliability);
+  return std::log(m.occupied) - std::log(m.free);
+}
+
+// Which CPT a sensor child keeps after a reading. Thesis eq. 4.14 weighs the accumulated Lambda
+// with the CPT of the current reading (P(s_{t+1}|x)), so a cell saturated from 1 m dropped from
+// 0.84 to 0.64 after one *confirming* reading from 4 m; yet chapter 4 says repeated readings
+// reinforce the belief (Fig 4-19a) and the limit is that of the closest range (Fig 4-20). Rule
+// kept here: the reading's CPT replaces the stored one only if, through it, the lambda message
+// moves in the reading's direction (up for lambda(+) > lambda(-), down for <, unchanged for a
+// neutral reading); otherwise the stored CPT stays. As lambda messages are monotone in Lambda for
+// any CPT with hit >= false_alarm (thesis claim 26), confirming evidence then never lowers the
+// belief and disconfirming evidence never raises it. At a constant range it is eq. 4.14 exactly.
+// message_* are the message log ratios before the reading (stored CPT) and after it (new CPT).
+inline bool keepsReadingDirection(double message_before, double message_after,
+                                  double reading_log_ratio) {
+  if (reading_log_ratio > 0.0) return message_after >= message_before;
+  if (reading_log_ratio < 0.0) return message_after <= message_before;
+  return message_after == message_before;
+}
+
+// The CPT after a reading, by keepsReadingDirection, for the double-precision reference forms:
+// log_ratio_before / after = accumulated evidence before and after the reading.
+inline Reliability reliabilityAfterReading(double log_ratio_before, double log_ratio_after,
+                                           const Likelihood& reading, const Reliability& stored,
+                                           const Reliability& current) {
+  const double before = messageLogRatio(log_ratio_before, stored);
+  const double after = messageLogRatio(log_ratio_after, current);
+  const double reading_log_ratio = std::log(reading.occupied) - std::log(reading.free);
+  return keepsReadingDirection(before, after, reading_log_ratio) ? current : stored;
 }
 
 // P(occupied) = alpha * prior(occ) * prod_k lambda_k(occ), over `count` sensor children.

@@ -3,7 +3,8 @@
 // whose prior is the a-priori information, and one child node per environment sensor, added or
 // removed at run time. Each sensor node keeps its accumulated evidence Lambda (A.21: each reading's
 // lambda_ext multiplies it), normalised and bounded; its CPT is the sensor's reliability at the
-// cell's current range/angle. Both forgetting factors (4.6) act on separate stores: the prior
+// range/angle of the last reading, unless that would move the belief against the reading
+// (keepsReadingDirection, cell_belief.h). Both forgetting factors (4.6) act on separate stores: the prior
 // (pi <- M_x pi) and each sensor's Lambda (Lambda <- M_x Lambda).
 //
 // This is the reference form. The maps store the same network compactly (cell_belief.h: one float
@@ -34,7 +35,8 @@ class CellNetwork {
   bool hasSensor(int sensor) const;
 
   // Observation (Fig 4-23 phase 2-3): Lambda <- Lambda * lambda_ext, normalised, clamped so that
-  // |ln Lambda(+)/Lambda(-)| <= bound; the sensor's CPT becomes `reliability` (current range).
+  // |ln Lambda(+)/Lambda(-)| <= bound; the sensor's CPT becomes `reliability` (current range)
+  // unless through it the message would move against the reading (then the CPT stays).
   // Returns false (and changes nothing) for an unusable reading (NaN, <= 0 components).
   bool observe(int sensor, const Likelihood& reading, const Reliability& reliability);
   // The CPT at the cell's current range without a new reading.

@@ -92,6 +92,11 @@ class GlobalMap {
   double belief(CellIndex cell) const;  // P(occupied | all evidence)
   // A cell is known when it has a prior or a message from any sensor.
   bool known(CellIndex cell) const;
+  // logit P(occupied) from everything but `sensor`: the prior (or default) plus the other
+  // sensors' messages, i.e. the pi message the cell sends to that sensor's node (A.17). NaN
+  // when nothing but that sensor informs the cell (no prior, no other message) or the sensor or
+  // cell is unknown. Used to judge each sensor against the others (sensor_agreement.h).
+  float othersLogit(const std::string& sensor, CellIndex cell) const;
 
   const CellBox& changedBox() const { return changed_; }
   MapChanges takeChanges();

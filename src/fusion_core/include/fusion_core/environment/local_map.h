@@ -1,8 +1,9 @@
 // The sensor node's local map (thesis 4.5.1 "sensor node", Ch. 5 nodoBayes): one per environment
 // sensor (the whole sonar ring counts as one sensor). Per cell it keeps the sensor child node of
 // the cell's Bayesian network (cell_belief.h): the accumulated evidence ln(Lambda(+)/Lambda(-)) as
-// a float (NaN = never observed) and the reliability (CPT) at the cell's last observation,
-// quantised to 2 bytes — 6 bytes per cell. It assimilates evidence (A.21), applies the sensor's
+// a float (NaN = never observed) and a reliability (CPT) quantised to 2 bytes: the one of the
+// cell's last observation unless that would move the belief against the reading
+// (keepsReadingDirection in cell_belief.h) — 6 bytes per cell. It assimilates evidence (A.21), applies the sensor's
 // own forgetting factor for the elapsed time (4.25, sensor-information forgetting, 4.6.1.2) and
 // reports the changed cells as a MapPatch of lambda-message log ratios for the global map.
 #pragma once
@@ -45,7 +46,8 @@ class LocalMap {
   const GridGeometry& geometry() const { return geometry_; }
   const LocalMapParams& params() const { return params_; }
 
-  // One cell: evidence += reading_log_ratio (clamped to the bound); records the reliability.
+  // One cell: evidence += reading_log_ratio (clamped to the bound); the stored reliability becomes
+  // `reliability` unless that would move the message against the reading (cell_belief.h).
   void assimilate(CellIndex cell, float reading_log_ratio, QuantizedReliability reliability);
   // One cell from a likelihood (cell_belief.h accumulate()); invalid likelihoods are ignored
   // and return false.
@@ -101,17 +103,12 @@ class LocalMap {
     span.min = cell.x < span.min ? cell.x : span.min;
     span.max = cell.x > span.max ? cell.x : span.max;
   }
-  // Accumulates one cell already inside the storage (the hot path of a reading).
-  FUSION_CORE_HOT void accumulateStored(CellIndex cell, float log_ratio,
-                                        QuantizedReliability reliability) {
-    const std::size_t i = evidence_.offset(cell);
-    float& e = evidence_.values()[i];
-    const float sum = (e == e ? e : 0.0f) + log_ratio;  // NaN (never observed) starts at 0
-    const float bound = params_.evidence_bound;
-    e = sum > bound ? bound : (sum < -bound ? -bound : sum);
-    reliability_.values()[i] = reliability;
-    markChanged(cell);
-  }
+  // Accumulates one cell already inside the storage (the hot path of a reading); the stored CPT
+  // follows keepsReadingDirection (cell_belief.h). Defined in local_map.cpp, its only user.
+  void accumulateStored(CellIndex cell, float log_ratio, QuantizedReliability reliability);
+  // The stored CPT of storage offset i after a reading moved its evidence before -> after.
+  void updateReliability(std::size_t i, bool seen, float before, float after,
+                         float reading_log_ratio, QuantizedReliability reliability);
 
   struct RowSpan {
     std::int32_t min = std::numeric_limits<std::int32_t>::max();

@@ -1,0 +1,130 @@
+#include "fusion_core/environment/sensor_agreement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fusion_core::environment {
+namespace {
+
+// A patch over a row of `width` cells at y, every cell carrying `log_ratio`.
+MapPatch row(std::int32_t y, std::int32_t width, float log_ratio) {
+  MapPatch p;
+  p.box = CellBox::of({0, y}, {width - 1, y});
+  p.message_log_ratio.assign(static_cast<std::size_t>(width), log_ratio);
+  return p;
+}
+
+struct Network {
+  GlobalMap map{GridGeometry(0.1), GlobalMapParams{}};
+  SensorAgreement agreement;
+  Network() {
+    map.addSensor("belt");
+    map.addSensor("turrets");
+    map.addSensor("vision");
+  }
+  const SensorJudgement& send(const std::string& sensor, const MapPatch& patch, double t) {
+    const SensorJudgement& j = agreement.assess(sensor, patch, map, t);
+    EXPECT_TRUE(map.applyPatch(sensor, patch));
+    return j;
+  }
+};
+
+TEST(SensorAgreement, ASensorAloneIsNotJudged) {
+  Network net;
+  for (int k = 0; k < 20; ++k) {
+    EXPECT_EQ(net.send("belt", row(0, 50, 1.5f), 0.5 * k).verdict, SensorVerdict::kUnjudged);
+  }
+  EXPECT_EQ(net.agreement.judgements(10.0).at(0).compared_total, 0u);
+}
+
+TEST(SensorAgreement, SensorsThatSeeTheSameWallAgree) {
+  Network net;
+  for (int k = 0; k < 10; ++k) {
+    const double t = 0.5 * k;
+    net.send("belt", row(0, 40, 1.5f), t);     // a wall row
+    net.send("belt", row(1, 40, -1.2f), t);    // free space before it
+    net.send("turrets", row(0, 40, 1.0f), t);  // the same, weaker
+    net.send("turrets", row(1, 40, -0.8f), t);
+  }
+  for (const SensorJudgement& j : net.agreement.judgements(5.0)) {
+    EXPECT_EQ(j.verdict, SensorVerdict::kAgrees) << j.sensor;
+    EXPECT_DOUBLE_EQ(j.contradictionShare(), 0.0);
+  }
+}
+
+// A sensor that starts reporting free space where the others see a wall (a biased or stuck sonar)
+// is flagged within time_constant ln 2 (3.5 s with the default 5 s) once all it reports
+// contradicts; it is cleared as quickly once it agrees again. Weak opinions are not compared.
+TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
+  Network net;
+  const double fault = 10.0, repair = 20.0, step = 0.5;
+  double flagged_at = -1.0, cleared_at = -1.0;
+  for (double t = 0.0; t < 30.0; t += step) {
+    net.send("turrets", row(0, 40, 1.2f), t);
+    net.send("vision", row(0, 40, 1.2f), t);
+    const bool faulty = t >= fault && t < repair;
+    const SensorJudgement& j = net.send("belt", row(0, 40, faulty ? -1.5f : 1.5f), t);
+    net.send("belt", row(5, 40, 0.2f), t);  // weak opinions elsewhere: not compared
+    if (t < fault && t >= 2.0) {
+      ASSERT_EQ(j.verdict, SensorVerdict::kAgrees) << t;
+    }
+    if (faulty && flagged_at < 0.0 && j.verdict == SensorVerdict::kContradicts) flagged_at = t;
+    if (t >= repair && cleared_at < 0.0 && j.verdict == SensorVerdict::kAgrees) cleared_at = t;
+  }
+  const double stated = net.agreement.params().time_constant_s * std::log(2.0);
+  ASSERT_GE(flagged_at, fault);
+  EXPECT_LE(flagged_at - fault, stated + step);
+  ASSERT_GE(cleared_at, repair);
+  EXPECT_LE(cleared_at - repair, stated + step);
+  // The honest sensors stay agreeing throughout (the faulty one is outvoted by the other two).
+  for (const SensorJudgement& j : net.agreement.judgements(30.0)) {
+    if (j.sensor != "belt") {
+      EXPECT_NE(j.verdict, SensorVerdict::kContradicts) << j.sensor;
+    }
+  }
+}
+
+TEST(SensorAgreement, ThePriorCountsAsTheRestOfTheNetwork) {
+  Network net;
+  for (std::int32_t x = 0; x < 60; ++x) net.map.setPrior({x, 0}, 0.8);  // an a-priori wall
+  const SensorJudgement& j = net.send("belt", row(0, 60, -1.5f), 0.0);  // "free"
+  EXPECT_EQ(j.verdict, SensorVerdict::kContradicts);
+  EXPECT_DOUBLE_EQ(j.contradicting, 60.0);
+}
+
+TEST(SensorAgreement, CountsFadeWhileASensorIsSilentAndForgetDropsIt) {
+  Network net;
+  net.send("turrets", row(0, 40, 1.2f), 0.0);
+  net.send("belt", row(0, 40, -1.5f), 0.0);
+  auto belt = [&](double t) {
+    for (const SensorJudgement& j : net.agreement.judgements(t)) {
+      if (j.sensor == "belt") return j;
+    }
+    return SensorJudgement{};
+  };
+  EXPECT_EQ(belt(0.0).verdict, SensorVerdict::kContradicts);
+  EXPECT_NEAR(belt(5.0).contradicting, 40.0 * std::exp(-1.0), 1e-9);
+  EXPECT_EQ(belt(20.0).verdict, SensorVerdict::kUnjudged);  // too few cells remembered
+  net.agreement.forget("belt");
+  EXPECT_TRUE(belt(0.0).sensor.empty());
+}
+
+TEST(SensorAgreement, RejectsBadParameters) {
+  SensorAgreementParams p;
+  p.time_constant_s = 0.0;
+  EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
+  p = {};
+  p.contradiction_threshold = 1.0;
+  EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
+  p = {};
+  p.confident_log_ratio = NAN;
+  EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
+  p = {};
+  p.min_cells = -1.0;
+  EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace fusion_core::environment
