@@ -39,12 +39,14 @@ environment_fusion:
   # sensor on /diagnostics ("<node>: sensor <name>"; ERROR = contradicts the rest of the
   # network). Each cell a sensor reports is compared with the prior times the other sensors'
   # messages where both are confident (|log ratio| >= agreement_confident_log_ratio, no unit;
-  # 0.5754 = ln(0.64/0.36), an opinion that alone would pass the occupied / free threshold);
-  # counts are remembered with agreement_time_constant_s (s); a sensor is judged after
-  # agreement_min_cells compared cells (count, decayed) and flagged when its contradicting share
-  # exceeds agreement_contradiction_threshold (fraction). A sensor all of whose compared cells
-  # turn contradictory is flagged within time_constant * ln 2 = 3.5 s (sensor_agreement_test,
-  # test/environment_sensor_judgement.test).
+  # 0.5754 = ln(0.64/0.36), an opinion that alone would pass the occupied / free threshold):
+  # where the rest says occupied the sensor hits or misses, where it says free the sensor
+  # agrees or raises a false alarm (thesis Table 4-1's errors, judged against the network).
+  # Counts are remembered with agreement_time_constant_s (s); each kind is judged after
+  # agreement_min_cells compared cells (count, decayed); a sensor is flagged when its miss or
+  # false-alarm share exceeds agreement_contradiction_threshold (fraction). A sensor all of
+  # whose compared cells of one kind turn contradictory is flagged within time_constant ln 2 =
+  # 3.5 s (sensor_agreement_test; test/environment_sensor_judgement.test on the simulator).
   agreement_confident_log_ratio: 0.5754
   agreement_time_constant_s: 5.0
   agreement_min_cells: 30.0

@@ -51,8 +51,9 @@ SensorJudgement SensorAgreement::decayed(const SensorJudgement& j, double now_s)
   const double dt = now_s - j.last_time_s;
   if (dt > 0.0 && std::isfinite(params_.time_constant_s)) {
     const double keep = std::exp(-dt / params_.time_constant_s);
-    out.agreeing *= keep;
-    out.contradicting *= keep;
+    for (double* count : {&out.hits, &out.misses, &out.rejections, &out.false_alarms}) {
+      *count *= keep;
+    }
   }
   if (dt > 0.0) out.last_time_s = now_s;
   out.verdict = verdictOf(out);
@@ -60,9 +61,13 @@ SensorJudgement SensorAgreement::decayed(const SensorJudgement& j, double now_s)
 }
 
 SensorVerdict SensorAgreement::verdictOf(const SensorJudgement& j) const {
-  if (j.compared() < params_.min_cells || j.compared() <= 0.0) return SensorVerdict::kUnjudged;
-  return j.contradictionShare() > params_.contradiction_threshold ? SensorVerdict::kContradicts
-                                                                  : SensorVerdict::kAgrees;
+  const bool occupied_judged = j.occupiedCompared() >= params_.min_cells && j.occupiedCompared() > 0;
+  const bool free_judged = j.freeCompared() >= params_.min_cells && j.freeCompared() > 0;
+  if (!occupied_judged && !free_judged) return SensorVerdict::kUnjudged;
+  const bool contradicts =
+      (occupied_judged && j.missShare() > params_.contradiction_threshold) ||
+      (free_judged && j.falseAlarmShare() > params_.contradiction_threshold);
+  return contradicts ? SensorVerdict::kContradicts : SensorVerdict::kAgrees;
 }
 
 const SensorJudgement& SensorAgreement::assess(const std::string& sensor, const MapPatch& patch,
@@ -72,19 +77,21 @@ const SensorJudgement& SensorAgreement::assess(const std::string& sensor, const 
   if (!patch.consistent()) return j;
   const float confident = static_cast<float>(params_.confident_log_ratio);
   std::size_t i = 0;
-  std::uint64_t agree = 0, contradict = 0;
+  std::uint64_t counts[2][2] = {{0, 0}, {0, 0}};  // [rest occupied][sensor occupied]
   for (std::int32_t y = patch.box.min.y; y <= patch.box.max.y; ++y) {
     for (std::int32_t x = patch.box.min.x; x <= patch.box.max.x; ++x, ++i) {
       const float mine = patch.message_log_ratio[i];
       if (!(std::fabs(mine) >= confident)) continue;  // NaN (no message) or not confident
       const float others = map.othersLogit(sensor, {x, y});
       if (!(std::fabs(others) >= confident)) continue;  // NaN: nobody else knows the cell
-      ((mine > 0.0f) == (others > 0.0f) ? agree : contradict) += 1;
+      ++counts[others > 0.0f][mine > 0.0f];
     }
   }
-  j.agreeing += static_cast<double>(agree);
-  j.contradicting += static_cast<double>(contradict);
-  j.compared_total += agree + contradict;
+  j.hits += static_cast<double>(counts[1][1]);
+  j.misses += static_cast<double>(counts[1][0]);
+  j.rejections += static_cast<double>(counts[0][0]);
+  j.false_alarms += static_cast<double>(counts[0][1]);
+  j.compared_total += counts[0][0] + counts[0][1] + counts[1][0] + counts[1][1];
   j.verdict = verdictOf(j);
   return j;
 }

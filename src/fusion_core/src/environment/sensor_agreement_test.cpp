@@ -86,12 +86,40 @@ TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
   }
 }
 
+// A biased sonar (its ranges 0.5 m long): it agrees on the free space before the walls, which is
+// most of what it reports, but calls the wall cells free. Its overall contradicting share stays
+// low; its miss share against the network flags it. A phantom echo in free space is a false alarm.
+TEST(SensorAgreement, MissesAndFalseAlarmsAreJudgedApart) {
+  Network net;
+  for (double t = 0.0; t < 10.0; t += 0.5) {
+    for (std::int32_t y = 0; y < 10; ++y) net.send("turrets", row(y, 40, -1.2f), t);  // free
+    net.send("turrets", row(10, 40, 1.2f), t);                                       // the wall
+    net.send("vision", row(10, 40, 1.2f), t);
+    for (std::int32_t y = 0; y < 11; ++y) net.send("belt", row(y, 40, -1.4f), t);  // all free
+    net.send("belt", row(15, 40, 1.4f), t);  // its "wall", where nobody else looked
+    net.send("vision", row(3, 40, 1.0f), t);  // a phantom row in the free space
+  }
+  for (const SensorJudgement& j : net.agreement.judgements(10.0)) {
+    if (j.sensor == "belt") {
+      EXPECT_LT(j.contradictionShare(), 0.15);
+      EXPECT_NEAR(j.missShare(), 1.0, 1e-9);
+      EXPECT_EQ(j.verdict, SensorVerdict::kContradicts);
+    } else if (j.sensor == "vision") {
+      EXPECT_GT(j.falseAlarmShare(), 0.9);
+      EXPECT_EQ(j.verdict, SensorVerdict::kContradicts);
+    } else {
+      EXPECT_EQ(j.verdict, SensorVerdict::kAgrees) << j.sensor;
+    }
+  }
+}
+
 TEST(SensorAgreement, ThePriorCountsAsTheRestOfTheNetwork) {
   Network net;
   for (std::int32_t x = 0; x < 60; ++x) net.map.setPrior({x, 0}, 0.8);  // an a-priori wall
   const SensorJudgement& j = net.send("belt", row(0, 60, -1.5f), 0.0);  // "free"
   EXPECT_EQ(j.verdict, SensorVerdict::kContradicts);
-  EXPECT_DOUBLE_EQ(j.contradicting, 60.0);
+  EXPECT_DOUBLE_EQ(j.misses, 60.0);
+  EXPECT_DOUBLE_EQ(j.missShare(), 1.0);
 }
 
 TEST(SensorAgreement, CountsFadeWhileASensorIsSilentAndForgetDropsIt) {
@@ -105,7 +133,7 @@ TEST(SensorAgreement, CountsFadeWhileASensorIsSilentAndForgetDropsIt) {
     return SensorJudgement{};
   };
   EXPECT_EQ(belt(0.0).verdict, SensorVerdict::kContradicts);
-  EXPECT_NEAR(belt(5.0).contradicting, 40.0 * std::exp(-1.0), 1e-9);
+  EXPECT_NEAR(belt(5.0).misses, 40.0 * std::exp(-1.0), 1e-9);
   EXPECT_EQ(belt(20.0).verdict, SensorVerdict::kUnjudged);  // too few cells remembered
   net.agreement.forget("belt");
   EXPECT_TRUE(belt(0.0).sensor.empty());

@@ -461,14 +461,16 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
         diagnostic_updater::DiagnosticStatusWrapper status;
         status.name = getName() + ": sensor " + j.sensor;
         status.hardware_id = j.sensor;
-        const double share = 100.0 * j.contradictionShare();
+        const double miss = 100.0 * j.missShare(), false_alarm = 100.0 * j.falseAlarmShare();
         switch (j.verdict) {
           case env::SensorVerdict::kAgrees:
             status.summary(diagnostic_msgs::DiagnosticStatus::OK, "agrees with the network");
             break;
           case env::SensorVerdict::kContradicts:
             status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,
-                            "contradicts the network on %.0f %% of the compared cells", share);
+                            "contradicts the network: misses %.0f %% of its obstacles, false "
+                            "alarms on %.0f %% of its free cells",
+                            miss, false_alarm);
             break;
           case env::SensorVerdict::kUnjudged:
             status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
@@ -476,8 +478,10 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
             break;
         }
         status.add("verdict", env::toString(j.verdict));
-        status.add("contradicting share", j.contradictionShare());
-        status.add("compared cells (decayed)", j.compared());
+        status.add("miss share", j.missShare());
+        status.add("false alarm share", j.falseAlarmShare());
+        status.add("occupied cells compared (decayed)", j.occupiedCompared());
+        status.add("free cells compared (decayed)", j.freeCompared());
         status.add("compared cells (total)", j.compared_total);
         array.status.push_back(status);
       }

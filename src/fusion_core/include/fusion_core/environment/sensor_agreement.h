@@ -2,11 +2,15 @@
 // "whether each sensor is working correctly"): every lambda message a sensor sends is compared,
 // cell by cell, with what the rest of the network says about that cell, i.e. the pi message the
 // cell would send back to that sensor (A.17: prior times the other sensors' messages). Where both
-// are confident (|log ratio| >= confident_log_ratio) they agree when they point the same way
-// (occupied / free). Agreeing and contradicting cells are counted with an exponential memory of
-// time_constant_s; a sensor whose contradicting share exceeds contradiction_threshold over at
-// least min_cells compared cells is flagged (a stuck or biased sonar, a miscalibrated camera).
-// Time is the caller's (ROS time in the nodelet); no allocation per patch once sensors are known.
+// are confident (|log ratio| >= confident_log_ratio) the comparison fills the sensor's error
+// table against the network (thesis Table 4-1): where the rest says occupied, the sensor hits or
+// misses (type I error); where it says free, the sensor agrees or raises a false alarm (type II).
+// The two shares are judged apart, because a free-space reading covers many more cells than its
+// echo: a biased sonar agrees on most free cells and contradicts only at the walls. Counts fade
+// with time_constant_s; a sensor whose miss or false-alarm share exceeds contradiction_threshold
+// over at least min_cells compared cells of that kind is flagged (a stuck or biased sonar, a
+// miscalibrated camera). A sensor all of whose compared cells of one kind turn contradictory is
+// flagged within time_constant_s ln 2. Time is the caller's (ROS time in the nodelet).
 #pragma once
 
 #include "fusion_core/environment/global_map.h"
@@ -22,30 +26,41 @@ struct SensorAgreementParams {
   // ln(0.64 / 0.36): an opinion counts once it alone would pass the occupied / free threshold.
   double confident_log_ratio = 0.5754;
   double time_constant_s = 5.0;         // memory of the counts (s)
-  double min_cells = 30.0;              // compared cells (decayed) before a verdict
-  double contradiction_threshold = 0.5;  // contradicting share above which a sensor is flagged
+  double min_cells = 30.0;  // compared cells (decayed) of a kind before it is judged
+  // Miss / false-alarm share above which a sensor is flagged: it contradicts the rest more often
+  // than it agrees.
+  double contradiction_threshold = 0.5;
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
 };
 
 enum class SensorVerdict : std::uint8_t {
-  kUnjudged,     // fewer than min_cells compared cells (e.g. alone, or seeing only new ground)
-  kAgrees,       // contradicting share <= contradiction_threshold
-  kContradicts,  // contradicting share > contradiction_threshold
+  kUnjudged,     // fewer than min_cells compared cells of either kind (alone, or new ground)
+  kAgrees,       // judged, neither share above contradiction_threshold
+  kContradicts,  // miss or false-alarm share above contradiction_threshold
 };
 
+// Decayed counts of compared cells, by what the rest of the network and the sensor say.
 struct SensorJudgement {
   std::string sensor;
-  double agreeing = 0.0;       // decayed counts of compared cells
-  double contradicting = 0.0;
+  double hits = 0.0;          // rest occupied, sensor occupied
+  double misses = 0.0;        // rest occupied, sensor free (type I)
+  double rejections = 0.0;    // rest free, sensor free
+  double false_alarms = 0.0;  // rest free, sensor occupied (type II)
   std::uint64_t compared_total = 0;  // cells compared since the sensor joined (not decayed)
   double last_time_s = 0.0;
   SensorVerdict verdict = SensorVerdict::kUnjudged;
 
-  double compared() const { return agreeing + contradicting; }
-  // Contradicting share of the compared cells; 0 when none.
+  double occupiedCompared() const { return hits + misses; }
+  double freeCompared() const { return rejections + false_alarms; }
+  double compared() const { return occupiedCompared() + freeCompared(); }
+  double missShare() const { return occupiedCompared() > 0.0 ? misses / occupiedCompared() : 0.0; }
+  double falseAlarmShare() const {
+    return freeCompared() > 0.0 ? false_alarms / freeCompared() : 0.0;
+  }
+  // Contradicting share of all compared cells; 0 when none.
   double contradictionShare() const {
-    return compared() > 0.0 ? contradicting / compared() : 0.0;
+    return compared() > 0.0 ? (misses + false_alarms) / compared() : 0.0;
   }
 };
 
