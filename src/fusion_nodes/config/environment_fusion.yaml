@@ -44,13 +44,15 @@ environment_fusion:
   # agrees or raises a false alarm (thesis Table 4-1's errors, judged against the network).
   # Counts are remembered with agreement_time_constant_s (s); each kind is judged after
   # agreement_min_cells compared cells (count, decayed); a sensor is flagged when its miss or
-  # false-alarm share exceeds agreement_contradiction_threshold (fraction). A sensor all of
-  # whose compared cells of one kind turn contradictory is flagged within time_constant ln 2 =
-  # 3.5 s (sensor_agreement_test; test/environment_sensor_judgement.test on the simulator).
+  # false-alarm share exceeds agreement_contradiction_threshold (fraction; healthy sonars on the
+  # corridor mission miss up to ~20 % and false-alarm up to ~25 %). A sensor all of whose
+  # compared cells of one kind turn contradictory is flagged within time_constant
+  # ln(1/(1-threshold)) = 2.2 s (sensor_agreement_test); the belt reading 0.6 m long, which
+  # still agrees on most cells, within 10 s (7 s measured; test/environment_sensor_judgement.test).
   agreement_confident_log_ratio: 0.5754
   agreement_time_constant_s: 5.0
   agreement_min_cells: 30.0
-  agreement_contradiction_threshold: 0.5
+  agreement_contradiction_threshold: 0.35
   # Robot path for rviz (`~robot_path`, nav_msgs/Path): the pose source's frame, sampled every
   # path_period s (0 disables it) when it moved 2 cm; at most path_max_poses poses (count),
   # the oldest tenth dropped when full (2000 at 0.5 s: the last 1000 s or more).

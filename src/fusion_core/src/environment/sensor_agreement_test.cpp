@@ -55,8 +55,9 @@ TEST(SensorAgreement, SensorsThatSeeTheSameWallAgree) {
 }
 
 // A sensor that starts reporting free space where the others see a wall (a biased or stuck sonar)
-// is flagged within time_constant ln 2 (3.5 s with the default 5 s) once all it reports
-// contradicts; it is cleared as quickly once it agrees again. Weak opinions are not compared.
+// is flagged within time_constant ln(1/(1-threshold)) once all it reports contradicts, and
+// cleared within time_constant ln(1/threshold) once it agrees again. Weak opinions are not
+// compared.
 TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
   Network net;
   const double fault = 10.0, repair = 20.0, step = 0.5;
@@ -73,11 +74,12 @@ TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
     if (faulty && flagged_at < 0.0 && j.verdict == SensorVerdict::kContradicts) flagged_at = t;
     if (t >= repair && cleared_at < 0.0 && j.verdict == SensorVerdict::kAgrees) cleared_at = t;
   }
-  const double stated = net.agreement.params().time_constant_s * std::log(2.0);
+  const double tau = net.agreement.params().time_constant_s;
+  const double threshold = net.agreement.params().contradiction_threshold;
   ASSERT_GE(flagged_at, fault);
-  EXPECT_LE(flagged_at - fault, stated + step);
+  EXPECT_LE(flagged_at - fault, tau * std::log(1.0 / (1.0 - threshold)) + step);
   ASSERT_GE(cleared_at, repair);
-  EXPECT_LE(cleared_at - repair, stated + step);
+  EXPECT_LE(cleared_at - repair, tau * std::log(1.0 / threshold) + step);
   // The honest sensors stay agreeing throughout (the faulty one is outvoted by the other two).
   for (const SensorJudgement& j : net.agreement.judgements(30.0)) {
     if (j.sensor != "belt") {

@@ -464,7 +464,10 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
         const double miss = 100.0 * j.missShare(), false_alarm = 100.0 * j.falseAlarmShare();
         switch (j.verdict) {
           case env::SensorVerdict::kAgrees:
-            status.summary(diagnostic_msgs::DiagnosticStatus::OK, "agrees with the network");
+            status.summaryf(diagnostic_msgs::DiagnosticStatus::OK,
+                            "agrees with the network: misses %.0f %% of its obstacles, false "
+                            "alarms on %.0f %% of its free cells",
+                            miss, false_alarm);
             break;
           case env::SensorVerdict::kContradicts:
             status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,

@@ -9,8 +9,10 @@
 // echo: a biased sonar agrees on most free cells and contradicts only at the walls. Counts fade
 // with time_constant_s; a sensor whose miss or false-alarm share exceeds contradiction_threshold
 // over at least min_cells compared cells of that kind is flagged (a stuck or biased sonar, a
-// miscalibrated camera). A sensor all of whose compared cells of one kind turn contradictory is
-// flagged within time_constant_s ln 2. Time is the caller's (ROS time in the nodelet).
+// miscalibrated camera). A sensor all of whose compared cells of one kind turn contradictory
+// (at a steady rate) is flagged within time_constant_s ln(1/(1-threshold)) (2.2 s with the
+// defaults) and cleared within time_constant_s ln(1/threshold) (5.2 s) once it agrees again.
+// Time is the caller's (ROS time in the nodelet).
 #pragma once
 
 #include "fusion_core/environment/global_map.h"
@@ -27,9 +29,11 @@ struct SensorAgreementParams {
   double confident_log_ratio = 0.5754;
   double time_constant_s = 5.0;         // memory of the counts (s)
   double min_cells = 30.0;  // compared cells (decayed) of a kind before it is judged
-  // Miss / false-alarm share above which a sensor is flagged: it contradicts the rest more often
-  // than it agrees.
-  double contradiction_threshold = 0.5;
+  // Miss / false-alarm share above which a sensor is flagged. On the simulated corridor mission
+  // healthy sonars miss up to ~20 % of what the rest sees and raise false alarms on up to
+  // ~25 % (arc thickness, specular echoes, people); a belt reading 0.6 m long misses > 50 %
+  // (test/environment_sensor_judgement.test).
+  double contradiction_threshold = 0.35;
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
 };
