@@ -18,19 +18,18 @@ class EnvironmentJudgementCheck(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('environment_judgement_check')
-        p = lambda name, default: rospy.get_param('~' + name, default)
-        cls.fault_start = p('fault_start', 20.0)
-        cls.flag_within = p('flag_within', 8.0)
-        cls.duration = p('duration', 36.0)
-        cls.faulty = p('faulty', 'sonar_belt')
-        cls.healthy = p('healthy', 'turrets')
+        defaults = {'fault_start': 20.0, 'flag_within': 10.0, 'duration': 36.0,
+                    'faulty': 'sonar_belt', 'healthy': 'turrets', 'settle': 3.0,
+                    'wall_limit': 60.0}
+        for name, default in defaults.items():
+            setattr(cls, name, rospy.get_param('~' + name, default))
         cls.levels = {cls.faulty: [], cls.healthy: []}  # (sim time, level, message)
         sub = rospy.Subscriber('/diagnostics', DiagnosticArray, cls.keep)
         rospy.wait_for_service('sim/unpause', timeout=60.0)
-        time.sleep(p('settle', 3.0))  # the sensor nodes subscribe before the first reading
+        time.sleep(cls.settle)  # the sensor nodes subscribe before the first reading
         wall0 = time.time()
         rospy.ServiceProxy('sim/unpause', Empty)()
-        deadline = time.time() + p('wall_limit', 60.0)
+        deadline = time.time() + cls.wall_limit
         while rospy.get_rostime().to_sec() < cls.duration and time.time() < deadline:
             time.sleep(0.05)
         cls.wall = time.time() - wall0

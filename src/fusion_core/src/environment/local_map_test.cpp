@@ -42,9 +42,9 @@ TEST(LocalMap, AccumulatesExactlyAsTheCellNetwork) {
     reference = accumulate(reference, reading);
     ASSERT_FLOAT_EQ(map.evidence(cell), reference);
     // The stored CPT follows cell_belief.h's rule (keepsReadingDirection).
-    reference_cpt = k == 0 ? reliability
-                           : reliabilityAfterReading(before, reference, reading, reference_cpt,
-                                                     reliability);
+    reference_cpt =
+        k == 0 ? reliability
+               : reliabilityAfterReading(before, reference, reading, reference_cpt, reliability);
     kept += reference_cpt.hit != reliability.hit;
     // The message is cell_belief.h's message() with the stored (2-byte) reliability.
     const Reliability stored = map.reliability(cell);

@@ -201,7 +201,8 @@ TEST(MapBuilding, OccupiedOnlySonarKeepsEveryEchoAndTheThresholdRemovesSingleOne
         wall_occupied += b > 0.64;
         continue;
       }
-      if (std::hypot(x - repeated_x, y - repeated_y) < 0.1) repeated_max = std::max(repeated_max, b);
+      if (std::hypot(x - repeated_x, y - repeated_y) < 0.1)
+        repeated_max = std::max(repeated_max, b);
       if (false_hits[{cx, cy}] == 1) {
         ++single;
         EXPECT_LT(b, 0.64) << cx << "," << cy;  // removed by the threshold (Fig 4-34b)
@@ -209,9 +210,9 @@ TEST(MapBuilding, OccupiedOnlySonarKeepsEveryEchoAndTheThresholdRemovesSingleOne
     }
   }
   EXPECT_GT(hit, 300);
-  EXPECT_GT(single, 15);             // the three single false echoes' arcs
-  EXPECT_GE(repeated_max, 0.64);     // a repeated error is not removed
-  EXPECT_GT(wall_occupied, 40);      // the walls hit repeatedly are
+  EXPECT_GT(single, 15);          // the three single false echoes' arcs
+  EXPECT_GE(repeated_max, 0.64);  // a repeated error is not removed
+  EXPECT_GT(wall_occupied, 40);   // the walls hit repeatedly are
   EXPECT_EQ(evidence.counters().rejected(), 0u);
 }
 
@@ -247,8 +248,8 @@ struct SonarVisionRun {
       const double x = -2.5 + 0.5 * k;
       for (int i = 0; i < 12; ++i) {
         const double yaw = i * 30.0 * M_PI / 180.0;
-        sonar_map.assimilate(sonar, config.sonarReading(firstEcho(world, x, 0.0, yaw, 12.5, 5.0),
-                                                        {x, 0.0, yaw}));
+        sonar_map.assimilate(
+            sonar, config.sonarReading(firstEcho(world, x, 0.0, yaw, 12.5, 5.0), {x, 0.0, yaw}));
       }
     }
     VisionScanEvidence vision = config.visionEvidence(models.sensor("vision"));
@@ -386,9 +387,9 @@ double mappingForgetting(const std::string& node) {
 
 // One sonar of the belt at the origin looking along +x into open space (no echo within range);
 // a person crosses its beam 2 m ahead at 0.5 m/s. Another sonar looks at a wall 3 m to the left
-// (+y, the nodes' mapping range) only for the first 5 s and again after `revisit_s`, a third sees a wall 1.5 m behind all
-// the time. Readings every 0.2 s, the sensor's forgetting applied every period (as the sensor
-// nodelet does). Beliefs with prior 0.5.
+// (+y, the nodes' mapping range) only for the first 5 s and again after `revisit_s`, a third sees a
+// wall 1.5 m behind all the time. Readings every 0.2 s, the sensor's forgetting applied every
+// period (as the sensor nodelet does). Beliefs with prior 0.5.
 struct TrailRun {
   double trail_cleared_s = INFINITY;  // first time every trail cell is below 0.64 (after it left)
   double wall_left_min = 1.0;         // lowest belief of the left wall's best cell before revisit
@@ -430,8 +431,8 @@ TrailRun runTrail(const std::string& model, double tau, double revisit_s, double
       for (const CellEvidence& e : evidence.cells(g, config.sonarReading(r_ahead, {0.0, 0.0, 0.0})))
         if (e.kind == EvidenceKind::kOccupied) trail.push_back(e.cell);
     }
-    map.assimilate(evidence, config.sonarReading(firstEcho(behind, 0, 0, M_PI, 12.5, 5.0),
-                                                 {0.0, 0.0, M_PI}));
+    map.assimilate(evidence,
+                   config.sonarReading(firstEcho(behind, 0, 0, M_PI, 12.5, 5.0), {0.0, 0.0, M_PI}));
     if (t < 5.0 || t >= revisit_s) {
       map.assimilate(evidence, config.sonarReading(firstEcho(left, 0, 0, M_PI / 2, 12.5, 5.0),
                                                    {0.0, 0.0, M_PI / 2}));
@@ -476,9 +477,9 @@ TEST(MapBuilding, SensorForgettingClearsATrailFreeSpaceCannot) {
   EXPECT_LT(table.trail_cleared_s, 10.0);
   EXPECT_GE(table.wall_behind_min, 0.64);  // re-observed: stays
   EXPECT_LT(table.wall_left_min, 0.64);    // not re-observed for 67 s: lost from the map
-  for (const auto& [node, model] : {std::pair<std::string, std::string>{"environment_sonar_belt",
-                                                                        "sonar_ring"},
-                                    {"environment_turrets", "sonar_turret"}}) {
+  for (const auto& [node, model] :
+       {std::pair<std::string, std::string>{"environment_sonar_belt", "sonar_ring"},
+        {"environment_turrets", "sonar_turret"}}) {
     const double tau = mappingForgetting(node);
     ASSERT_TRUE(std::isfinite(tau)) << node << ": the mapping configuration must forget";
     const TrailRun mapping = runTrail(model, tau, kMission, 700.0);

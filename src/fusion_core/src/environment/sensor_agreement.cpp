@@ -61,12 +61,12 @@ SensorJudgement SensorAgreement::decayed(const SensorJudgement& j, double now_s)
 }
 
 SensorVerdict SensorAgreement::verdictOf(const SensorJudgement& j) const {
-  const bool occupied_judged = j.occupiedCompared() >= params_.min_cells && j.occupiedCompared() > 0;
+  const bool occupied_judged =
+      j.occupiedCompared() >= params_.min_cells && j.occupiedCompared() > 0;
   const bool free_judged = j.freeCompared() >= params_.min_cells && j.freeCompared() > 0;
   if (!occupied_judged && !free_judged) return SensorVerdict::kUnjudged;
-  const bool contradicts =
-      (occupied_judged && j.missShare() > params_.contradiction_threshold) ||
-      (free_judged && j.falseAlarmShare() > params_.contradiction_threshold);
+  const bool contradicts = (occupied_judged && j.missShare() > params_.contradiction_threshold) ||
+                           (free_judged && j.falseAlarmShare() > params_.contradiction_threshold);
   return contradicts ? SensorVerdict::kContradicts : SensorVerdict::kAgrees;
 }
 

@@ -95,10 +95,10 @@ TEST(SensorAgreement, MissesAndFalseAlarmsAreJudgedApart) {
   Network net;
   for (double t = 0.0; t < 10.0; t += 0.5) {
     for (std::int32_t y = 0; y < 10; ++y) net.send("turrets", row(y, 40, -1.2f), t);  // free
-    net.send("turrets", row(10, 40, 1.2f), t);                                       // the wall
+    net.send("turrets", row(10, 40, 1.2f), t);                                        // the wall
     net.send("vision", row(10, 40, 1.2f), t);
     for (std::int32_t y = 0; y < 11; ++y) net.send("belt", row(y, 40, -1.4f), t);  // all free
-    net.send("belt", row(15, 40, 1.4f), t);  // its "wall", where nobody else looked
+    net.send("belt", row(15, 40, 1.4f), t);   // its "wall", where nobody else looked
     net.send("vision", row(3, 40, 1.0f), t);  // a phantom row in the free space
   }
   for (const SensorJudgement& j : net.agreement.judgements(10.0)) {

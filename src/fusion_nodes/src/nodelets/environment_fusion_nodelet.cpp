@@ -462,23 +462,16 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
         status.name = getName() + ": sensor " + j.sensor;
         status.hardware_id = j.sensor;
         const double miss = 100.0 * j.missShare(), false_alarm = 100.0 * j.falseAlarmShare();
-        switch (j.verdict) {
-          case env::SensorVerdict::kAgrees:
-            status.summaryf(diagnostic_msgs::DiagnosticStatus::OK,
-                            "agrees with the network: misses %.0f %% of its obstacles, false "
-                            "alarms on %.0f %% of its free cells",
-                            miss, false_alarm);
-            break;
-          case env::SensorVerdict::kContradicts:
-            status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,
-                            "contradicts the network: misses %.0f %% of its obstacles, false "
-                            "alarms on %.0f %% of its free cells",
-                            miss, false_alarm);
-            break;
-          case env::SensorVerdict::kUnjudged:
-            status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
-                           "not judged: too few cells also known to the rest of the network");
-            break;
+        if (j.verdict == env::SensorVerdict::kUnjudged) {
+          status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                         "not judged: too few cells also known to the rest of the network");
+        } else {
+          const bool contradicts = j.verdict == env::SensorVerdict::kContradicts;
+          status.summaryf(contradicts ? diagnostic_msgs::DiagnosticStatus::ERROR
+                                      : diagnostic_msgs::DiagnosticStatus::OK,
+                          "%s the network: misses %.0f %% of its obstacles, false alarms on "
+                          "%.0f %% of its free cells",
+                          contradicts ? "contradicts" : "agrees with", miss, false_alarm);
         }
         status.add("verdict", env::toString(j.verdict));
         status.add("miss share", j.missShare());

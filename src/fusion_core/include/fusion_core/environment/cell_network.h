@@ -4,8 +4,8 @@
 // removed at run time. Each sensor node keeps its accumulated evidence Lambda (A.21: each reading's
 // lambda_ext multiplies it), normalised and bounded; its CPT is the sensor's reliability at the
 // range/angle of the last reading, unless that would move the belief against the reading
-// (keepsReadingDirection, cell_belief.h). Both forgetting factors (4.6) act on separate stores: the prior
-// (pi <- M_x pi) and each sensor's Lambda (Lambda <- M_x Lambda).
+// (keepsReadingDirection, cell_belief.h). Both forgetting factors (4.6) act on separate stores: the
+// prior (pi <- M_x pi) and each sensor's Lambda (Lambda <- M_x Lambda).
 //
 // This is the reference form. The maps store the same network compactly (cell_belief.h: one float
 // log ratio per sensor); both give the same belief.

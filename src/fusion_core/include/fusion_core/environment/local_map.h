@@ -3,9 +3,10 @@
 // the cell's Bayesian network (cell_belief.h): the accumulated evidence ln(Lambda(+)/Lambda(-)) as
 // a float (NaN = never observed) and a reliability (CPT) quantised to 2 bytes: the one of the
 // cell's last observation unless that would move the belief against the reading
-// (keepsReadingDirection in cell_belief.h) — 6 bytes per cell. It assimilates evidence (A.21), applies the sensor's
-// own forgetting factor for the elapsed time (4.25, sensor-information forgetting, 4.6.1.2) and
-// reports the changed cells as a MapPatch of lambda-message log ratios for the global map.
+// (keepsReadingDirection in cell_belief.h) — 6 bytes per cell. It assimilates evidence (A.21),
+// applies the sensor's own forgetting factor for the elapsed time (4.25, sensor-information
+// forgetting, 4.6.1.2) and reports the changed cells as a MapPatch of lambda-message log ratios for
+// the global map.
 #pragma once
 
 #include "fusion_core/environment/cell_belief.h"

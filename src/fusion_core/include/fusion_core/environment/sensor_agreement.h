@@ -27,8 +27,8 @@ namespace fusion_core::environment {
 struct SensorAgreementParams {
   // ln(0.64 / 0.36): an opinion counts once it alone would pass the occupied / free threshold.
   double confident_log_ratio = 0.5754;
-  double time_constant_s = 5.0;         // memory of the counts (s)
-  double min_cells = 30.0;  // compared cells (decayed) of a kind before it is judged
+  double time_constant_s = 5.0;  // memory of the counts (s)
+  double min_cells = 30.0;       // compared cells (decayed) of a kind before it is judged
   // Miss / false-alarm share above which a sensor is flagged. On the simulated corridor mission
   // healthy sonars miss up to ~20 % of what the rest sees and raise false alarms on up to
   // ~25 % (arc thickness, specular echoes, people); a belt reading 0.6 m long misses > 50 %
@@ -47,10 +47,10 @@ enum class SensorVerdict : std::uint8_t {
 // Decayed counts of compared cells, by what the rest of the network and the sensor say.
 struct SensorJudgement {
   std::string sensor;
-  double hits = 0.0;          // rest occupied, sensor occupied
-  double misses = 0.0;        // rest occupied, sensor free (type I)
-  double rejections = 0.0;    // rest free, sensor free
-  double false_alarms = 0.0;  // rest free, sensor occupied (type II)
+  double hits = 0.0;                 // rest occupied, sensor occupied
+  double misses = 0.0;               // rest occupied, sensor free (type I)
+  double rejections = 0.0;           // rest free, sensor free
+  double false_alarms = 0.0;         // rest free, sensor occupied (type II)
   std::uint64_t compared_total = 0;  // cells compared since the sensor joined (not decayed)
   double last_time_s = 0.0;
   SensorVerdict verdict = SensorVerdict::kUnjudged;
