@@ -59,6 +59,12 @@ environment_fusion:
   path_frame: truth/base_link
   path_period: 0.5
   path_max_poses: 2000
+  # The planner's local map (`~local_map`, nav_msgs/OccupancyGrid in frame_id, `~map`'s mode):
+  # a local_map_size m square (thesis Ch. 6: 2.5 m, i.e. 25 cells at 10 cm; rounded to an odd
+  # cell count so the robot's cell is the centre one) centred on path_frame's position, cells
+  # the map does not hold -1; published every local_map_period s of ROS time (0 disables it).
+  local_map_size: 2.5
+  local_map_period: 0.5
 
 # One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
 # ultrasonic ring counts as one sensor").

@@ -6,7 +6,8 @@
 // map_server's trinary/scale mode (~map, nav_msgs/OccupancyGrid, latched; also by
 // nav_msgs/GetMap ~static_map) and the belief in percent (~map_probability), their changed cells
 // (~map_updates, ~map_probability_updates), OctoMaps (~octomap_binary, ~octomap_full), the
-// robot's bounded path, and saves the map on request (fusion_msgs/SaveMap). It judges each
+// robot's bounded path, the planner's rolling local map around the robot (~local_map, thesis
+// Ch. 6: 2.5 x 2.5 m), and saves the map on request (fusion_msgs/SaveMap). It judges each
 // sensor against the rest of the network (fusion_core SensorAgreement) and publishes one
 // diagnostic status per sensor on /diagnostics.
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -15,6 +16,7 @@
 #include <fusion_core/environment/global_map.h>
 #include <fusion_core/environment/map_server_io.h>
 #include <fusion_core/environment/octomap_output.h>
+#include <fusion_core/environment/rolling_window.h>
 #include <fusion_core/environment/sensor_agreement.h>
 #include <fusion_msgs/CellEvidence.h>
 #include <fusion_msgs/SaveMap.h>
@@ -83,6 +85,15 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     drop_silent_sensors_ = pnh.param("drop_silent_sensors", false);
     path_frame_ = pnh.param<std::string>("path_frame", "truth/base_link");
     const double path_period = pnh.param("path_period", 0.5);
+    const double local_map_period = pnh.param("local_map_period", 0.5);
+    env::RollingWindowParams window;
+    window.size_m = pnh.param("local_map_size", window.size_m);
+    try {
+      local_window_ = std::make_unique<env::RollingWindow>(map_->geometry(), window);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("environment fusion: ~local_map_size: %s", e.what());
+      throw;
+    }
     path_max_poses_ = pnh.param("path_max_poses", 2000);
     env::SensorAgreementParams agreement;
     agreement.confident_log_ratio =
@@ -150,12 +161,19 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
       forgetting_timer_ = nh.createTimer(ros::Duration(prior_forgetting_period_),
                                          &EnvironmentFusionNodelet::onForgetting, this);
     }
-    if (path_period > 0.0 && !path_frame_.empty()) {
+    if ((path_period > 0.0 || local_map_period > 0.0) && !path_frame_.empty()) {
       tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
       tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    }
+    if (path_period > 0.0 && tf_buffer_) {
       path_.header.frame_id = frame_id_;
       path_timer_ = nh.createTimer(ros::Duration(path_period),
                                    [this](const ros::TimerEvent&) { samplePath(); });
+    }
+    if (local_map_period > 0.0 && tf_buffer_) {
+      local_map_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("local_map", 1);
+      local_map_timer_ = nh.createTimer(ros::Duration(local_map_period),
+                                        [this](const ros::TimerEvent&) { publishLocalMap(); });
     }
 
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
@@ -335,13 +353,36 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     octomap_full_pub_.publish(msg);
   }
 
-  void samplePath() {
-    geometry_msgs::TransformStamped t;
+  // The robot's pose (path_frame_ in frame_id_); false while the pose source is not up (yet).
+  bool robotPose(geometry_msgs::TransformStamped& t) const {
     try {
       t = tf_buffer_->lookupTransform(frame_id_, path_frame_, ros::Time(0));
+      return true;
     } catch (const tf2::TransformException&) {
-      return;  // the pose source is not up (yet)
+      return false;
     }
+  }
+
+  // The planner's local map: the trinary/scale layer (~map's mode) in a fixed window centred on
+  // the robot, in the map frame, its origin moving with the robot.
+  void publishLocalMap() {
+    geometry_msgs::TransformStamped t;
+    if (!robotPose(t)) return;
+    auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!local_window_->exportAround(*map_, t.transform.translation.x, t.transform.translation.y,
+                                       map_layer_.mode, local_part_)) {
+        return;
+      }
+      toOccupancyGrid(local_part_, frame_id_, t.header.stamp, *grid);
+    }
+    local_map_pub_.publish(grid);
+  }
+
+  void samplePath() {
+    geometry_msgs::TransformStamped t;
+    if (!robotPose(t)) return;
     if (!path_.poses.empty()) {
       const auto& last = path_.poses.back().pose.position;
       if (std::hypot(last.x - t.transform.translation.x, last.y - t.transform.translation.y) <
@@ -540,6 +581,8 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
   env::GlobalMapParams global_params_;
   std::unique_ptr<env::GlobalMap> map_;
   std::unique_ptr<env::SensorAgreement> agreement_;
+  std::unique_ptr<env::RollingWindow> local_window_;
+  env::OccupancyRaster local_part_;
   env::MapPatch patch_;
   env::OccupancyRaster part_;
   std::map<std::string, SensorRecord> sensors_;
@@ -551,12 +594,13 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_, sensor_diagnostics_pub_;
+  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_, sensor_diagnostics_pub_,
+      local_map_pub_;
   ros::Subscriber evidence_sub_, prior_sub_;
   ros::ServiceServer save_srv_, get_map_srv_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer update_timer_, map_timer_, octomap_timer_, forgetting_timer_, path_timer_,
-      diagnostics_timer_;
+      local_map_timer_, diagnostics_timer_;
 };
 
 }  // namespace fusion_nodes
