@@ -74,17 +74,51 @@ FUSION_CORE_HOT float messageFor(float evidence, QuantizedReliability r) {
   return out;
 }
 
+// keepsReadingDirection (cell_belief.h) on the stored 2-byte CPTs, without logarithms: with
+// q = e^l a message is ln(A/B), A = hit q + 1 - hit, B = fa q + 1 - fa, so the messages compare
+// as A_new B_old against A_old B_new. Most cells skip even that: a CPT that is at least as
+// discriminating (hit not lower, false alarm not higher) can only move a message whose evidence
+// is (>= 0 after a confirming reading) further up, a less discriminating one a negative message
+// (<= 0 after a confirming reading) toward 0, i.e. up; mirrored for a disconfirming reading. At
+// saturated evidence (the clamp leaves it unchanged) a less discriminating CPT would only move
+// the message back toward 0, against the reading: it is not taken.
+FUSION_CORE_HOT bool takesNewReliability(float before, float after, float reading_log_ratio,
+                                         QuantizedReliability stored,
+                                         QuantizedReliability current) {
+  if (stored == current) return false;  // nothing to choose
+  const bool sharper = current.hit >= stored.hit && current.false_alarm <= stored.false_alarm;
+  const bool blunter = current.hit <= stored.hit && current.false_alarm >= stored.false_alarm;
+  if (reading_log_ratio > 0.0f) {
+    if ((sharper && after >= 0.0f) || (blunter && after <= 0.0f)) return true;
+    // Saturated evidence (unchanged by the clamp): only the CPT can move the message.
+    if (after == before && after > 0.0f && blunter) return false;
+  } else if (reading_log_ratio < 0.0f) {
+    if ((sharper && after <= 0.0f) || (blunter && after >= 0.0f)) return true;
+    if (after == before && after < 0.0f && blunter) return false;
+  }
+  const float q_before = fastExp(before), q_after = fastExp(after);
+  const auto ratio = [](QuantizedReliability r, float q, float& a, float& b) {
+    const float hit = static_cast<float>(r.hit) * (1.0f / 255.0f);
+    const float false_alarm = static_cast<float>(r.false_alarm) * (1.0f / 255.0f);
+    a = hit * q + (1.0f - hit);
+    b = false_alarm * q + (1.0f - false_alarm);
+  };
+  float a_old, b_old, a_new, b_new;
+  ratio(stored, q_before, a_old, b_old);
+  ratio(current, q_after, a_new, b_new);
+  const float lhs = a_new * b_old, rhs = a_old * b_new;  // message_after vs message_before
+  if (reading_log_ratio > 0.0f) return lhs >= rhs;
+  if (reading_log_ratio < 0.0f) return lhs <= rhs;
+  return lhs == rhs;
+}
+
 }  // namespace
 
 FUSION_CORE_HOT void LocalMap::updateReliability(std::size_t i, bool seen, float before,
                                                  float after, float reading_log_ratio,
                                                  QuantizedReliability reliability) {
   QuantizedReliability& stored = reliability_.values()[i];
-  // A new range's CPT is taken unless the message would move against the reading; at a constant
-  // range (same CPT) nothing is computed.
-  if (!seen || (!(stored == reliability) &&
-                keepsReadingDirection(messageFor(before, stored), messageFor(after, reliability),
-                                      reading_log_ratio))) {
+  if (!seen || takesNewReliability(before, after, reading_log_ratio, stored, reliability)) {
     stored = reliability;
   }
 }
