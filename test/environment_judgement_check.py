@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Checks the environment fusion's judgement of each sensor on /diagnostics (status
 "<node>: sensor <name>", ERROR = contradicts the rest of the network) while the simulator runs
-a fault schedule: ~faulty is judged (OK) before ~fault_start and never ERROR then, and is ERROR
-within ~flag_within s of simulated time after it; ~healthy is never ERROR. Times are ROS
+a fault schedule with the windows ~fault_windows ([[start, end], ...], s): ~faulty is judged
+(OK) before the first window and never ERROR then, is ERROR within ~flag_within s of each
+window's start and OK again within ~clear_within s of its end (before the next one starts);
+~healthy is never ERROR. Times are ROS
 (simulated) time; the check unpauses the simulator and runs until ~duration.
 It also checks the planner's rolling local map (environment_fusion/local_map): ~local_cells
 square at the map's resolution, centred on the robot's true position (sim/ground_truth),
@@ -22,7 +24,8 @@ class EnvironmentJudgementCheck(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('environment_judgement_check')
-        defaults = {'fault_start': 20.0, 'flag_within': 10.0, 'duration': 36.0,
+        defaults = {'fault_windows': [[20.0, 30.0]], 'flag_within': 8.0, 'clear_within': 10.0,
+                    'duration': 36.0,
                     'faulty': 'sonar_belt', 'healthy': 'turrets', 'settle': 3.0,
                     'wall_limit': 60.0, 'local_cells': 25}
         for name, default in defaults.items():
@@ -93,16 +96,30 @@ class EnvironmentJudgementCheck(unittest.TestCase):
         self.assertGreaterEqual(self.sim_end, self.duration - 0.5)
 
     def test_faulty_sensor_agreed_before_its_fault(self):
-        before = [r for r in self.levels[self.faulty] if r[0] < self.fault_start]
+        first = self.fault_windows[0][0]
+        before = [r for r in self.levels[self.faulty] if r[0] < first]
         self.assertTrue(any(level == DiagnosticStatus.OK for _, level, _ in before),
                         'never judged agreeing before the fault: %s' % before[-5:])
         self.assertFalse([r for r in before if r[1] == DiagnosticStatus.ERROR])
 
     def test_faulty_sensor_flagged_within_the_stated_time(self):
-        flagged = [t for t, level, _ in self.levels[self.faulty]
-                   if t >= self.fault_start and level == DiagnosticStatus.ERROR]
-        self.assertTrue(flagged, 'never flagged: %s' % self.levels[self.faulty][-5:])
-        self.assertLessEqual(flagged[0] - self.fault_start, self.flag_within)
+        for start, _ in self.fault_windows:
+            flagged = [t for t, level, _ in self.levels[self.faulty]
+                       if t >= start and level == DiagnosticStatus.ERROR]
+            self.assertTrue(flagged, 'never flagged after %.1f s' % start)
+            self.assertLessEqual(flagged[0] - start, self.flag_within, 'fault at %.1f s' % start)
+
+    def test_faulty_sensor_cleared_after_each_fault(self):
+        for i, (_, end) in enumerate(self.fault_windows):
+            if end >= self.sim_end:
+                continue  # the run ends during this fault
+            limit = end + self.clear_within
+            if i + 1 < len(self.fault_windows):
+                limit = min(limit, self.fault_windows[i + 1][0])
+            cleared = [t for t, level, _ in self.levels[self.faulty]
+                       if end <= t <= limit and level == DiagnosticStatus.OK]
+            self.assertTrue(cleared, 'still flagged %.1f s after the fault ended at %.1f s'
+                            % (limit - end, end))
 
     def test_healthy_sensor_never_flagged(self):
         self.assertTrue(self.levels[self.healthy])

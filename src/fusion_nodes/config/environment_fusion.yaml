@@ -42,17 +42,20 @@ environment_fusion:
   # 0.5754 = ln(0.64/0.36), an opinion that alone would pass the occupied / free threshold):
   # where the rest says occupied the sensor hits or misses, where it says free the sensor
   # agrees or raises a false alarm (thesis Table 4-1's errors, judged against the network).
+  # Only cells whose message is new or moved by agreement_min_message_change (log ratio) are
+  # compared, not those a patch re-sends because the sensor's slow forgetting touched them.
   # Counts are remembered with agreement_time_constant_s (s); each kind is judged after
   # agreement_min_cells compared cells (count, decayed); a sensor is flagged when its miss or
-  # false-alarm share exceeds agreement_contradiction_threshold (fraction; healthy sonars on the
-  # corridor mission miss up to ~20 % and false-alarm up to ~25 %). A sensor all of whose
-  # compared cells of one kind turn contradictory is flagged within time_constant
-  # ln(1/(1-threshold)) = 2.2 s (sensor_agreement_test); the belt reading 0.6 m long, which
-  # still agrees on most cells, within 10 s (7 s measured; test/environment_sensor_judgement.test).
+  # false-alarm share exceeds agreement_contradiction_threshold (fraction; on the corridor
+  # mission the healthy belt misses up to ~33 %, the turrets ~5 %, a biased or stuck belt
+  # ~80 %). A sensor all of whose compared cells of one kind turn contradictory is flagged
+  # within time_constant ln(1/(1-threshold)) = 3.5 s (sensor_agreement_test); the belt reading
+  # 0.6 m long or stuck within 8 s (3 s and 5 s measured; test/environment_sensor_judgement.test).
   agreement_confident_log_ratio: 0.5754
   agreement_time_constant_s: 5.0
+  agreement_min_message_change: 0.1
   agreement_min_cells: 30.0
-  agreement_contradiction_threshold: 0.35
+  agreement_contradiction_threshold: 0.5
   # Robot path for rviz (`~robot_path`, nav_msgs/Path): the pose source's frame, sampled every
   # path_period s (0 disables it) when it moved 2 cm; at most path_max_poses poses (count),
   # the oldest tenth dropped when full (2000 at 0.5 s: the last 1000 s or more).

@@ -282,6 +282,12 @@ float GlobalMap::othersLogit(const std::string& sensor_name, CellIndex cell) con
   return informed ? l : kNone;
 }
 
+float GlobalMap::message(const std::string& sensor_name, CellIndex cell) const {
+  const Sensor* sensor = findSensor(sensor_name);
+  if (!sensor || !bounds_.contains(cell)) return kNone;
+  return sensor->message.values()[prior_logit_.offset(cell)];
+}
+
 MapChanges GlobalMap::takeChanges() {
   MapChanges changes{changed_.intersection(bounds_), resized_};
   changed_ = CellBox{};

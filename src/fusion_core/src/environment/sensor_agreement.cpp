@@ -10,6 +10,9 @@ void SensorAgreementParams::validate(const std::string& where) const {
   if (!(confident_log_ratio >= 0.0) || !std::isfinite(confident_log_ratio)) {
     throw std::invalid_argument(where + "confident_log_ratio must be finite and >= 0");
   }
+  if (!(min_message_change >= 0.0) || !std::isfinite(min_message_change)) {
+    throw std::invalid_argument(where + "min_message_change must be finite and >= 0");
+  }
   if (!(time_constant_s > 0.0)) {
     throw std::invalid_argument(where + "time_constant_s must be > 0 (inf: no decay)");
   }
@@ -76,12 +79,15 @@ const SensorJudgement& SensorAgreement::assess(const std::string& sensor, const 
   j = decayed(j, now_s);
   if (!patch.consistent()) return j;
   const float confident = static_cast<float>(params_.confident_log_ratio);
+  const float min_change = static_cast<float>(params_.min_message_change);
   std::size_t i = 0;
   std::uint64_t counts[2][2] = {{0, 0}, {0, 0}};  // [rest occupied][sensor occupied]
   for (std::int32_t y = patch.box.min.y; y <= patch.box.max.y; ++y) {
     for (std::int32_t x = patch.box.min.x; x <= patch.box.max.x; ++x, ++i) {
       const float mine = patch.message_log_ratio[i];
       if (!(std::fabs(mine) >= confident)) continue;  // NaN (no message) or not confident
+      const float previous = map.message(sensor, {x, y});
+      if (std::fabs(mine - previous) < min_change) continue;  // re-sent, not re-observed
       const float others = map.othersLogit(sensor, {x, y});
       if (!(std::fabs(others) >= confident)) continue;  // NaN: nobody else knows the cell
       ++counts[others > 0.0f][mine > 0.0f];

@@ -41,12 +41,14 @@ TEST(SensorAgreement, ASensorAloneIsNotJudged) {
 
 TEST(SensorAgreement, SensorsThatSeeTheSameWallAgree) {
   Network net;
+  // The robot drives on: new rows each time, reported first by one sensor, then the other.
   for (int k = 0; k < 10; ++k) {
     const double t = 0.5 * k;
-    net.send("belt", row(0, 40, 1.5f), t);     // a wall row
-    net.send("belt", row(1, 40, -1.2f), t);    // free space before it
-    net.send("turrets", row(0, 40, 1.0f), t);  // the same, weaker
-    net.send("turrets", row(1, 40, -0.8f), t);
+    const std::string first = k % 2 ? "belt" : "turrets", second = k % 2 ? "turrets" : "belt";
+    net.send(first, row(2 * k, 40, 1.5f), t);       // a wall row
+    net.send(first, row(2 * k + 1, 40, -1.2f), t);  // free space before it
+    net.send(second, row(2 * k, 40, 1.0f), t);      // the same, weaker
+    net.send(second, row(2 * k + 1, 40, -0.8f), t);
   }
   for (const SensorJudgement& j : net.agreement.judgements(5.0)) {
     EXPECT_EQ(j.verdict, SensorVerdict::kAgrees) << j.sensor;
@@ -63,11 +65,12 @@ TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
   const double fault = 10.0, repair = 20.0, step = 0.5;
   double flagged_at = -1.0, cleared_at = -1.0;
   for (double t = 0.0; t < 30.0; t += step) {
-    net.send("turrets", row(0, 40, 1.2f), t);
-    net.send("vision", row(0, 40, 1.2f), t);
+    const auto y = static_cast<std::int32_t>(t / step);  // new ground every step
+    net.send("turrets", row(y, 40, 1.2f), t);
+    net.send("vision", row(y, 40, 1.2f), t);
     const bool faulty = t >= fault && t < repair;
-    const SensorJudgement& j = net.send("belt", row(0, 40, faulty ? -1.5f : 1.5f), t);
-    net.send("belt", row(5, 40, 0.2f), t);  // weak opinions elsewhere: not compared
+    const SensorJudgement& j = net.send("belt", row(y, 40, faulty ? -1.5f : 1.5f), t);
+    net.send("belt", row(-1, 40, 0.2f), t);  // weak opinions elsewhere: not compared
     if (t < fault && t >= 2.0) {
       ASSERT_EQ(j.verdict, SensorVerdict::kAgrees) << t;
     }
@@ -93,15 +96,18 @@ TEST(SensorAgreement, AContradictingSensorIsFlaggedWithinTheStatedTime) {
 // low; its miss share against the network flags it. A phantom echo in free space is a false alarm.
 TEST(SensorAgreement, MissesAndFalseAlarmsAreJudgedApart) {
   Network net;
-  for (double t = 0.0; t < 10.0; t += 0.5) {
-    for (std::int32_t y = 0; y < 10; ++y) net.send("turrets", row(y, 40, -1.2f), t);  // free
-    net.send("turrets", row(10, 40, 1.2f), t);                                        // the wall
-    net.send("vision", row(10, 40, 1.2f), t);
-    for (std::int32_t y = 0; y < 11; ++y) net.send("belt", row(y, 40, -1.4f), t);  // all free
-    net.send("belt", row(15, 40, 1.4f), t);   // its "wall", where nobody else looked
-    net.send("vision", row(3, 40, 1.0f), t);  // a phantom row in the free space
+  // Two passes, each sensor's messages firmer in the second (re-observed cells, compared again).
+  for (int pass = 0; pass < 2; ++pass) {
+    const double t = 0.5 * pass;
+    const float more = 0.2f * static_cast<float>(pass);
+    for (std::int32_t y = 0; y < 10; ++y) net.send("turrets", row(y, 40, -1.2f - more), t);
+    net.send("turrets", row(10, 40, 1.2f + more), t);  // the wall
+    net.send("vision", row(10, 40, 1.2f + more), t);
+    for (std::int32_t y = 0; y < 11; ++y) net.send("belt", row(y, 40, -1.4f - more), t);
+    net.send("belt", row(15, 40, 1.4f + more), t);   // its "wall", where nobody else looked
+    net.send("vision", row(3, 40, 1.0f + more), t);  // a phantom row in the free space
   }
-  for (const SensorJudgement& j : net.agreement.judgements(10.0)) {
+  for (const SensorJudgement& j : net.agreement.judgements(0.5)) {
     if (j.sensor == "belt") {
       EXPECT_LT(j.contradictionShare(), 0.15);
       EXPECT_NEAR(j.missShare(), 1.0, 1e-9);
@@ -141,6 +147,17 @@ TEST(SensorAgreement, CountsFadeWhileASensorIsSilentAndForgetDropsIt) {
   EXPECT_TRUE(belt(0.0).sensor.empty());
 }
 
+// A patch that re-sends cells with (nearly) their previous messages, as after the sensor's slow
+// forgetting, compares nothing; a cell whose message moved is compared again.
+TEST(SensorAgreement, ReSentCellsAreNotComparedAgain) {
+  Network net;
+  net.send("turrets", row(0, 40, 1.2f), 0.0);
+  EXPECT_DOUBLE_EQ(net.send("belt", row(0, 40, -1.5f), 0.0).misses, 40.0);
+  EXPECT_DOUBLE_EQ(net.send("belt", row(0, 40, -1.47f), 0.0).misses, 40.0);  // forgotten a bit
+  EXPECT_EQ(net.agreement.judgements(0.0).back().compared_total, 40u);
+  EXPECT_DOUBLE_EQ(net.send("belt", row(0, 40, 1.5f), 0.0).hits, 40.0);  // re-observed
+}
+
 TEST(SensorAgreement, RejectsBadParameters) {
   SensorAgreementParams p;
   p.time_constant_s = 0.0;
@@ -153,6 +170,9 @@ TEST(SensorAgreement, RejectsBadParameters) {
   EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
   p = {};
   p.min_cells = -1.0;
+  EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
+  p = {};
+  p.min_message_change = NAN;
   EXPECT_THROW(SensorAgreement{p}, std::invalid_argument);
 }
 

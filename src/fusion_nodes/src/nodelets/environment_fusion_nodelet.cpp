@@ -99,6 +99,8 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     agreement.confident_log_ratio =
         pnh.param("agreement_confident_log_ratio", agreement.confident_log_ratio);
     agreement.time_constant_s = pnh.param("agreement_time_constant_s", agreement.time_constant_s);
+    agreement.min_message_change =
+        pnh.param("agreement_min_message_change", agreement.min_message_change);
     agreement.min_cells = pnh.param("agreement_min_cells", agreement.min_cells);
     agreement.contradiction_threshold =
         pnh.param("agreement_contradiction_threshold", agreement.contradiction_threshold);

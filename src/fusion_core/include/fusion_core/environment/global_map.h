@@ -97,6 +97,8 @@ class GlobalMap {
   // when nothing but that sensor informs the cell (no prior, no other message) or the sensor or
   // cell is unknown. Used to judge each sensor against the others (sensor_agreement.h).
   float othersLogit(const std::string& sensor, CellIndex cell) const;
+  // The sensor's last message on the cell (log ratio); NaN if none, or unknown sensor / cell.
+  float message(const std::string& sensor, CellIndex cell) const;
 
   const CellBox& changedBox() const { return changed_; }
   MapChanges takeChanges();

@@ -10,9 +10,12 @@
 // with time_constant_s; a sensor whose miss or false-alarm share exceeds contradiction_threshold
 // over at least min_cells compared cells of that kind is flagged (a stuck or biased sonar, a
 // miscalibrated camera). A sensor all of whose compared cells of one kind turn contradictory
-// (at a steady rate) is flagged within time_constant_s ln(1/(1-threshold)) (2.2 s with the
-// defaults) and cleared within time_constant_s ln(1/threshold) (5.2 s) once it agrees again.
-// Time is the caller's (ROS time in the nodelet).
+// (at a steady rate) is flagged within time_constant_s ln(1/(1-threshold)) and cleared within
+// time_constant_s ln(1/threshold) once it agrees again (both 3.5 s with the defaults).
+// Only cells whose message is new or moved by min_message_change are compared: a sensor whose
+// forgetting re-sends its whole local map is judged on what its readings changed, so a repaired
+// sensor is cleared by its new readings, not held by its old ones. Time is the caller's (ROS
+// time in the nodelet).
 #pragma once
 
 #include "fusion_core/environment/global_map.h"
@@ -28,12 +31,16 @@ struct SensorAgreementParams {
   // ln(0.64 / 0.36): an opinion counts once it alone would pass the occupied / free threshold.
   double confident_log_ratio = 0.5754;
   double time_constant_s = 5.0;  // memory of the counts (s)
-  double min_cells = 30.0;       // compared cells (decayed) of a kind before it is judged
-  // Miss / false-alarm share above which a sensor is flagged. On the simulated corridor mission
-  // healthy sonars miss up to ~20 % of what the rest sees and raise false alarms on up to
-  // ~25 % (arc thickness, specular echoes, people); a belt reading 0.6 m long misses > 50 %
+  // A cell is compared when its message is new or moved by at least this much (log ratio) since
+  // the sensor's previous one: what its readings changed, not the cells a patch re-sends because
+  // the sensor's slow forgetting touched them (0: every cell of every patch).
+  double min_message_change = 0.1;
+  double min_cells = 30.0;  // compared cells (decayed) of a kind before it is judged
+  // Miss / false-alarm share above which a sensor is flagged: it contradicts the rest more often
+  // than it agrees. On the simulated corridor mission the healthy belt misses up to ~33 % of what
+  // the rest sees, the turrets ~5 %; the belt reading 0.6 m long or stuck misses ~80 %
   // (test/environment_sensor_judgement.test).
-  double contradiction_threshold = 0.35;
+  double contradiction_threshold = 0.5;
 
   void validate(const std::string& where = "") const;  // throws std::invalid_argument
 };
