@@ -101,6 +101,10 @@ environment_fusion:
 #                    slower"). 600 s / 1200 s (60 times Table 6-2, its 1:2 ratio) keep a wall seen
 #                    from the 3 m mapping range above 0.64 for the 72 s corridor mission and clear
 #                    a trail within 10 minutes; free space clears trails where it is seen sooner.
+#   forgetting_interval  s of ROS time between two applications of that forgetting (0: every
+#                    publish_period). Each application changes, and so re-sends, every cell of
+#                    the local map; the result does not depend on the interval (only its
+#                    granularity), so with the slow mapping values it is applied every 10 s.
 #   no_echo_is_free  whether a reading without echo (+Inf, REP 117) clears its cone up to
 #                    max_range. The sonar misses a plane seen more than ~20 deg off its normal
 #                    (specular reflection): along a corridor the 45-degree transducers see no
@@ -122,6 +126,7 @@ environment_sonar_belt:
   tf_wait: 1.0
   silence_timeout: 5.0
   forgetting_time_constant: 600.0   # s; see forgetting_time_constant above (map_building_test)
+  forgetting_interval: 10.0
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0
@@ -139,6 +144,7 @@ environment_turrets:
   tf_wait: 1.0
   silence_timeout: 5.0
   forgetting_time_constant: 1200.0  # s; see forgetting_time_constant above (map_building_test)
+  forgetting_interval: 10.0
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0

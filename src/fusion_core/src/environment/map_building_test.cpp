@@ -389,7 +389,8 @@ double mappingForgetting(const std::string& node) {
 // a person crosses its beam 2 m ahead at 0.5 m/s. Another sonar looks at a wall 3 m to the left
 // (+y, the nodes' mapping range) only for the first 5 s and again after `revisit_s`, a third sees a
 // wall 1.5 m behind all the time. Readings every 0.2 s, the sensor's forgetting applied every
-// period (as the sensor nodelet does). Beliefs with prior 0.5.
+// period (the sensor nodelet may apply it less often: LocalMap::forget is exact for any elapsed
+// time). Beliefs with prior 0.5.
 struct TrailRun {
   double trail_cleared_s = INFINITY;  // first time every trail cell is below 0.64 (after it left)
   double wall_left_min = 1.0;         // lowest belief of the left wall's best cell before revisit

@@ -74,6 +74,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     max_stamp_age_ = positive(pnh, "max_stamp_age", 3.0);
     tf_wait_ = positive(pnh, "tf_wait", 1.0);
     silence_timeout_ = positive(pnh, "silence_timeout", 5.0);
+    forgetting_interval_ = pnh.param("forgetting_interval", 0.0);
+    if (!(forgetting_interval_ >= 0.0) || !std::isfinite(forgetting_interval_)) {
+      ROS_ERROR("~forgetting_interval must be finite and >= 0, got %f; using 0",
+                forgetting_interval_);
+      forgetting_interval_ = 0.0;
+    }
     mapping_range_ = pnh.param("mapping_range", 0.0);
     far_echo_is_free_ = pnh.param("far_echo_is_free", true);
     link_ = pnh.param<std::string>("link", sensor_);
@@ -507,9 +513,15 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   // -- outputs ----------------------------------------------------------------------------
   void onPublishTimer(const ros::TimerEvent& event) {
     std::lock_guard<std::mutex> lock(mutex_);
-    // The sensor's own forgetting, for the time since the last period (thesis 4.6.1.2).
+    // The sensor's own forgetting, for the time since it was last applied (thesis 4.6.1.2); at
+    // most every forgetting_interval, as each application re-sends every observed cell (the
+    // result does not depend on the interval: LocalMap::forget is exact for any elapsed time).
     if (!event.last_real.isZero() && event.current_real > event.last_real) {
-      local_map_->forget((event.current_real - event.last_real).toSec());
+      unforgotten_ += (event.current_real - event.last_real).toSec();
+      if (unforgotten_ >= forgetting_interval_) {
+        local_map_->forget(unforgotten_);
+        unforgotten_ = 0.0;
+      }
     }
     if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ACTIVE && !last_reading_.isZero() &&
         (ros::Time::now() - last_reading_).toSec() > silence_timeout_) {
@@ -704,6 +716,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   double mapping_range_ = 0.0;
   bool far_echo_is_free_ = true;
   double publish_period_ = 0.5, max_stamp_age_ = 3.0, tf_wait_ = 1.0, silence_timeout_ = 5.0;
+  double forgetting_interval_ = 0.0, unforgotten_ = 0.0;  // s
   int rows_ = 5, column_step_ = 4;
 
   env::EnvironmentMapConfig config_;
