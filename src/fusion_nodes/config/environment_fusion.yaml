@@ -35,12 +35,39 @@ environment_fusion:
   # others go on), unless drop_silent_sensors is true, which withdraws it after the timeout.
   sensor_timeout: 10.0
   drop_silent_sensors: false
+  # The network's judgement of each sensor (fusion_core sensor_agreement.h), one status per
+  # sensor on /diagnostics ("<node>: sensor <name>"; ERROR = contradicts the rest of the
+  # network). Each cell a sensor reports is compared with the prior times the other sensors'
+  # messages where both are confident (|log ratio| >= agreement_confident_log_ratio, no unit;
+  # 0.5754 = ln(0.64/0.36), an opinion that alone would pass the occupied / free threshold):
+  # where the rest says occupied the sensor hits or misses, where it says free the sensor
+  # agrees or raises a false alarm (thesis Table 4-1's errors, judged against the network).
+  # Only cells whose message is new or moved by agreement_min_message_change (log ratio) are
+  # compared, not those a patch re-sends because the sensor's slow forgetting touched them.
+  # Counts are remembered with agreement_time_constant_s (s); each kind is judged after
+  # agreement_min_cells compared cells (count, decayed); a sensor is flagged when its miss or
+  # false-alarm share exceeds agreement_contradiction_threshold (fraction; on the corridor
+  # mission the healthy belt misses up to ~33 %, the turrets ~5 %, a biased or stuck belt
+  # ~80 %). A sensor all of whose compared cells of one kind turn contradictory is flagged
+  # within time_constant ln(1/(1-threshold)) = 3.5 s (sensor_agreement_test); the belt reading
+  # 0.6 m long or stuck within 8 s (3 s and 5 s measured; test/environment_sensor_judgement.test).
+  agreement_confident_log_ratio: 0.5754
+  agreement_time_constant_s: 5.0
+  agreement_min_message_change: 0.1
+  agreement_min_cells: 30.0
+  agreement_contradiction_threshold: 0.5
   # Robot path for rviz (`~robot_path`, nav_msgs/Path): the pose source's frame, sampled every
   # path_period s (0 disables it) when it moved 2 cm; at most path_max_poses poses (count),
   # the oldest tenth dropped when full (2000 at 0.5 s: the last 1000 s or more).
   path_frame: truth/base_link
   path_period: 0.5
   path_max_poses: 2000
+  # The planner's local map (`~local_map`, nav_msgs/OccupancyGrid in frame_id, `~map`'s mode):
+  # a local_map_size m square (thesis Ch. 6: 2.5 m, i.e. 25 cells at 10 cm; rounded to an odd
+  # cell count so the robot's cell is the centre one) centred on path_frame's position, cells
+  # the map does not hold -1; published every local_map_period s of ROS time (0 disables it).
+  local_map_size: 2.5
+  local_map_period: 0.5
 
 # One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
 # ultrasonic ring counts as one sensor").
@@ -63,14 +90,21 @@ environment_fusion:
 #                    (the driver's fusion_msgs/TurretCommand); one angle: pointed once; unset:
 #                    left where it is
 # Overrides of fusion_core's values for this sensor (unset: fusion_core's):
-#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off). The
-#                    models file reads Table 6-2's 10 s / 20 s as tau0 applied every second,
-#                    which halves a cell's evidence in a few seconds: right for tracking
-#                    moving objects, too fast to build a map on a 70 s route (the thesis: "for
-#                    map building the forgetting must be slower"). The mission keeps a map, so
-#                    10 times slower; moving objects are still cleared quickly by the free
-#                    space later readings see (the evidence bound ln 19 lets ~3 readings flip a
-#                    cell).
+#   forgetting_time_constant  s, tau0 of the sensor-information forgetting (<= 0: off), applied
+#                    every period_s of the model. Explained by fusion_core's
+#                    map_building_test.cpp (SensorForgettingClearsATrailFreeSpaceCannot), which
+#                    reads these values: where later readings see no echo (open space; no echo is
+#                    no evidence here) free space never clears a moving obstacle's trail, the
+#                    thesis's sensor forgetting does (4.6). The models file's Table 6-2 values
+#                    (tau0 10 s belt, 20 s turrets) clear it in seconds but also lose a wall not
+#                    re-seen for a minute (the thesis: "for map building the forgetting must be
+#                    slower"). 600 s / 1200 s (60 times Table 6-2, its 1:2 ratio) keep a wall seen
+#                    from the 3 m mapping range above 0.64 for the 72 s corridor mission and clear
+#                    a trail within 10 minutes; free space clears trails where it is seen sooner.
+#   forgetting_interval  s of ROS time between two applications of that forgetting (0: every
+#                    publish_period). Each application changes, and so re-sends, every cell of
+#                    the local map; the result does not depend on the interval (only its
+#                    granularity), so with the slow mapping values it is applied every 10 s.
 #   no_echo_is_free  whether a reading without echo (+Inf, REP 117) clears its cone up to
 #                    max_range. The sonar misses a plane seen more than ~20 deg off its normal
 #                    (specular reflection): along a corridor the 45-degree transducers see no
@@ -91,7 +125,8 @@ environment_sonar_belt:
   max_stamp_age: 3.0
   tf_wait: 1.0
   silence_timeout: 5.0
-  forgetting_time_constant: 0.0
+  forgetting_time_constant: 600.0   # s; see forgetting_time_constant above (map_building_test)
+  forgetting_interval: 10.0
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0
@@ -108,7 +143,8 @@ environment_turrets:
   max_stamp_age: 3.0
   tf_wait: 1.0
   silence_timeout: 5.0
-  forgetting_time_constant: 0.0
+  forgetting_time_constant: 1200.0  # s; see forgetting_time_constant above (map_building_test)
+  forgetting_interval: 10.0
   no_echo_is_free: false
   arc_thickness: 0.2
   mapping_range: 3.0

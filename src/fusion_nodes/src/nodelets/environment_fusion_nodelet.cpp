@@ -6,12 +6,18 @@
 // map_server's trinary/scale mode (~map, nav_msgs/OccupancyGrid, latched; also by
 // nav_msgs/GetMap ~static_map) and the belief in percent (~map_probability), their changed cells
 // (~map_updates, ~map_probability_updates), OctoMaps (~octomap_binary, ~octomap_full), the
-// robot's bounded path, and saves the map on request (fusion_msgs/SaveMap).
+// robot's bounded path, the planner's rolling local map around the robot (~local_map, thesis
+// Ch. 6: 2.5 x 2.5 m), and saves the map on request (fusion_msgs/SaveMap). It judges each
+// sensor against the rest of the network (fusion_core SensorAgreement) and publishes one
+// diagnostic status per sensor on /diagnostics.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <fusion_core/environment/environment_map_config.h>
 #include <fusion_core/environment/global_map.h>
 #include <fusion_core/environment/map_server_io.h>
 #include <fusion_core/environment/octomap_output.h>
+#include <fusion_core/environment/rolling_window.h>
+#include <fusion_core/environment/sensor_agreement.h>
 #include <fusion_msgs/CellEvidence.h>
 #include <fusion_msgs/SaveMap.h>
 #include <map_msgs/OccupancyGridUpdate.h>
@@ -79,7 +85,31 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     drop_silent_sensors_ = pnh.param("drop_silent_sensors", false);
     path_frame_ = pnh.param<std::string>("path_frame", "truth/base_link");
     const double path_period = pnh.param("path_period", 0.5);
+    const double local_map_period = pnh.param("local_map_period", 0.5);
+    env::RollingWindowParams window;
+    window.size_m = pnh.param("local_map_size", window.size_m);
+    try {
+      local_window_ = std::make_unique<env::RollingWindow>(map_->geometry(), window);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("environment fusion: ~local_map_size: %s", e.what());
+      throw;
+    }
     path_max_poses_ = pnh.param("path_max_poses", 2000);
+    env::SensorAgreementParams agreement;
+    agreement.confident_log_ratio =
+        pnh.param("agreement_confident_log_ratio", agreement.confident_log_ratio);
+    agreement.time_constant_s = pnh.param("agreement_time_constant_s", agreement.time_constant_s);
+    agreement.min_message_change =
+        pnh.param("agreement_min_message_change", agreement.min_message_change);
+    agreement.min_cells = pnh.param("agreement_min_cells", agreement.min_cells);
+    agreement.contradiction_threshold =
+        pnh.param("agreement_contradiction_threshold", agreement.contradiction_threshold);
+    try {
+      agreement_ = std::make_unique<env::SensorAgreement>(agreement);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("environment fusion: ~agreement_*: %s", e.what());
+      throw;
+    }
     if (path_max_poses_ < 1) {
       NODELET_FATAL("environment fusion: ~path_max_poses must be >= 1, got %d", path_max_poses_);
       throw std::invalid_argument("~path_max_poses must be >= 1");
@@ -133,20 +163,29 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
       forgetting_timer_ = nh.createTimer(ros::Duration(prior_forgetting_period_),
                                          &EnvironmentFusionNodelet::onForgetting, this);
     }
-    if (path_period > 0.0 && !path_frame_.empty()) {
+    if ((path_period > 0.0 || local_map_period > 0.0) && !path_frame_.empty()) {
       tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
       tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    }
+    if (path_period > 0.0 && tf_buffer_) {
       path_.header.frame_id = frame_id_;
       path_timer_ = nh.createTimer(ros::Duration(path_period),
                                    [this](const ros::TimerEvent&) { samplePath(); });
+    }
+    if (local_map_period > 0.0 && tf_buffer_) {
+      local_map_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("local_map", 1);
+      local_map_timer_ = nh.createTimer(ros::Duration(local_map_period),
+                                        [this](const ros::TimerEvent&) { publishLocalMap(); });
     }
 
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
     diagnostics_->setHardwareID("environment_fusion");
     diagnostics_->add("environment fusion", this, &EnvironmentFusionNodelet::diagnose);
+    sensor_diagnostics_pub_ = nh.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
       checkSilentSensors();
       diagnostics_->update();
+      publishSensorJudgements();
     });
     NODELET_INFO("environment fusion: %.2f m cells, map in '%s'", map_->geometry().resolution(),
                  frame_id_.c_str());
@@ -180,6 +219,7 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     } else if (msg->reset) {
       map_->removeSensor(msg->sensor);
       map_->addSensor(msg->sensor);
+      agreement_->forget(msg->sensor);
       ++record.resets;
     }
     record.dropped = false;
@@ -187,6 +227,8 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     if (msg->header.stamp > record.last_stamp) record.last_stamp = msg->header.stamp;
     ++record.messages;
     record.cells += msg->cell_x.size();
+    // Judged before the patch replaces the sensor's previous messages.
+    if (!patch_.empty()) agreement_->assess(msg->sensor, patch_, *map_, ros::Time::now().toSec());
     if (!patch_.empty() && !map_->applyPatch(msg->sensor, patch_)) {
       ++rejected_messages_;
       NODELET_WARN_THROTTLE(5.0, "environment fusion: the map refused a patch of '%s'",
@@ -313,13 +355,36 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     octomap_full_pub_.publish(msg);
   }
 
-  void samplePath() {
-    geometry_msgs::TransformStamped t;
+  // The robot's pose (path_frame_ in frame_id_); false while the pose source is not up (yet).
+  bool robotPose(geometry_msgs::TransformStamped& t) const {
     try {
       t = tf_buffer_->lookupTransform(frame_id_, path_frame_, ros::Time(0));
+      return true;
     } catch (const tf2::TransformException&) {
-      return;  // the pose source is not up (yet)
+      return false;
     }
+  }
+
+  // The planner's local map: the trinary/scale layer (~map's mode) in a fixed window centred on
+  // the robot, in the map frame, its origin moving with the robot.
+  void publishLocalMap() {
+    geometry_msgs::TransformStamped t;
+    if (!robotPose(t)) return;
+    auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!local_window_->exportAround(*map_, t.transform.translation.x, t.transform.translation.y,
+                                       map_layer_.mode, local_part_)) {
+        return;
+      }
+      toOccupancyGrid(local_part_, frame_id_, t.header.stamp, *grid);
+    }
+    local_map_pub_.publish(grid);
+  }
+
+  void samplePath() {
+    geometry_msgs::TransformStamped t;
+    if (!robotPose(t)) return;
     if (!path_.poses.empty()) {
       const auto& last = path_.poses.back().pose.position;
       if (std::hypot(last.x - t.transform.translation.x, last.y - t.transform.translation.y) <
@@ -428,6 +493,43 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
     }
   }
 
+  // One status per sensor: the network's judgement of it (OK agrees, ERROR contradicts the rest
+  // of the network, WARN not judged yet: alone, or only new ground seen).
+  void publishSensorJudgements() {
+    diagnostic_msgs::DiagnosticArray array;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const double now = ros::Time::now().toSec();
+      for (const env::SensorJudgement& j : agreement_->judgements(now)) {
+        diagnostic_updater::DiagnosticStatusWrapper status;
+        status.name = getName() + ": sensor " + j.sensor;
+        status.hardware_id = j.sensor;
+        const double miss = 100.0 * j.missShare(), false_alarm = 100.0 * j.falseAlarmShare();
+        if (j.verdict == env::SensorVerdict::kUnjudged) {
+          status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                         "not judged: too few cells also known to the rest of the network");
+        } else {
+          const bool contradicts = j.verdict == env::SensorVerdict::kContradicts;
+          status.summaryf(contradicts ? diagnostic_msgs::DiagnosticStatus::ERROR
+                                      : diagnostic_msgs::DiagnosticStatus::OK,
+                          "%s the network: misses %.0f %% of its obstacles, false alarms on "
+                          "%.0f %% of its free cells",
+                          contradicts ? "contradicts" : "agrees with", miss, false_alarm);
+        }
+        status.add("verdict", env::toString(j.verdict));
+        status.add("miss share", j.missShare());
+        status.add("false alarm share", j.falseAlarmShare());
+        status.add("occupied cells compared (decayed)", j.occupiedCompared());
+        status.add("free cells compared (decayed)", j.freeCompared());
+        status.add("compared cells (total)", j.compared_total);
+        array.status.push_back(status);
+      }
+    }
+    if (array.status.empty()) return;
+    array.header.stamp = ros::Time::now();
+    sensor_diagnostics_pub_.publish(array);
+  }
+
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
     const ros::Time now = ros::Time::now();
@@ -480,6 +582,9 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
   env::EnvironmentMapConfig config_;
   env::GlobalMapParams global_params_;
   std::unique_ptr<env::GlobalMap> map_;
+  std::unique_ptr<env::SensorAgreement> agreement_;
+  std::unique_ptr<env::RollingWindow> local_window_;
+  env::OccupancyRaster local_part_;
   env::MapPatch patch_;
   env::OccupancyRaster part_;
   std::map<std::string, SensorRecord> sensors_;
@@ -491,12 +596,13 @@ class EnvironmentFusionNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_;
+  ros::Publisher octomap_pub_, octomap_full_pub_, path_pub_, sensor_diagnostics_pub_,
+      local_map_pub_;
   ros::Subscriber evidence_sub_, prior_sub_;
   ros::ServiceServer save_srv_, get_map_srv_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer update_timer_, map_timer_, octomap_timer_, forgetting_timer_, path_timer_,
-      diagnostics_timer_;
+      local_map_timer_, diagnostics_timer_;
 };
 
 }  // namespace fusion_nodes
