@@ -3,7 +3,8 @@
 # compass) with a fixed seed: tables 3-1..3-9 (tables.md, tables_*.csv), trajectory and
 # covariance plots (PNG) and a metrics summary. Builds fusion_core first if needed.
 #   scripts/thesis_experiments.sh [--output DIR] [--config FILE] [--seed N]
-# Default output: output/thesis/. See docs/state_fusion.md.
+# Default output: output/thesis/. The harness is src/fusion_core/src/experiments (headers in
+# include/fusion_core/experiments); see docs/state_fusion.md.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$ROOT/scripts/common.sh"
@@ -14,7 +15,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --output) output="$2"; shift 2 ;;
     --config|--seed) args+=("$1" "$2"); shift 2 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "thesis_experiments.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done

@@ -16,6 +16,7 @@
   <depend>liboctomap-dev</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>geographiclib</depend>
   <test_depend>gtest</test_depend>
   <test_depend>benchmark</test_depend>
 

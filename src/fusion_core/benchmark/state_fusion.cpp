@@ -2,22 +2,31 @@
 //   local update     prediction + internal validation + update + contribution, per node type
 //   assimilation     external validation + assimilation of two peers' contributions
 //   full cycle       3 nodes: observe, exchange, validate and assimilate
-// Targets (issue 3): local update <= 2 us median, full cycle <= 20 us, no heap allocation.
-// The operator new of this binary counts allocations: every benchmark reports
-// allocs_per_iter, and fails if the update path allocates. The baseline is the same EKF step
-// written with dynamic-size Eigen matrices (MatrixXd), which allocates.
+// Targets: issue 3, local update <= 2 us median, full cycle <= 20 us, no heap allocation;
+// issue 11, every local update >= 3x faster than the baseline in the same run. The baseline
+// is a 6-state EKF step written with dynamic-size Eigen matrices (MatrixXd), which allocates.
+// The operator new and malloc of this binary count allocations: every benchmark reports
+// allocs_per_iter, and fails if the update path allocates. After the runs the binary prints
+// each benchmark's CPU time and its speed-up over the baseline (machines are noisy; the
+// ratio within one run is the figure to compare).
 //
 //   fusion_core_bench_state_fusion --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include "fusion_core/experiments/thesis_nodes.h"
 #include "fusion_core/state/local_filter_node.h"
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/state/node_factory.h"
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "allocation_counter.h"
 
@@ -106,6 +115,35 @@ void BM_LocalUpdate(benchmark::State& state) {
 }
 BENCHMARK_TEMPLATE(BM_LocalUpdate, 3)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK_TEMPLATE(BM_LocalUpdate, 6)->Arg(0)->Arg(1)->Arg(2);
+
+// A general robot's node: velocity layout (5 states), integrated process noise, the
+// odometry twist (speed, yaw rate) with its own covariance per reading.
+void BM_LocalUpdateVelocityTwist(benchmark::State& state) {
+  fs::StateFusionConfig config = fs::StateFusionConfig::thesisDefaults();
+  auto node = fs::makeVelocityNode(
+      config, "odom", {fs::MeasurementKind::kBodyVelocity, fs::kBodySpeedAndYawRate});
+  node->reset(0.0);
+  fs::SensorReading r;
+  r.z = Eigen::Vector2d(0.5, 0.1);
+  r.R = Eigen::Vector2d(1e-4, 1e-4).asDiagonal();
+  fs::Contribution<5> c;
+  double t = 0.0;
+  for (int i = 0; i < 10; ++i) {
+    t += 0.02;
+    r.stamp = t;
+    node->observe(r, &c);
+  }
+  AllocationCheck check(state);
+  for (auto _ : state) {
+    t += 0.02;
+    r.stamp = t;
+    benchmark::DoNotOptimize(node->observe(r, &c));
+    benchmark::DoNotOptimize(c.X.data());
+  }
+  check.finish();
+  state.SetLabel("odometry twist, 5-state velocity layout, integrated noise");
+}
+BENCHMARK(BM_LocalUpdateVelocityTwist);
 
 // Three nodes exchanging contributions; `assimilate_only` times the receivers' side.
 template <int K>
@@ -215,6 +253,69 @@ void BM_BaselineDynamicEigenUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineDynamicEigenUpdate);
 
+// Keeps every run's CPU time (the median when repetitions are aggregated) for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      const std::string name = run.run_name.str();
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      if (run.run_type == Run::RT_Aggregate || !cpu_ns_.count(name)) {
+        cpu_ns_[name] = run.GetAdjustedCPUTime() * multiplier(run.time_unit);
+        order_.push_back(name);
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  void printRatios() const {
+    const auto base = cpu_ns_.find("BM_BaselineDynamicEigenUpdate");
+    if (base == cpu_ns_.end()) return;
+    std::printf("\nCPU time and speed-up over the dynamic-size baseline (%.3f us), same run:\n",
+                base->second / 1000.0);
+    bool all_met = true;
+    std::vector<std::string> seen;
+    for (const std::string& name : order_) {
+      if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+      seen.push_back(name);
+      const double ns = cpu_ns_.at(name);
+      const double ratio = base->second / ns;
+      const bool update = name.rfind("BM_LocalUpdate", 0) == 0;
+      if (update && ratio < 3.0) all_met = false;
+      std::printf("  %-36s %9.3f us  x%5.2f%s\n", name.c_str(), ns / 1000.0, ratio,
+                  update ? (ratio >= 3.0 ? "  (local update, >= 3x: met)"
+                                         : "  (local update, >= 3x: NOT met)")
+                         : "");
+    }
+    std::printf("every local update >= 3x faster than the baseline: %s\n", all_met ? "yes" : "NO");
+  }
+
+ private:
+  static double multiplier(benchmark::TimeUnit unit) {
+    switch (unit) {
+      case benchmark::kSecond:
+        return 1e9;
+      case benchmark::kMillisecond:
+        return 1e6;
+      case benchmark::kMicrosecond:
+        return 1e3;
+      case benchmark::kNanosecond:
+      default:
+        return 1.0;
+    }
+  }
+  std::map<std::string, double> cpu_ns_;
+  std::vector<std::string> order_;
+};
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printRatios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -22,8 +22,12 @@ process:
   compass_discretisation: euler
   # Odometer bias rows of F: random_walk = identity (3.82); literal = zero rows as printed.
   bias_model: random_walk
-  # G = dt * selection (appendix D), so G Q G^T grows with dt^2 (dt_squared, the thesis);
-  # dt treats Q as a continuous white-noise density instead.
+  # G = dt * selection (appendix D), so G Q G^T grows with dt^2 (dt_squared, the thesis:
+  # keep it to reproduce the chapter-3 tables); dt treats Q as a continuous white-noise
+  # density added once per interval; integrated integrates the density through the model
+  # over every segment (then Q is in state unit^2 / s, the compass lag uses the exact
+  # exponential, and the covariance does not depend on how often a node predicts; see
+  # robot.process.noise_scaling). Both dt forms depend on the call rate.
   noise_scaling: dt_squared
   initial_variance: 1000.0         # P(0|0) = 1000 I, x(0|0) = 0 (D.23-D.24)
   # OPEN: process noise of the nodes in the shared (variant A) model. per_sensor = each node
@@ -60,6 +64,11 @@ timing:
   # OPEN: Delta t_i, the listen window after a node's own observation before it assimilates
   # what it received (Fig. 3-3).
   listen_window: 0.05
+  # Extension (not in the thesis): s, a received contribution stamped later than the
+  # receiver's clock (the time the nodelet passes with it) by more than this is rejected and
+  # counted per sender (`future`); a sender with a wrong clock must not pull the estimate
+  # ahead. 0.5 s is well above the network delays and sensor jitter of a ROS system.
+  future_tolerance: 0.5
 
 selection:
   # The thesis adopts min_det (3.5.3); bhattacharyya = distance to the mean of the estimates
@@ -93,3 +102,63 @@ sensors:
     measurement_variance: [0.2, 0.2, 0.2]
     # Digest 10.3.4: G_e as printed in D.46: x_e and y_e get var 8, theta var 2.
     process_noise: {theta: 2.0, x_e: 8.0, y_e: 8.0}
+
+# Robots other than the thesis's (any ROS robot with standard messages): one node per logical
+# sensor, all in one state layout, built by fusion_core/state/node_factory.h. Not used by the
+# chapter-3 experiments.
+robot:
+  # unicycle = (x, y, theta); the odometry twist (or cmd_vel) is the control input
+  #            (addControl), the measurements are planar_pose, yaw and gnss_position.
+  # velocity = (x, y, theta, v, omega); speed and yaw rate are states (random walks), so
+  #            body_velocity (an odometry twist) and yaw_rate (a gyro) are measurements too.
+  # Contributions carry their layout; a node rejects and counts those of another one.
+  state_layout: unicycle
+  process:
+    # integrated (default): the covariance does not depend on the call rate (see above);
+    # dt_squared / dt: the thesis's forms.
+    noise_scaling: integrated
+    # White-noise densities W per state, unit^2 / s: x, y (m^2/s, wheel slip), theta
+    # (rad^2/s), v (m^2/s^3, acceleration), omega (rad^2/s^3). v and omega: velocity layout.
+    noise_density: {x: 0.0, y: 0.0, theta: 0.0, v: 0.25, omega: 0.25}
+    # Unicycle layout: noise density of the control input, speed (m^2/s) and turn rate
+    # (rad^2/s), entering through B = df/du.
+    control_noise_density: {speed: 0.01, turn_rate: 0.01}
+    # P(0) per state (m^2, rad^2, (m/s)^2, (rad/s)^2). The start is the odom origin; raise x,
+    # y and theta (e.g. 1000) when an absolute sensor (GNSS) must find the robot.
+    initial_variance: {x: 1.0, y: 1.0, theta: 1.0, v: 1.0, omega: 1.0}
+  # Per measurement model: variance = the fixed R (diagonal, one per component of the full
+  # model); covariance = reading (use the message's covariance, every standard ROS message
+  # has one; the fixed R if a reading has none, counted) or fixed; override = one variance
+  # per component replacing the reading's (.nan keeps it; an overridden component loses its
+  # correlations); floor = the smallest variance per component (a driver reporting 0 would
+  # make the filter overconfident). A covariance that is not positive definite after
+  # override and floor rejects the reading (counted, diagnosed).
+  measurements:
+    planar_pose:      # any subset of (x, y, yaw): m^2, m^2, rad^2 (PoseWithCovariance, Odometry pose)
+      variance: [0.01, 0.01, 0.01]
+      covariance: reading
+      override: []
+      floor: [1.0e-6, 1.0e-6, 1.0e-6]
+    yaw:              # rad^2 (an IMU's orientation, a compass without lag)
+      variance: [0.01]
+      covariance: reading
+      override: []
+      floor: [1.0e-6]
+    yaw_rate:         # (rad/s)^2 (an IMU's angular_velocity.z); velocity layout
+      variance: [1.0e-4]
+      covariance: reading
+      override: []
+      floor: [1.0e-8]
+    body_velocity:    # speed (m/s)^2, yaw rate (rad/s)^2 (an Odometry twist); velocity layout
+      variance: [0.01, 0.01]
+      covariance: reading
+      override: []
+      floor: [1.0e-6, 1.0e-8]
+    gnss_position:    # east, north, m^2 (NavSatFix position_covariance, ENU)
+      variance: [4.0, 4.0]
+      covariance: reading
+      override: []
+      floor: [0.01, 0.01]
+  # Datum of the local ENU frame (= the map frame) of GNSS fixes: first_fix, or
+  # [latitude deg, longitude deg, altitude m] (WGS-84).
+  gnss_datum: first_fix

@@ -3,7 +3,7 @@
 // the CSV series that scripts/plot_thesis_experiments.py turns into PNGs.
 //
 //   fusion_core_thesis_experiments [--config state_fusion.yaml] [--output DIR] [--seed N]
-#include "fusion_core/state/experiment_report.h"
+#include "fusion_core/experiments/experiment_report.h"
 
 #include <cstdlib>
 #include <iostream>

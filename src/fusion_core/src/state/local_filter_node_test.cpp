@@ -1,6 +1,7 @@
 #include "fusion_core/state/local_filter_node.h"
 
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/experiments/thesis_nodes.h"
+#include "fusion_core/state/node_factory.h"
 
 #include <gtest/gtest.h>
 
@@ -382,6 +383,204 @@ TEST(LocalFilterNode, NonlinearBeaconRangesAndBearingsLocalise) {
   bearings.landmarks = {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(10.0, 0.0),
                         Eigen::Vector2d(5.0, 10.0)};
   expectStandaloneLocalisation(bearings, 0.01, 0.2);
+}
+
+// A validated contribution of a fresh per-sensor node of `sensor` at `stamp`.
+Contribution<3> freshContribution(const StateFusionConfig& config, int sensor, double stamp,
+                                  std::uint32_t slot, const Eigen::Vector3d& z) {
+  auto s = makePerSensorNode(config, sensor);
+  s->reset(0.0);
+  SensorReading q;
+  q.slot = slot;
+  q.stamp = stamp;
+  q.z = sensor == kCompassSensor ? MeasurementVector(z.tail<1>()) : MeasurementVector(z);
+  Contribution<3> c;
+  EXPECT_EQ(s->observe(q, &c), ObservationOutcome::kValidated);
+  return c;
+}
+
+TEST(LocalFilterNode, ObserveAndAssimilateLoseNothingByCallOrder) {
+  const StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  const Contribution<3> early =
+      freshContribution(config, kOdometerSensor, 1.0, 0, Eigen::Vector3d(0.3, 0.1, 0.05));
+  SensorReading r;
+  r.stamp = 1.05;
+  r.z = Eigen::Vector3d(0.2, 0.0, 0.0);
+  // Order A: the peer's datum is queued, then the own (later) reading, then assimilate().
+  auto a = makePerSensorNode(config, kBeaconSensor);
+  a->reset(0.0);
+  a->addControl(0.0, {0.5, 0.0});
+  a->receive(early);
+  ASSERT_EQ(a->observe(r, nullptr), ObservationOutcome::kValidated);
+  a->assimilate();
+  // Order B: assimilate() first, then the reading.
+  auto b = makePerSensorNode(config, kBeaconSensor);
+  b->reset(0.0);
+  b->addControl(0.0, {0.5, 0.0});
+  b->receive(early);
+  b->assimilate();
+  ASSERT_EQ(b->observe(r, nullptr), ObservationOutcome::kValidated);
+  for (auto* n : {a.get(), b.get()}) {
+    EXPECT_EQ(n->counters(kOdometerSensor).validated, 1u);
+    EXPECT_EQ(n->counters(kOdometerSensor).obsolete, 0u);
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(a->stateValue(i), b->stateValue(i), 1e-12);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(a->stateCovariance(i, j), b->stateCovariance(i, j), 1e-12);
+  }
+  // A datum later than the reading stays queued for the next assimilate().
+  auto c = makePerSensorNode(config, kBeaconSensor);
+  c->reset(0.0);
+  c->receive(freshContribution(config, kOdometerSensor, 1.2, 1, Eigen::Vector3d(0.3, 0.1, 0.0)));
+  ASSERT_EQ(c->observe(r, nullptr), ObservationOutcome::kValidated);
+  EXPECT_EQ(c->counters(kOdometerSensor).validated, 0u);
+  c->advanceTo(1.1);  // a silent slot's prediction does not drop it either
+  c->assimilate();
+  EXPECT_EQ(c->counters(kOdometerSensor).validated, 1u);
+  EXPECT_DOUBLE_EQ(c->lastUpdate(), 1.2);
+}
+
+TEST(LocalFilterNode, NamedPeersAnyNumberOfThem) {
+  const StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  auto node = makeUnicycleNode(config, "/robot/fusion/receiver",
+                               {MeasurementKind::kPlanarPose, kPoseXYYaw});
+  node->reset(0.0);
+  const int peers = 12;  // more than the former fixed table of 8
+  for (int k = 0; k < peers; ++k) {
+    auto sender = makeUnicycleNode(config, "/robot/fusion/peer_" + std::to_string(k),
+                                   {MeasurementKind::kYaw, 0u});
+    sender->reset(0.0);
+    SensorReading r;
+    r.stamp = 0.5;
+    r.z = MeasurementVector::Constant(1, 0.01 * k);
+    Contribution<3> c;
+    ASSERT_EQ(sender->observe(r, &c), ObservationOutcome::kValidated);
+    EXPECT_EQ(c.sender_name.view(), "/robot/fusion/peer_" + std::to_string(k));
+    EXPECT_TRUE(node->receive(c));
+  }
+  node->assimilate();
+  EXPECT_EQ(node->peerCount(), static_cast<std::size_t>(peers));
+  for (int k = 0; k < peers; ++k) {
+    EXPECT_EQ(node->counters("/robot/fusion/peer_" + std::to_string(k)).validated, 1u);
+  }
+  // Its own name is not a peer.
+  auto twin = makeUnicycleNode(config, "/robot/fusion/receiver", {MeasurementKind::kYaw, 0u});
+  twin->reset(0.0);
+  SensorReading r;
+  r.stamp = 0.6;
+  r.z = MeasurementVector::Constant(1, 0.0);
+  Contribution<3> own;
+  ASSERT_EQ(twin->observe(r, &own), ObservationOutcome::kValidated);
+  EXPECT_FALSE(node->receive(own));
+  EXPECT_EQ(node->peerCount(), static_cast<std::size_t>(peers));
+}
+
+TEST(LocalFilterNode, OtherLayoutsAndFutureStampsAreRejectedAndCounted) {
+  const StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  auto node = makeVelocityNode(config, "velocity", {MeasurementKind::kYawRate, 0u});
+  node->reset(0.0);
+  // A 5-state odometer node (the thesis's augmented layout, exchanged whole) has the same K
+  // but another layout.
+  LocalFilterNode<OdometerLayout, OdometerObservation<OdometerLayout>, 5> odometer(
+      7, "odometer", config.node, ProcessModel<OdometerLayout>(), {},
+      Eigen::Matrix3d::Identity() * 0.2, StateVector<5>::Zero(), StateMatrix<5>::Identity());
+  odometer.reset(0.0);
+  SensorReading r;
+  r.stamp = 0.1;
+  r.z = Eigen::Vector3d(0.1, 0.0, 0.0);
+  Contribution<5> c;
+  ASSERT_EQ(odometer.observe(r, &c), ObservationOutcome::kValidated);
+  EXPECT_EQ(c.layout, LayoutId::kOdometer);
+  EXPECT_FALSE(node->receive(c));
+  EXPECT_EQ(node->counters("odometer").layout_mismatch, 1u);
+  EXPECT_EQ(node->stats().layout_mismatch, 1u);
+  // The same data said to be of the velocity layout are taken; from the future they are not.
+  c.layout = LayoutId::kVelocity;
+  node->setClock(10.0);
+  c.stamp = 10.0 + config.node.future_tolerance + 0.01;
+  EXPECT_FALSE(node->receive(c));
+  EXPECT_EQ(node->counters("odometer").future, 1u);
+  c.stamp = 10.0 + config.node.future_tolerance - 0.01;
+  EXPECT_TRUE(node->receive(c));
+  EXPECT_EQ(node->counters("odometer").received, 3u);
+}
+
+TEST(LocalFilterNode, AFailedFactorisationIsDiagnosedNeverANan) {
+  const StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  auto node = makePerSensorNode(config, kBeaconSensor);
+  node->reset(0.0);
+  Contribution<3> bad = freshContribution(config, kOdometerSensor, 0.1, 0, Eigen::Vector3d::Zero());
+  bad.Y = -StateMatrix<3>::Identity();  // information not positive definite
+  ASSERT_TRUE(node->receive(bad));
+  node->assimilate();
+  EXPECT_EQ(node->counters(kOdometerSensor).malformed, 1u);
+  EXPECT_EQ(node->counters(kOdometerSensor).rejected, 1u);
+  EXPECT_EQ(node->stats().last_failure, NumericalFailure::kInformationMatrix);
+  EXPECT_STRNE(numericalFailureName(node->stats().last_failure), "none");
+  // A node whose covariance became indefinite (here: set so) rejects its reading with a
+  // diagnosis instead of producing NaN.
+  LocalFilterNode<CommonLayout, PoseObservation<CommonLayout>, 3> broken(
+      0, "broken", config.node, ProcessModel<CommonLayout>(), {},
+      Eigen::Matrix3d::Identity() * 0.01, StateVector<3>::Zero(), -StateMatrix<3>::Identity());
+  broken.reset(0.0);
+  SensorReading r;
+  r.stamp = 0.1;
+  r.z = Eigen::Vector3d(0.1, 0.0, 0.0);
+  EXPECT_EQ(broken.observe(r, nullptr), ObservationOutcome::kInvalid);
+  EXPECT_EQ(broken.stats().last_failure, NumericalFailure::kInnovationCovariance);
+  EXPECT_TRUE(broken.mean().allFinite());
+}
+
+TEST(MarginalContribution, TheWoodburyFormEqualsTheMarginalIncrement) {
+  // Variant B odometer node: its reading sees the private biases; the sent contribution must
+  // be the marginal information increment of (x, y, theta) (3.36-3.37).
+  StateFusionConfig config = StateFusionConfig::thesisDefaults();
+  auto node = makePerSensorNode(config, kOdometerSensor);
+  node->reset(0.0);
+  node->addControl(0.0, {0.5, 0.1});
+  SensorReading r;
+  Contribution<3> c;
+  for (int k = 1; k <= 5; ++k) {
+    r.slot = k;
+    r.stamp = 0.1 * k;
+    r.z = Eigen::Vector3d(0.05 * k, 0.0, 0.01 * k);
+    ASSERT_EQ(node->observe(r, &c), ObservationOutcome::kValidated);
+  }
+  // Repeat the last step by hand with the eigen-factorised reference.
+  auto twin = makePerSensorNode(config, kOdometerSensor);
+  twin->reset(0.0);
+  twin->addControl(0.0, {0.5, 0.1});
+  for (int k = 1; k <= 4; ++k) {
+    r.slot = k;
+    r.stamp = 0.1 * k;
+    r.z = Eigen::Vector3d(0.05 * k, 0.0, 0.01 * k);
+    twin->observe(r, nullptr);
+  }
+  twin->advanceTo(0.5);
+  StateVector<3> prior_mean;
+  StateMatrix<3> prior_cov;
+  for (int i = 0; i < 3; ++i) {
+    prior_mean(i) = twin->stateValue(i);
+    for (int j = 0; j < 3; ++j) prior_cov(i, j) = twin->stateCovariance(i, j);
+  }
+  r.slot = 5;
+  r.stamp = 0.5;
+  r.z = Eigen::Vector3d(0.25, 0.0, 0.05);
+  twin->observe(r, nullptr);
+  StateVector<3> post_mean;
+  StateMatrix<3> post_cov;
+  for (int i = 0; i < 3; ++i) {
+    post_mean(i) = twin->stateValue(i);
+    for (int j = 0; j < 3; ++j) post_cov(i, j) = twin->stateCovariance(i, j);
+  }
+  Contribution<3> reference;
+  ASSERT_TRUE(
+      fillMarginalContribution<3>(prior_mean, prior_cov, post_mean, post_cov, 1u << 2, reference));
+  // Two algebraically equal forms of a 3 x 3 increment from P(0) = 1000 I: equal to rounding.
+  EXPECT_LT((c.Y - reference.Y).norm(), 1e-8 * reference.Y.norm());
+  EXPECT_LT((c.X - reference.X).norm(), 1e-8 * reference.X.norm());
+  EXPECT_EQ(c.H.rows(), 3);
 }
 
 }  // namespace

@@ -18,7 +18,42 @@ StateFusionConfig StateFusionConfig::thesisDefaults() {
   c.odometer.process_noise = {{"theta", 2.0}, {"x_e", 8.0}, {"y_e", 8.0}};
   c.node.internal_gate = ChiSquareGate(c.internal_confidence);
   c.node.external_gate = ChiSquareGate(c.external_confidence);
+  RobotFilterConfig& r = c.robot;
+  r.process_noise_density = {{"x", 0.0}, {"y", 0.0}, {"theta", 0.0}, {"v", 0.25}, {"omega", 0.25}};
+  r.process.speed_noise_density = 0.01;
+  r.process.turn_rate_noise_density = 0.01;
+  r.initial_variance = {{"x", 1.0}, {"y", 1.0}, {"theta", 1.0}, {"v", 1.0}, {"omega", 1.0}};
+  r.measurements[MeasurementKind::kPlanarPose] = {
+      {0.01, 0.01, 0.01}, CovarianceSource::kReading, {}, {1e-6, 1e-6, 1e-6}};
+  r.measurements[MeasurementKind::kYaw] = {{0.01}, CovarianceSource::kReading, {}, {1e-6}};
+  r.measurements[MeasurementKind::kYawRate] = {{1e-4}, CovarianceSource::kReading, {}, {1e-8}};
+  r.measurements[MeasurementKind::kBodyVelocity] = {
+      {0.01, 0.01}, CovarianceSource::kReading, {}, {1e-6, 1e-8}};
+  r.measurements[MeasurementKind::kGnssPosition] = {
+      {4.0, 4.0}, CovarianceSource::kReading, {}, {0.01, 0.01}};
   return c;
+}
+
+const char* measurementKindName(MeasurementKind kind) {
+  switch (kind) {
+    case MeasurementKind::kPlanarPose:
+      return "planar_pose";
+    case MeasurementKind::kYaw:
+      return "yaw";
+    case MeasurementKind::kYawRate:
+      return "yaw_rate";
+    case MeasurementKind::kBodyVelocity:
+      return "body_velocity";
+    case MeasurementKind::kGnssPosition:
+      return "gnss_position";
+    case MeasurementKind::kCompass:
+      return "compass";
+    case MeasurementKind::kOdometer:
+      return "odometer";
+    case MeasurementKind::kBeaconRanges:
+      return "beacon_ranges";
+  }
+  return "unknown";
 }
 
 namespace {
@@ -120,6 +155,135 @@ void readSensor(const YAML::Node& node, const std::string& where, std::size_t di
   }
 }
 
+std::vector<double> numbers(const YAML::Node& node, const std::string& where) {
+  try {
+    return node.as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(where + ": expected a list of numbers");
+  }
+}
+
+// A map state name -> non-negative value over the given names.
+void readStateMap(const YAML::Node& node, const std::string& where,
+                  const std::vector<std::string>& names, std::map<std::string, double>& out) {
+  if (!node) return;
+  if (!node.IsMap()) throw ConfigError(where + ": expected a map name -> value");
+  for (const auto& entry : node) {
+    const std::string name = entry.first.as<std::string>();
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      throw ConfigError(where + ": unknown name '" + name + "'");
+    }
+    double v = 0.0;
+    try {
+      v = entry.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(where + "." + name + ": wrong type");
+    }
+    if (!(v >= 0.0) || !std::isfinite(v)) throw ConfigError(where + "." + name + " must be >= 0");
+    out[name] = v;
+  }
+}
+
+std::size_t componentCount(MeasurementKind kind) {
+  switch (kind) {
+    case MeasurementKind::kPlanarPose:
+      return 3;
+    case MeasurementKind::kBodyVelocity:
+    case MeasurementKind::kGnssPosition:
+      return 2;
+    default:
+      return 1;
+  }
+}
+
+void readMeasurementNoise(const YAML::Node& node, const std::string& where, MeasurementKind kind,
+                          MeasurementNoiseConfig& out) {
+  if (!node) return;
+  const std::size_t m = componentCount(kind);
+  if (const YAML::Node v = child(node, "variance")) out.variance = numbers(v, where + "variance");
+  if (out.variance.size() != m) {
+    throw ConfigError(where + "variance: expected " + std::to_string(m) + " values");
+  }
+  for (double x : out.variance) {
+    if (!(x > 0.0) || !std::isfinite(x)) throw ConfigError(where + "variance: values must be > 0");
+  }
+  out.source = choice<CovarianceSource>(
+      node, "covariance", out.source,
+      {{"reading", CovarianceSource::kReading}, {"fixed", CovarianceSource::kFixed}}, where);
+  if (const YAML::Node v = child(node, "override")) {
+    out.override_variance = numbers(v, where + "override");
+  }
+  if (const YAML::Node v = child(node, "floor")) out.floor_variance = numbers(v, where + "floor");
+  CovariancePolicy policy;
+  policy.override_variance = Eigen::Map<const Eigen::VectorXd>(
+      out.override_variance.data(), static_cast<Eigen::Index>(out.override_variance.size()));
+  policy.floor_variance = Eigen::Map<const Eigen::VectorXd>(
+      out.floor_variance.data(), static_cast<Eigen::Index>(out.floor_variance.size()));
+  const std::string error = checkCovariancePolicy(policy, static_cast<int>(m));
+  if (!error.empty()) throw ConfigError(where + error);
+}
+
+void readRobot(const YAML::Node& node, RobotFilterConfig& r) {
+  if (!node) return;
+  const std::string where = "robot.";
+  r.layout = choice<StateLayoutChoice>(
+      node, "state_layout", r.layout,
+      {{"unicycle", StateLayoutChoice::kUnicycle}, {"velocity", StateLayoutChoice::kVelocity}},
+      where);
+  const YAML::Node process = child(node, "process");
+  r.process.noise_scaling = choice<NoiseScaling>(process, "noise_scaling", r.process.noise_scaling,
+                                                 {{"integrated", NoiseScaling::kIntegrated},
+                                                  {"dt_squared", NoiseScaling::kDtSquared},
+                                                  {"dt", NoiseScaling::kDt}},
+                                                 where + "process.");
+  const std::vector<std::string> states{"x", "y", "theta", "v", "omega"};
+  readStateMap(child(process, "noise_density"), where + "process.noise_density", states,
+               r.process_noise_density);
+  std::map<std::string, double> control{{"speed", r.process.speed_noise_density},
+                                        {"turn_rate", r.process.turn_rate_noise_density}};
+  readStateMap(child(process, "control_noise_density"), where + "process.control_noise_density",
+               {"speed", "turn_rate"}, control);
+  r.process.speed_noise_density = control["speed"];
+  r.process.turn_rate_noise_density = control["turn_rate"];
+  readStateMap(child(process, "initial_variance"), where + "process.initial_variance", states,
+               r.initial_variance);
+  for (const auto& entry : r.initial_variance) {
+    if (!(entry.second > 0.0)) {
+      throw ConfigError(where + "process.initial_variance." + entry.first + " must be > 0");
+    }
+  }
+  const YAML::Node measurements = child(node, "measurements");
+  for (auto& entry : r.measurements) {
+    const std::string name = measurementKindName(entry.first);
+    readMeasurementNoise(child(measurements, name), where + "measurements." + name + ".",
+                         entry.first, entry.second);
+  }
+  if (measurements && measurements.IsMap()) {
+    for (const auto& entry : measurements) {
+      const std::string name = entry.first.as<std::string>();
+      bool known = false;
+      for (const auto& m : r.measurements) known = known || name == measurementKindName(m.first);
+      if (!known) throw ConfigError(where + "measurements: unknown model '" + name + "'");
+    }
+  }
+  if (const YAML::Node datum = child(node, "gnss_datum")) {
+    if (datum.IsScalar() && datum.as<std::string>() == "first_fix") {
+      r.gnss_datum_from_first_fix = true;
+    } else {
+      const std::vector<double> v = numbers(datum, where + "gnss_datum");
+      GeodeticPoint p;
+      if (v.size() == 3) p = GeodeticPoint{v[0], v[1], v[2]};
+      if (v.size() != 3 || !isValidGeodetic(p)) {
+        throw ConfigError(where +
+                          "gnss_datum: expected first_fix or [latitude deg, longitude deg, "
+                          "altitude m]");
+      }
+      r.gnss_datum = p;
+      r.gnss_datum_from_first_fix = false;
+    }
+  }
+}
+
 StateFusionConfig fromYaml(const YAML::Node& root) {
   StateFusionConfig c = StateFusionConfig::thesisDefaults();
   c.variant = choice<ModelVariant>(
@@ -137,9 +301,11 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
   c.process.bias_model = choice<BiasModel>(
       process, "bias_model", c.process.bias_model,
       {{"random_walk", BiasModel::kRandomWalk}, {"literal", BiasModel::kLiteral}}, "process.");
-  c.process.noise_scaling = choice<NoiseScaling>(
-      process, "noise_scaling", c.process.noise_scaling,
-      {{"dt_squared", NoiseScaling::kDtSquared}, {"dt", NoiseScaling::kDt}}, "process.");
+  c.process.noise_scaling = choice<NoiseScaling>(process, "noise_scaling", c.process.noise_scaling,
+                                                 {{"dt_squared", NoiseScaling::kDtSquared},
+                                                  {"dt", NoiseScaling::kDt},
+                                                  {"integrated", NoiseScaling::kIntegrated}},
+                                                 "process.");
   c.initial_variance = positive(process, "initial_variance", c.initial_variance, "process.");
 
   const YAML::Node validation = child(root, "validation");
@@ -169,6 +335,9 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
       {{"request", LateReadingStamp::kRequest}, {"observation", LateReadingStamp::kObservation}},
       "timing.");
   c.listen_window = positive(timing, "listen_window", c.listen_window, "timing.");
+  c.node.future_tolerance =
+      read<double>(timing, "future_tolerance", c.node.future_tolerance, "timing.");
+  if (!(c.node.future_tolerance >= 0.0)) throw ConfigError("timing.future_tolerance must be >= 0");
 
   const YAML::Node selection = child(root, "selection");
   c.selection = choice<SelectionRule>(selection, "rule", c.selection,
@@ -212,6 +381,7 @@ StateFusionConfig fromYaml(const YAML::Node& root) {
   }
   c.beacon_geometry.height =
       read<double>(beacon, "emitter_height", c.beacon_geometry.height, "sensors.beacon.");
+  readRobot(child(root, "robot"), c.robot);
   return c;
 }
 

@@ -5,6 +5,8 @@
 // variant B). For a nonlinear h, z is the linearised pseudo-measurement
 // z - h(x-) + H x- about the sender's prior x-, so that H x - z_pseudo ~ h(x) - z near x-.
 
+#include "fusion_core/state/peer_name.h"
+#include "fusion_core/state/state_layout.h"
 #include "fusion_core/state/state_types.h"
 
 #include <Eigen/Cholesky>
@@ -21,7 +23,10 @@ namespace state {
 
 template <int K>
 struct Contribution {
-  int sender = -1;
+  int sender = -1;       // numeric id (the thesis's sensors); -1 when only the name is known
+  PeerName sender_name;  // the sender's node name; empty: the peer is known by its id
+  // Layout of the K exchanged states; a receiver of another layout rejects the datum.
+  LayoutId layout = defaultExchangedLayout(K);
   std::uint32_t slot = 0;  // sender's measurement slot (counts its missing/rejected slots too)
   double stamp = 0.0;      // measurement time, not send time
   StateVector<K> X = StateVector<K>::Zero();
@@ -79,6 +84,30 @@ void fillContribution(const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<
   lu.setThreshold(1e-9);
   if (lu.rank() < M) {
     factorizeInformation(out);
+  }
+}
+
+// X, Y and H from a pseudo-measurement z with the Cholesky factor of its noise R: no
+// inverse. With dependent rows (more rows than exchanged states, or four ranges that see
+// only x, y, theta of six states) the factorised form is sent instead, so that the
+// receivers' (3.50) applies. Rank by full-pivot LU of H (as fillContribution): a
+// Cholesky-pivot test of H H^T passed the rank-3 four-range H as full rank.
+template <int K, int M>
+void fillContributionFactored(const Eigen::Matrix<double, M, 1>& z,
+                              const Eigen::LLT<Eigen::Matrix<double, M, M>>& R_llt,
+                              const Eigen::Matrix<double, M, K>& H, Contribution<K>& out) {
+  const Eigen::Matrix<double, M, K> R_inv_H = R_llt.solve(H);
+  out.X.noalias() = R_inv_H.transpose() * z;
+  out.Y.noalias() = H.transpose() * R_inv_H;
+  out.H = H;
+  if constexpr (M > K) {
+    factorizeInformation(out);
+  } else {
+    Eigen::FullPivLU<Eigen::Matrix<double, M, K>> lu(H);
+    lu.setThreshold(1e-9);
+    if (lu.rank() < M) {
+      factorizeInformation(out);
+    }
   }
 }
 

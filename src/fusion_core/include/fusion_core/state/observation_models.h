@@ -40,45 +40,6 @@ struct CompassObservation {
   }
 };
 
-// Beacon receiver giving the trilaterated pose: z = (x, y, theta). H_b = [I_3 | 0].
-template <typename Layout>
-struct PoseObservation {
-  static constexpr int N = Layout::kDim;
-  static constexpr int M = 3;
-  static constexpr unsigned kAngularRows = 1u << 2;
-  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
-    h = x.template head<3>();
-    H.setZero();
-    H.template leftCols<3>().setIdentity();
-  }
-};
-
-// A heading without the compass lag (an IMU's yaw): z = theta. H = [0 0 1 0 ...].
-template <typename Layout>
-struct YawObservation {
-  static constexpr int N = Layout::kDim;
-  static constexpr int M = 1;
-  static constexpr unsigned kAngularRows = 1u;
-  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
-    h(0) = x(kTheta);
-    H.setZero();
-    H(0, kTheta) = 1.0;
-  }
-};
-
-// A position without heading (a GNSS-like or pose source giving x, y): z = (x, y). H = [I_2 0].
-template <typename Layout>
-struct PositionObservation {
-  static constexpr int N = Layout::kDim;
-  static constexpr int M = 2;
-  static constexpr unsigned kAngularRows = 0u;
-  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
-    h = x.template head<2>();
-    H.setZero();
-    H.template leftCols<2>().setIdentity();
-  }
-};
-
 // Odometer: integrated pose with random-walk position bias, z = (x + x_e, y + y_e, theta).
 // Without bias states in the layout it reduces to z = (x, y, theta).
 template <typename Layout>
@@ -96,6 +57,113 @@ struct OdometerObservation {
       H(0, Layout::kBiasX) = 1.0;
       H(1, Layout::kBiasY) = 1.0;
     }
+  }
+};
+
+// Components of a planar pose reading (bit mask): any non-empty subset of (x, y, yaw), in
+// that order in z. A geometry_msgs/PoseWithCovarianceStamped, the pose of a nav_msgs/Odometry
+// or an IMU's orientation (yaw only) is one of these.
+enum PoseComponents : unsigned { kPoseX = 1u, kPoseY = 2u, kPoseYaw = 4u, kPoseXYYaw = 7u };
+
+constexpr int countBits(unsigned mask) {
+  return mask == 0u ? 0 : int(mask & 1u) + countBits(mask >> 1);
+}
+
+// Row of component bit `bit` in z for a component mask (-1 if absent).
+constexpr int componentRow(unsigned mask, unsigned bit) {
+  return (mask & bit) == 0u ? -1 : countBits(mask & (bit - 1u));
+}
+
+// Planar pose, any subset of (x, y, yaw): z = the selected states, H a selection.
+template <typename Layout, unsigned Components = kPoseXYYaw>
+struct PlanarPoseObservation {
+  static_assert(Components >= 1u && Components <= kPoseXYYaw, "a non-empty subset of x, y, yaw");
+  static constexpr int N = Layout::kDim;
+  static constexpr int M = countBits(Components);
+  static constexpr int kYawRow = componentRow(Components, kPoseYaw);
+  static constexpr unsigned kAngularRows = kYawRow >= 0 ? (1u << kYawRow) : 0u;
+  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
+    H.setZero();
+    int row = 0;
+    for (int i = 0; i < 3; ++i) {
+      if (Components & (1u << i)) {
+        h(row) = x(i);
+        H(row, i) = 1.0;
+        ++row;
+      }
+    }
+  }
+};
+
+// Beacon receiver giving the trilaterated pose: z = (x, y, theta). H_b = [I_3 | 0].
+template <typename Layout>
+using PoseObservation = PlanarPoseObservation<Layout, kPoseXYYaw>;
+
+// Yaw only (a compass without lag, an IMU's orientation): z = theta.
+template <typename Layout>
+using YawObservation = PlanarPoseObservation<Layout, kPoseYaw>;
+
+// Position without heading (a pose source giving x, y): z = (x, y).
+template <typename Layout>
+using PositionObservation = PlanarPoseObservation<Layout, kPoseX | kPoseY>;
+
+// Components of a body-velocity reading: forward speed (m/s) and yaw rate (rad/s), in that
+// order in z (a nav_msgs/Odometry twist: linear.x, angular.z).
+enum VelocityComponents : unsigned {
+  kBodySpeed = 1u,
+  kBodyYawRate = 2u,
+  kBodySpeedAndYawRate = 3u
+};
+
+// Body velocity as a measurement of the velocity states (VelocityLayout).
+template <typename Layout, unsigned Components = kBodySpeedAndYawRate>
+struct BodyVelocityObservation {
+  static_assert(Layout::kVelocity >= 0 && Layout::kYawRate >= 0,
+                "body velocity is measured in a layout with velocity states; otherwise feed it "
+                "as the control input (addControl)");
+  static_assert(Components >= 1u && Components <= kBodySpeedAndYawRate, "speed and/or yaw rate");
+  static constexpr int N = Layout::kDim;
+  static constexpr int M = countBits(Components);
+  static constexpr unsigned kAngularRows = 0u;  // a rate is not wrapped
+  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
+    H.setZero();
+    int row = 0;
+    if (Components & kBodySpeed) {
+      h(row) = x(Layout::kVelocity);
+      H(row++, Layout::kVelocity) = 1.0;
+    }
+    if (Components & kBodyYawRate) {
+      h(row) = x(Layout::kYawRate);
+      H(row, Layout::kYawRate) = 1.0;
+    }
+  }
+};
+
+// Yaw rate (a gyro, an IMU's angular_velocity.z): z = omega.
+template <typename Layout>
+using YawRateObservation = BodyVelocityObservation<Layout, kBodyYawRate>;
+
+// Position of a GNSS antenna in the local ENU frame (east, north; the map frame, REP-105)
+// from a sensor_msgs/NavSatFix converted by LocalEnuFrame: z = p + R(theta) lever_arm, with
+// the antenna's offset from base_link in the body frame (m).
+template <typename Layout>
+struct EnuPositionObservation {
+  static constexpr int N = Layout::kDim;
+  static constexpr int M = 2;
+  static constexpr unsigned kAngularRows = 0u;
+  Eigen::Vector2d lever_arm = Eigen::Vector2d::Zero();
+  void evaluate(const StateVector<N>& x, Measurement<M>& h, Jacobian<M, N>& H) const {
+    H.setZero();
+    const double c = std::cos(x(kTheta));
+    const double s = std::sin(x(kTheta));
+    const double ox = lever_arm.x();
+    const double oy = lever_arm.y();
+    h(0) = x(kX) + c * ox - s * oy;
+    h(1) = x(kY) + s * ox + c * oy;
+    H(0, kX) = 1.0;
+    H(1, kY) = 1.0;
+    H(0, kTheta) = -s * ox - c * oy;
+    H(1, kTheta) = c * ox - s * oy;
   }
 };
 

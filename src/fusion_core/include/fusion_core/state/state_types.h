@@ -11,7 +11,7 @@ namespace state {
 
 // Largest measurement a node handles (4 beacon ranges, up to 6 bearings).
 constexpr int kMaxMeasurementDim = 6;
-// Largest number of nodes in one fusion network (per-pair counters are fixed arrays).
+// Kept for source compatibility: senders are now named and a node takes any number of peers.
 constexpr int kMaxNodes = 8;
 
 template <int N>

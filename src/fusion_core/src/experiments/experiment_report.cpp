@@ -1,6 +1,6 @@
-#include "fusion_core/state/experiment_report.h"
+#include "fusion_core/experiments/experiment_report.h"
 
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/experiments/thesis_nodes.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/experiments/thesis_nodes.h"
 
 #include "fusion_core/state/local_filter_node.h"
 

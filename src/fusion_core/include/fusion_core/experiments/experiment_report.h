@@ -3,7 +3,7 @@
 // CSV, with the thesis's numbers beside ours), the per-run series the plots are made from,
 // and a metrics summary.
 
-#include "fusion_core/state/fusion_experiment.h"
+#include "fusion_core/experiments/fusion_experiment.h"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
-#include "fusion_core/state/thesis_scenario.h"
+#include "fusion_core/experiments/thesis_scenario.h"
 
+#include "fusion_core/experiments/thesis_nodes.h"
 #include "fusion_core/state/observation_models.h"
-#include "fusion_core/state/thesis_nodes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-#include "fusion_core/state/fusion_experiment.h"
+#include "fusion_core/experiments/fusion_experiment.h"
 
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/experiments/thesis_nodes.h"
 
 #include <cmath>
 #include <limits>
@@ -101,6 +101,14 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
 
   std::vector<Contribution<K>> messages;
   std::array<std::uint32_t, 3> sent{};
+  // A node listens only during its window (Fig. 3-3): a message arriving while the window is
+  // closed is read when the next one opens, after the node's next observation (which makes
+  // it obsolete if older than that observation by more than epsilon, as in the thesis).
+  std::array<bool, 3> listening{};
+  std::array<std::vector<int>, 3> unread;
+  auto deliver = [&](int node, int message, double now) {
+    nodes[node]->receive(messages[message], now);
+  };
   while (!events.empty()) {
     const Event e = events.top();
     events.pop();
@@ -115,6 +123,7 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
       case EventType::kObserve: {
         const ScenarioReading& r = scenario.reading(e.node, e.index);
         FusionNode<K>& node = *nodes[e.node];
+        listening[e.node] = true;
         if (!r.present) {
           // A silent sensor's node still runs its cycle: it predicts to the slot (as a
           // nodelet on its timer does) and assimilates its peers at the window's end.
@@ -124,6 +133,8 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
             standalone->missedSlot(e.index);
             standalone->advanceTo(r.request);
           }
+          for (int m : unread[e.node]) deliver(e.node, m, e.time);
+          unread[e.node].clear();
           break;
         }
         SensorReading reading;
@@ -171,13 +182,20 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
           const int row = e.node == kCompassSensor ? 0 : 2;
           result.heading_error[e.node].push_back(wrapAngle(r.z(row) - truth.theta));
         }
+        for (int m : unread[e.node]) deliver(e.node, m, e.time);
+        unread[e.node].clear();
         break;
       }
       case EventType::kArrival:
-        nodes[e.node]->receive(messages[e.index]);
+        if (listening[e.node]) {
+          deliver(e.node, e.index, e.time);
+        } else {
+          unread[e.node].push_back(e.index);
+        }
         break;
       case EventType::kCycleEnd:
         nodes[e.node]->assimilate();
+        listening[e.node] = false;
         break;
       case EventType::kRecord: {
         // Record at the latest update of this slot (every estimate predicted to it), so that
@@ -207,7 +225,10 @@ ExperimentResult run(const StateFusionConfig& config, const ThesisScenario& scen
       }
     }
   }
-  for (auto& n : nodes) n->assimilate();  // messages still queued at the end
+  for (int i = 0; i < kThesisSensors; ++i) {  // messages still unread or queued at the end
+    for (int m : unread[i]) deliver(i, m, scenario.endTime());
+    nodes[i]->assimilate();
+  }
   for (int i = 0; i < kThesisSensors; ++i) result.slots[i] = static_cast<std::uint32_t>(sc.slots);
   for (int i = 0; i < kThesisSensors; ++i) {
     result.own[i] = nodes[i]->stats();

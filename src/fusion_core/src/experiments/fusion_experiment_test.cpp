@@ -1,8 +1,8 @@
 // The thesis's experimental claims (3.5.2; digest 18, claims 9-13) on the deterministic
 // harness runs. Each run takes a few milliseconds.
-#include "fusion_core/state/experiment_report.h"
+#include "fusion_core/experiments/experiment_report.h"
 
-#include "fusion_core/state/thesis_nodes.h"
+#include "fusion_core/experiments/thesis_nodes.h"
 
 #include <gtest/gtest.h>
 

@@ -5,10 +5,10 @@
 // once; a standalone beacon node sees only its own. The results are the rows of tables
 // 3-1..3-9, the estimated trajectories and the covariances over time.
 
+#include "fusion_core/experiments/thesis_scenario.h"
 #include "fusion_core/state/best_estimate_selector.h"
 #include "fusion_core/state/fusion_node.h"
 #include "fusion_core/state/state_fusion_config.h"
-#include "fusion_core/state/thesis_scenario.h"
 
 #include <array>
 #include <cstdint>
