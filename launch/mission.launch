@@ -7,6 +7,8 @@
        world:=lab       the simulated world (robot_sim/worlds: lab, corridor, hall)
        real_time_factor:=R  simulated seconds per wall second (sim)
        environment:=true    run the environment fusion (the fused map; sim and bag)
+       pose_source:=fused   the map's robot pose: fused (the state fusion's map -> base_link,
+                            default) or truth (the simulator's ground truth, for evaluation)
      scripts/mission.sh ends the mission: after `duration` it calls environment_fusion/save_map
      (map.pgm + map.yaml, map_probability.png + .yaml, map.bt, map.ot, map.png in output_dir) and stops the launch; the recorder's
      own limit (`duration` + record_margin) is only a safety net. -->
@@ -20,6 +22,7 @@
   <arg name="world" default="lab"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="environment" default="true"/>
+  <arg name="pose_source" default="fused"/>
 
   <!-- Replayed data carries its own clock. -->
   <param name="use_sim_time" value="true" if="$(eval mode == 'bag')"/>
@@ -28,11 +31,13 @@
     <arg name="world" value="$(arg world)"/>
   </include>
 
-  <!-- Environment fusion: the sonar belt and turrets into the global map. Until the state
-       fusion publishes map -> base_link, the pose source is the simulator's ground truth
-       (truth/base_link, also in a replayed bag). -->
+  <!-- Environment fusion: the sonar belt and turrets into the global map, at the robot's
+       fused pose (map -> odom from the state fusion's selector, odom -> base_link from the
+       wheel odometry), or at the simulator's ground truth (truth/base_link, also in a
+       replayed bag) with pose_source:=truth. -->
   <include if="$(eval environment and mode != 'hardware')" file="$(dirname)/environment_fusion.launch">
     <arg name="start_manager" value="false"/>
+    <arg name="pose_frame" value="$(eval 'truth/base_link' if pose_source == 'truth' else 'base_link')"/>
   </include>
 
   <!-- The real robot's boards: the driver in the same nodelet manager (ports: /dev/robot/*). -->

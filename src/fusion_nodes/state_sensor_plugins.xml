@@ -1,8 +1,9 @@
 <library path="lib/libfusion_nodes_state_sensors">
-  <class name="fusion_nodes/ImuYawSensor" type="fusion_nodes::ImuYawSensor"
+  <class name="fusion_nodes/ImuSensor" type="fusion_nodes::ImuSensor"
          base_class_type="fusion_nodes::LogicalSensor">
-    <description>sensor_msgs/Imu orientation as the robot's heading: the compass's lagged heading
-      (model compass) or a heading without lag (model yaw); a rotated mount through tf.</description>
+    <description>sensor_msgs/Imu: its orientation as the robot's heading (model compass, the
+      compass's lagged heading; model yaw, without lag) or its angular velocity as the yaw rate
+      (model yaw_rate, layout velocity); a rotated mount through tf.</description>
   </class>
   <class name="fusion_nodes/OdometryIncrementSensor" type="fusion_nodes::OdometryIncrementSensor"
          base_class_type="fusion_nodes::LogicalSensor">
@@ -13,6 +14,16 @@
          base_class_type="fusion_nodes::LogicalSensor">
     <description>nav_msgs/Odometry pose as the odometer's pose, anchored in the map (model
       odometer).</description>
+  </class>
+  <class name="fusion_nodes/OdometryTwistSensor" type="fusion_nodes::OdometryTwistSensor"
+         base_class_type="fusion_nodes::LogicalSensor">
+    <description>nav_msgs/Odometry twist as the velocity layout's speed and yaw rate (model
+      body_velocity, speed or yaw_rate), with the message's covariance.</description>
+  </class>
+  <class name="fusion_nodes/NavSatFixSensor" type="fusion_nodes::NavSatFixSensor"
+         base_class_type="fusion_nodes::LogicalSensor">
+    <description>sensor_msgs/NavSatFix as the antenna's position in a local ENU map frame
+      (model gnss; datum from the first fix or configured; lever arm).</description>
   </class>
   <class name="fusion_nodes/PoseSensor" type="fusion_nodes::PoseSensor"
          base_class_type="fusion_nodes::LogicalSensor">

@@ -9,9 +9,15 @@
 #   sensor/type            the logical sensor, a class of fusion_nodes/state_sensor_plugins.xml.
 #                          Required.
 #   sensor/topic           its input topic (each sensor has a default, below).
-#   sensor/model           the measurement model, where the sensor offers a choice: ImuYawSensor
-#                          compass (the lagged heading theta_c, default) or yaw; PoseSensor pose
-#                          (default) or position.
+#   sensor/model           the measurement model, where the sensor offers a choice: ImuSensor
+#                          compass (the lagged heading theta_c, default), yaw or yaw_rate (its
+#                          angular velocity; layout velocity); PoseSensor pose (default) or
+#                          position; OdometryTwistSensor body_velocity (default), speed or
+#                          yaw_rate (layout velocity).
+#   sensor/base_frame      ImuSensor: the robot's frame the mount is looked up in. Default base_link.
+#   sensor/lever_arm       NavSatFixSensor: [x, y] of the antenna in base_link, m. Default [0, 0].
+#   sensor/datum           NavSatFixSensor: [latitude_deg, longitude_deg, altitude_m] of the map
+#                          origin (ENU, REP-105). Default: the first valid fix.
 #   sensor/sampling_period s, fuse one reading per period (the thesis's "sampling period"
 #                          command; SensorCommand SET_PERIOD changes it). 0: every reading. Default 0.
 #   sensor/expected_period s, the sensor's own period; no reading for stale_periods of them is
@@ -22,15 +28,23 @@
 #                          times faster than the wall, 10 ms of delivery delay is 0.1 s.
 #   sensor/enabled         false: eliminated at start (SensorCommand ENABLE brings it in). Default true.
 #   layout                 exchanged state layout: thesis_shared (appendix D variant A: every node
-#                          carries and sends x, y, theta, theta_c, x_e, y_e) or common (variant B:
-#                          only x, y, theta sent). Every node of a network must use the same one;
-#                          a contribution of another layout is refused and counted. Default
-#                          thesis_shared.
-#   measurement_variance   the diagonal of R, one value per measured quantity (m^2, rad^2):
-#                          overrides the messages' own covariance (fusion_core's node has a fixed
-#                          R). Required.
-#   process_noise          W per state: {x, y (m^2/s), theta, theta_c (rad^2/s), x_e, y_e (m^2/s)}
-#                          as a density (filter_config noise_scaling: dt). Missing states: 0.
+#                          carries and sends x, y, theta, theta_c, x_e, y_e), common (variant B and
+#                          the unicycle: only x, y, theta sent) or velocity (x, y, theta, v, omega:
+#                          robots whose odometry gives a twist). Every node of a network must use
+#                          the same one; a contribution of another layout is refused and counted.
+#                          Default thesis_shared.
+#   measurement_variance   the fixed R's diagonal, one value per measured quantity (m^2, rad^2,
+#                          (m/s)^2, (rad/s)^2). Required.
+#   covariance             fixed (R = measurement_variance, the thesis; default) or reading (the
+#                          message's own covariance; measurement_variance when it has none,
+#                          counted in /diagnostics as "fixed R fallback").
+#   covariance_override    [one variance per quantity, .nan keeps the message's] replaces chosen
+#                          variances of a reading's covariance. Default none.
+#   covariance_floor       [one minimum variance per quantity]: a driver reporting 0 does not make
+#                          the filter overconfident. Default none.
+#   process_noise          W per state: {x, y (m^2/s), theta, theta_c (rad^2/s), x_e, y_e (m^2/s),
+#                          v (m^2/s^3), omega (rad^2/s^3)} as a density (filter_config
+#                          noise_scaling: dt). Missing states: 0.
 #   initial_pose           [x, y, yaw] in map, m and rad. Default [0, 0, 0].
 #   start_pose_file        a simulator world.yaml: its start {x, y, yaw_deg} replaces
 #                          initial_pose (the launch sets it from world:=). Default empty.
@@ -80,7 +94,7 @@ odometry:
 # 5 and 12 deg near the column and the cabinet), which the filter does not model.
 compass:
   <<: *defaults
-  sensor: {type: fusion_nodes/ImuYawSensor, topic: compass/imu, model: compass,
+  sensor: {type: fusion_nodes/ImuSensor, topic: compass/imu, model: compass,
            base_frame: base_link, expected_period: 1.0, future_tolerance: 0.5}
   measurement_variance: [0.0027]
   link_name: compass

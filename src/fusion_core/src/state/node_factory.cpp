@@ -56,7 +56,8 @@ Values pick(const std::vector<double>& values, const std::vector<std::size_t>& r
   Values v;
   if (values.empty()) return v;
   v.resize(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) v[static_cast<Eigen::Index>(i)] = values.at(rows[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    v[static_cast<Eigen::Index>(i)] = values.at(rows[i]);
   return v;
 }
 
@@ -80,8 +81,7 @@ std::string measurementModelName(const MeasurementSpec& spec) {
       return m.name;
     }
   }
-  return std::string(measurementKindName(spec.kind)) + "[" + std::to_string(spec.components) +
-         "]";
+  return std::string(measurementKindName(spec.kind)) + "[" + std::to_string(spec.components) + "]";
 }
 
 int measurementDim(const MeasurementSpec& spec) {
@@ -111,7 +111,8 @@ LayoutId parseExchangedLayout(const std::string& name) {
   if (name == "thesis_shared") return LayoutId::kThesisShared;
   if (name == "common" || name == "unicycle") return LayoutId::kCommon;
   if (name == "velocity") return LayoutId::kVelocity;
-  throw ConfigError("layout '" + name + "' is not one of thesis_shared, common (unicycle), velocity");
+  throw ConfigError("layout '" + name +
+                    "' is not one of thesis_shared, common (unicycle), velocity");
 }
 
 int exchangedDim(LayoutId layout) {
@@ -170,11 +171,11 @@ void checkNodeSpec(const NodeSpec& spec) {
     }
   }
   const Eigen::Matrix3d& P = spec.initial_covariance;
-  if (!spec.initial_pose.allFinite() || !finitePositive(spec.default_variance) ||
-      !P.allFinite() || !P.isApprox(P.transpose(), 1e-9) ||
-      Eigen::LLT<Eigen::Matrix3d>(P).info() != Eigen::Success) {
-    throw ConfigError(who + ": the initial pose must be finite and its covariance positive "
-                            "definite");
+  if (!spec.initial_pose.allFinite() || !finitePositive(spec.default_variance) || !P.allFinite() ||
+      !P.isApprox(P.transpose(), 1e-9) || Eigen::LLT<Eigen::Matrix3d>(P).info() != Eigen::Success) {
+    throw ConfigError(who +
+                      ": the initial pose must be finite and its covariance positive "
+                      "definite");
   }
   if (m.kind == MeasurementKind::kGnssPosition && !m.lever_arm.allFinite()) {
     throw ConfigError(who + ": GNSS lever arm not finite");
@@ -190,7 +191,8 @@ NodeSpec robotNodeSpec(const StateFusionConfig& config, const std::string& name,
   }
   const MeasurementNoiseConfig& noise = found->second;
   std::vector<std::size_t> rows{0};
-  if (measurement.kind == MeasurementKind::kPlanarPose) rows = components(measurement.components, 3);
+  if (measurement.kind == MeasurementKind::kPlanarPose)
+    rows = components(measurement.components, 3);
   if (measurement.kind == MeasurementKind::kBodyVelocity) {
     rows = components(measurement.components, 2);
   }

@@ -49,8 +49,9 @@ std::unique_ptr<FusionNode<K>> planarPose(const NodeSpec& spec, unsigned mask) {
     case 7u:
       return build<Layout, K>(spec, PlanarPoseObservation<Layout, 7u>());
     default:
-      throw ConfigError(spec.name + ": planar pose components must be a non-empty subset of x, "
-                                    "y, yaw");
+      throw ConfigError(spec.name +
+                        ": planar pose components must be a non-empty subset of x, "
+                        "y, yaw");
   }
 }
 

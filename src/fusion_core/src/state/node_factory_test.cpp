@@ -29,10 +29,8 @@ TEST(NodeFactory, BuildsEveryModelItsLayoutCanMeasure) {
   EXPECT_THROW(makeUnicycleNode(config, "odom", twist), ConfigError);
   EXPECT_EQ(makeVelocityNode(config, "gyro", yaw_rate)->stateDim(), 5);
   EXPECT_EQ(makeVelocityNode(config, "odom", twist)->stateDim(), 5);
-  EXPECT_THROW(makeVelocityNode(config, "odom", {MeasurementKind::kBodyVelocity, 4u}),
-               ConfigError);
-  EXPECT_THROW(makeUnicycleNode(config, "pose", {MeasurementKind::kPlanarPose, 0u}),
-               ConfigError);
+  EXPECT_THROW(makeVelocityNode(config, "odom", {MeasurementKind::kBodyVelocity, 4u}), ConfigError);
+  EXPECT_THROW(makeUnicycleNode(config, "pose", {MeasurementKind::kPlanarPose, 0u}), ConfigError);
   EXPECT_EQ(
       makeUnicycleNode(config, "gnss", {MeasurementKind::kGnssPosition, 0u, {0.3, 0.0}})->name(),
       "gnss");

@@ -8,8 +8,12 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <tf2/LinearMath/Quaternion.h>
 
+#include <fusion_core/state/node_factory.h>
+
+#include <cmath>
 #include <initializer_list>
 #include <map>
 #include <pluginlib/class_list_macros.hpp>
@@ -27,80 +31,192 @@ StateReading readingOf(double stamp, const Eigen::VectorXd& z) {
   return r;
 }
 
-MeasurementModel modelParam(const ros::NodeHandle& pnh, const std::string& fallback,
-                            std::initializer_list<MeasurementModel> allowed) {
+// The sensor's `model` parameter, one of the models its messages can give.
+fusion_core::state::MeasurementSpec modelParam(const ros::NodeHandle& pnh,
+                                               const std::string& fallback,
+                                               std::initializer_list<const char*> allowed) {
   const std::string name = pnh.param<std::string>("model", fallback);
-  MeasurementModel m;
-  try {
-    m = parseMeasurementModel(name);
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error("parameter " + pnh.resolveName("model") + ": " + e.what());
-  }
-  for (MeasurementModel a : allowed) {
-    if (a == m) return m;
+  std::string names;
+  for (const char* a : allowed) {
+    if (name == a) return fusion_core::state::parseMeasurementModel(name);
+    names += (names.empty() ? "" : ", ") + std::string(a);
   }
   throw std::runtime_error("parameter " + pnh.resolveName("model") + ": '" + name +
-                           "' is not a model this sensor's messages give");
+                           "' is not a model this sensor's messages give (" + names + ")");
 }
 
 }  // namespace
 
-// sensor_msgs/Imu orientation -> the robot's yaw (compass: the lagged heading theta_c, or yaw),
-// through tf when the IMU is mounted rotated (base_frame -> the message's frame).
-class ImuYawSensor : public LogicalSensor {
+// sensor_msgs/Imu -> the robot's heading (model compass: the lagged heading theta_c; yaw) from
+// its orientation, or its yaw rate (model yaw_rate, the velocity layout) from its angular
+// velocity; through tf when the IMU is mounted rotated (base_frame -> the message's frame).
+class ImuSensor : public LogicalSensor {
  public:
-  MeasurementModel model() const override { return model_; }
+  fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    model_ = modelParam(pnh, "compass", {MeasurementModel::kCompass, MeasurementModel::kYaw});
+    model_ = modelParam(pnh, "compass", {"compass", "yaw", "yaw_rate"});
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     use_tf_ = pnh.param("use_tf", true);
     sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "compass/imu")), 20,
-                        &ImuYawSensor::onImu, this);
+                        &ImuSensor::onImu, this);
+  }
+
+  // base_frame -> the IMU's frame; false (counted) when tf does not have it yet.
+  bool mountOf(const std::string& frame, tf2::Quaternion* mount) {
+    *mount = tf2::Quaternion::getIdentity();
+    if (!use_tf_ || frame.empty() || frame == base_frame_) return true;
+    const auto it = mounts_.find(frame);
+    if (it != mounts_.end()) {
+      *mount = it->second;
+      return true;
+    }
+    try {
+      const auto t = host().tfBuffer().lookupTransform(base_frame_, frame, ros::Time(0));
+      const auto& q = t.transform.rotation;
+      *mount = tf2::Quaternion(q.x, q.y, q.z, q.w);
+      mounts_[frame] = *mount;  // a mount is static
+      return true;
+    } catch (const std::exception&) {
+      reject("no transform");
+      return false;
+    }
   }
 
   void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
-    tf2::Quaternion mount = tf2::Quaternion::getIdentity();
-    if (use_tf_ && !msg->header.frame_id.empty() && msg->header.frame_id != base_frame_) {
-      const auto it = mounts_.find(msg->header.frame_id);
-      if (it != mounts_.end()) {
-        mount = it->second;
-      } else {
-        try {
-          const auto t =
-              host().tfBuffer().lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
-          const auto& q = t.transform.rotation;
-          mount = tf2::Quaternion(q.x, q.y, q.z, q.w);
-          mounts_[msg->header.frame_id] = mount;  // a mount is static
-        } catch (const std::exception&) {
-          reject("no transform");
-          return;
-        }
+    tf2::Quaternion mount;
+    if (!mountOf(msg->header.frame_id, &mount)) return;
+    double value = 0.0;
+    double variance = std::nan("");
+    if (model_.kind == fusion_core::state::MeasurementKind::kYawRate) {
+      const auto rate = baseYawRateFromImu(*msg, mount);
+      if (!rate) {
+        reject("no angular velocity");
+        return;
       }
+      value = rate->rate;
+      variance = rate->variance;
+    } else {
+      const auto yaw = baseYawFromImu(*msg, mount);
+      if (!yaw) {
+        reject("no orientation");
+        return;
+      }
+      value = *yaw;
+      variance = imuYawVariance(*msg);
     }
-    const auto yaw = baseYawFromImu(*msg, mount);
-    if (!yaw) {
-      reject("no orientation");
-      return;
-    }
-    StateReading r = readingOf(msg->header.stamp.toSec(), Eigen::VectorXd::Constant(1, *yaw));
-    const double variance = imuYawVariance(*msg);
+    StateReading r = readingOf(msg->header.stamp.toSec(), Eigen::VectorXd::Constant(1, value));
     if (std::isfinite(variance)) r.covariance = Eigen::MatrixXd::Constant(1, 1, variance);
     deliver(r);
   }
 
-  MeasurementModel model_ = MeasurementModel::kCompass;
+  fusion_core::state::MeasurementSpec model_;
   std::string base_frame_;
   bool use_tf_ = true;
   std::map<std::string, tf2::Quaternion> mounts_;
   ros::Subscriber sub_;
 };
 
+// nav_msgs/Odometry twist (any robot's wheel odometry or visual odometry) as a measurement of
+// the velocity layout's states: model body_velocity (speed and yaw rate, default), speed or
+// yaw_rate. (As the control input instead: control/type odometry.)
+class OdometryTwistSensor : public LogicalSensor {
+ public:
+  fusion_core::state::MeasurementSpec model() const override { return model_; }
+
+ private:
+  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+    model_ = modelParam(pnh, "body_velocity", {"body_velocity", "speed", "yaw_rate"});
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/wheel")), 50,
+                        &OdometryTwistSensor::onOdometry, this);
+  }
+
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+    const auto m = bodyTwistFromOdometry(*msg);
+    if (!m) {
+      reject("bad twist");
+      return;
+    }
+    using fusion_core::state::MeasurementKind;
+    std::vector<int> rows{0, 1};
+    if (model_.kind == MeasurementKind::kYawRate) rows = {1};
+    if (model_.kind == MeasurementKind::kBodyVelocity &&
+        model_.components == fusion_core::state::kBodySpeed) {
+      rows = {0};
+    }
+    StateReading r;
+    r.stamp = msg->header.stamp.toSec();
+    r.z.resize(static_cast<Eigen::Index>(rows.size()));
+    r.covariance.resize(r.z.size(), r.z.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      r.z(static_cast<Eigen::Index>(i)) = m->twist(rows[i]);
+      for (std::size_t j = 0; j < rows.size(); ++j) {
+        r.covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            m->covariance(rows[i], rows[j]);
+      }
+    }
+    deliver(r);
+  }
+
+  fusion_core::state::MeasurementSpec model_;
+  ros::Subscriber sub_;
+};
+
+// sensor_msgs/NavSatFix -> the antenna's (east, north) in a local ENU frame, the map frame
+// (REP-105): the datum is the first valid fix, or datum: [latitude_deg, longitude_deg,
+// altitude_m]. The antenna's offset from base_link (lever_arm, m) enters the model. The
+// fix's ENU covariance is the reading's when its type is not COVARIANCE_TYPE_UNKNOWN.
+class NavSatFixSensor : public LogicalSensor {
+ public:
+  fusion_core::state::MeasurementSpec model() const override { return model_; }
+
+ private:
+  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+    model_ = fusion_core::state::parseMeasurementModel("gnss");
+    const auto lever = numberListParam(pnh, "lever_arm", 2, false, {0.0, 0.0});
+    model_.lever_arm = Eigen::Vector2d(lever[0], lever[1]);
+    if (pnh.hasParam("datum")) {
+      const auto d = numberListParam(pnh, "datum", 3, true, {});
+      if (!frame_.setDatum(fusion_core::state::GeodeticPoint{d[0], d[1], d[2]})) {
+        throw std::runtime_error("parameter " + pnh.resolveName("datum") +
+                                 " is not a valid [latitude_deg, longitude_deg, altitude_m]");
+      }
+    }
+    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "gps/fix")), 20,
+                        &NavSatFixSensor::onFix, this);
+  }
+
+  void onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
+    if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) {
+      reject("no fix");
+      return;
+    }
+    fusion_core::state::SensorReading g;
+    const bool known =
+        msg->position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+    const fusion_core::state::GeodeticPoint fix{msg->latitude, msg->longitude, msg->altitude};
+    if (!fusion_core::state::gnssReading(frame_, fix,
+                                         known ? msg->position_covariance.data() : nullptr, g)) {
+      reject("bad fix");
+      return;
+    }
+    StateReading r = readingOf(msg->header.stamp.toSec(), g.z);
+    r.covariance = g.R;
+    deliver(r);
+  }
+
+  fusion_core::state::MeasurementSpec model_;
+  fusion_core::state::LocalEnuFrame frame_;
+  ros::Subscriber sub_;
+};
+
 // Shared by the odometry sensors: a dead-reckoned pose anchored at the node's pose.
 class AnchoredOdometrySensor : public LogicalSensor {
  public:
-  MeasurementModel model() const override { return MeasurementModel::kOdometer; }
+  fusion_core::state::MeasurementSpec model() const override {
+    return fusion_core::state::parseMeasurementModel("odometer");
+  }
   void poseReset(const Eigen::Vector3d& pose) override {
     odometry_.reanchor(pose);
     anchored_ = true;
@@ -162,11 +278,11 @@ class OdometryPoseSensor : public AnchoredOdometrySensor {
 // tracker): model pose (x, y, theta) or position (x, y).
 class PoseSensor : public LogicalSensor {
  public:
-  MeasurementModel model() const override { return model_; }
+  fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    model_ = modelParam(pnh, "pose", {MeasurementModel::kPose, MeasurementModel::kPosition});
+    model_ = modelParam(pnh, "pose", {"pose", "position"});
     map_frame_ = pnh.param<std::string>("map_frame", "map");
     sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "pose_source")), 20,
                         &PoseSensor::onPose, this);
@@ -182,13 +298,13 @@ class PoseSensor : public LogicalSensor {
       reject("bad pose");
       return;
     }
-    const int dim = measurementDim(model_);
+    const int dim = fusion_core::state::measurementDim(model_);
     StateReading r = readingOf(msg->header.stamp.toSec(), m->pose.head(dim));
     r.covariance = m->covariance.topLeftCorner(dim, dim);
     deliver(r);
   }
 
-  MeasurementModel model_ = MeasurementModel::kPose;
+  fusion_core::state::MeasurementSpec model_;
   std::string map_frame_;
   ros::Subscriber sub_;
 };
@@ -198,8 +314,11 @@ class PoseSensor : public LogicalSensor {
 // beacons.yaml.
 class BeaconRangeSensor : public LogicalSensor {
  public:
-  MeasurementModel model() const override { return MeasurementModel::kBeaconRanges; }
-  fusion_core::state::BeaconGeometry beaconGeometry() const override { return geometry_; }
+  fusion_core::state::MeasurementSpec model() const override {
+    auto spec = fusion_core::state::parseMeasurementModel("beacon_ranges");
+    spec.beacons = geometry_;
+    return spec;
+  }
 
  private:
   void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
@@ -240,7 +359,9 @@ class BeaconRangeSensor : public LogicalSensor {
 
 }  // namespace fusion_nodes
 
-PLUGINLIB_EXPORT_CLASS(fusion_nodes::ImuYawSensor, fusion_nodes::LogicalSensor)
+PLUGINLIB_EXPORT_CLASS(fusion_nodes::ImuSensor, fusion_nodes::LogicalSensor)
+PLUGINLIB_EXPORT_CLASS(fusion_nodes::OdometryTwistSensor, fusion_nodes::LogicalSensor)
+PLUGINLIB_EXPORT_CLASS(fusion_nodes::NavSatFixSensor, fusion_nodes::LogicalSensor)
 PLUGINLIB_EXPORT_CLASS(fusion_nodes::OdometryIncrementSensor, fusion_nodes::LogicalSensor)
 PLUGINLIB_EXPORT_CLASS(fusion_nodes::OdometryPoseSensor, fusion_nodes::LogicalSensor)
 PLUGINLIB_EXPORT_CLASS(fusion_nodes::PoseSensor, fusion_nodes::LogicalSensor)

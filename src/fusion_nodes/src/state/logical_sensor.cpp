@@ -1,5 +1,7 @@
 #include "fusion_nodes/state/logical_sensor.h"
 
+#include <XmlRpcValue.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -21,6 +23,36 @@ double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, doub
     throw std::runtime_error("parameter " + pnh.resolveName(key) + " must be zero or positive");
   }
   return v;
+}
+
+std::vector<double> numberListParam(const ros::NodeHandle& pnh, const std::string& key,
+                                    std::size_t size, bool required,
+                                    const std::vector<double>& fallback) {
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error("parameter " + pnh.resolveName(key) + " " + what);
+  };
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam(key, list)) {
+    if (required) fail("is required");
+    return fallback;
+  }
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray ||
+      (size > 0 && static_cast<std::size_t>(list.size()) != size)) {
+    fail(size > 0 ? "must be a list of " + std::to_string(size) + " numbers"
+                  : "must be a list of numbers");
+  }
+  std::vector<double> out;
+  for (int i = 0; i < list.size(); ++i) {
+    XmlRpc::XmlRpcValue& v = list[i];
+    if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      out.push_back(static_cast<int>(v));
+    } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      out.push_back(static_cast<double>(v));
+    } else {
+      fail("must hold numbers only");
+    }
+  }
+  return out;
 }
 
 std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key) {

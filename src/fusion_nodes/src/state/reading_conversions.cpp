@@ -44,6 +44,39 @@ double imuYawVariance(const sensor_msgs::Imu& imu) {
   return imu.orientation_covariance[0] == -1.0 || !(v > 0.0) ? std::nan("") : v;
 }
 
+std::optional<YawRateMeasurement> baseYawRateFromImu(const sensor_msgs::Imu& imu,
+                                                     const tf2::Quaternion& mount) {
+  if (imu.angular_velocity_covariance[0] == -1.0) return std::nullopt;
+  const tf2::Vector3 w_sensor(imu.angular_velocity.x, imu.angular_velocity.y,
+                              imu.angular_velocity.z);
+  if (!std::isfinite(w_sensor.length())) return std::nullopt;
+  // base_link -> sensor rotation M: w_base = M w_sensor; its covariance M C M^T, row z.
+  const tf2::Matrix3x3 M(mount);
+  const tf2::Vector3 w_base = M * w_sensor;
+  double variance = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      variance += M[2][i] * imu.angular_velocity_covariance[i * 3 + j] * M[2][j];
+    }
+  }
+  YawRateMeasurement m;
+  m.rate = w_base.z();
+  m.variance = variance > 0.0 && std::isfinite(variance) ? variance : std::nan("");
+  return m;
+}
+
+std::optional<BodyTwistMeasurement> bodyTwistFromOdometry(const nav_msgs::Odometry& odometry) {
+  const auto& t = odometry.twist;
+  BodyTwistMeasurement m;
+  m.twist = Eigen::Vector2d(t.twist.linear.x, t.twist.angular.z);
+  constexpr int kIndex[2] = {0, 5};
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) m.covariance(r, c) = t.covariance[kIndex[r] * 6 + kIndex[c]];
+  }
+  if (!m.twist.allFinite() || !m.covariance.allFinite()) return std::nullopt;
+  return m;
+}
+
 std::optional<PlanarMeasurement> planarFromPose(const geometry_msgs::PoseWithCovariance& pose) {
   const auto& p = pose.pose;
   const double norm =

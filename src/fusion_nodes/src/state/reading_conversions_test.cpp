@@ -56,6 +56,52 @@ TEST(ImuYaw, NoOrientationOrABadQuaternionIsNothing) {
   EXPECT_FALSE(baseYawFromImu(imu, tf2::Quaternion::getIdentity()));
 }
 
+TEST(ImuYawRate, ARotatedMountGivesTheBasesYawRate) {
+  // Upside down (roll pi): the sensor's z points down, so it measures minus the base's turn.
+  tf2::Quaternion mount;
+  mount.setRPY(M_PI, 0.0, M_PI / 2);
+  sensor_msgs::Imu imu;
+  imu.angular_velocity.z = -0.4;
+  imu.angular_velocity_covariance[8] = 1e-4;
+  imu.angular_velocity_covariance[0] = 4e-4;  // x and y variances do not reach base z
+  imu.angular_velocity_covariance[4] = 4e-4;
+  const auto m = baseYawRateFromImu(imu, mount);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_NEAR(m->rate, 0.4, 1e-12);
+  EXPECT_NEAR(m->variance, 1e-4, 1e-12);
+  EXPECT_NEAR(baseYawRateFromImu(imu, tf2::Quaternion::getIdentity())->rate, -0.4, 1e-12);
+  // A pitched mount of 90 degrees: the base's yaw rate is the sensor's x rate.
+  mount.setRPY(0.0, M_PI / 2, 0.0);
+  imu.angular_velocity.x = -0.3;
+  EXPECT_NEAR(baseYawRateFromImu(imu, mount)->rate, 0.3, 1e-9);
+  EXPECT_NEAR(baseYawRateFromImu(imu, mount)->variance, 4e-4, 1e-9);
+  imu.angular_velocity_covariance[0] = -1.0;  // REP-145: not given
+  EXPECT_FALSE(baseYawRateFromImu(imu, mount));
+  imu.angular_velocity_covariance[0] = 0.0;
+  imu.angular_velocity.y = std::nan("");
+  EXPECT_FALSE(baseYawRateFromImu(imu, mount));
+}
+
+TEST(OdometryTwist, SpeedYawRateAndTheirCovariance) {
+  nav_msgs::Odometry odom;
+  odom.twist.twist.linear.x = 0.5;
+  odom.twist.twist.linear.y = 0.2;  // lateral: not a state
+  odom.twist.twist.angular.z = -0.1;
+  odom.twist.covariance[0] = 0.01;
+  odom.twist.covariance[5] = 0.001;
+  odom.twist.covariance[30] = 0.001;
+  odom.twist.covariance[35] = 0.04;
+  const auto m = bodyTwistFromOdometry(odom);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_DOUBLE_EQ(m->twist(0), 0.5);
+  EXPECT_DOUBLE_EQ(m->twist(1), -0.1);
+  EXPECT_DOUBLE_EQ(m->covariance(0, 0), 0.01);
+  EXPECT_DOUBLE_EQ(m->covariance(0, 1), 0.001);
+  EXPECT_DOUBLE_EQ(m->covariance(1, 1), 0.04);
+  odom.twist.twist.angular.z = std::nan("");
+  EXPECT_FALSE(bodyTwistFromOdometry(odom));
+}
+
 TEST(PoseMessages, PlanarPartAndItsCovariance) {
   geometry_msgs::PoseWithCovariance p;
   p.pose.position.x = 3.0;

@@ -6,24 +6,23 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace fusion_nodes {
 namespace {
 namespace fc = fusion_core::state;
 
-FilterSpec spec(const std::string& name, MeasurementModel model,
-                ExchangedLayout layout = ExchangedLayout::kThesisShared) {
-  FilterSpec s;
+fc::NodeSpec spec(const std::string& name, const std::string& model,
+                  fc::LayoutId layout = fc::LayoutId::kThesisShared) {
+  fc::NodeSpec s;
   s.name = name;
-  s.model = model;
+  s.measurement = fc::parseMeasurementModel(model);
   s.layout = layout;
   s.process.noise_scaling = fc::NoiseScaling::kDt;
   s.process_noise = {{"x", 0.01}, {"y", 0.01}, {"theta", 0.001}};
-  s.measurement_variance.assign(static_cast<std::size_t>(measurementDim(model)), 0.01);
+  s.variance.assign(static_cast<std::size_t>(fc::measurementDim(s.measurement)), 0.01);
   s.initial_pose = Eigen::Vector3d(1.0, 2.0, 0.3);
   s.initial_covariance = Eigen::Vector3d(0.5, 0.5, 0.1).asDiagonal();
-  s.augmented_variance = 0.5;
+  s.default_variance = 0.5;
   return s;
 }
 
@@ -40,9 +39,10 @@ fc::SensorReading reading(double stamp, std::initializer_list<double> z) {
 // reading's stamp must end where the sender's own update ended: the message carries the
 // information exactly (X, Y, H, reference), in either layout.
 TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
-  for (ExchangedLayout layout : {ExchangedLayout::kThesisShared, ExchangedLayout::kCommon}) {
-    auto beacons = makeStateFilter(spec("beacons", MeasurementModel::kPose, layout));
-    auto imu = makeStateFilter(spec("imu", MeasurementModel::kYaw, layout));
+  for (fc::LayoutId layout :
+       {fc::LayoutId::kThesisShared, fc::LayoutId::kCommon, fc::LayoutId::kVelocity}) {
+    auto beacons = makeStateFilter(spec("beacons", "pose", layout));
+    auto imu = makeStateFilter(spec("imu", "yaw", layout));
     beacons->reset(10.0);
     imu->reset(10.0);
     fusion_msgs::InformationContribution msg;
@@ -51,12 +51,12 @@ TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
               fc::ObservationOutcome::kValidated);
     ASSERT_TRUE(send);
     EXPECT_EQ(msg.sender, "beacons");
-    EXPECT_EQ(msg.layout, layoutName(layout));
+    EXPECT_EQ(msg.layout, fc::layoutName(layout));
     EXPECT_EQ(msg.state_dim, beacons->exchangedDim());
     ASSERT_EQ(msg.reference.size(), static_cast<std::size_t>(beacons->exchangedDim()));
     EXPECT_DOUBLE_EQ(msg.reference[0], 1.0);  // the sender's prior
 
-    ASSERT_EQ(imu->receive(msg), ReceiveOutcome::kQueued);
+    ASSERT_EQ(imu->receive(msg, 10.0), ReceiveOutcome::kQueued);
     imu->assimilate();
     const auto a = beacons->estimate();
     const auto b = imu->estimate();
@@ -74,18 +74,18 @@ TEST(StateFilter, APeersAssimilationThroughTheMessageEqualsTheSendersUpdate) {
 }
 
 TEST(StateFilter, AContributionOfAnotherLayoutIsRefusedAndCounted) {
-  auto shared = makeStateFilter(spec("beacons", MeasurementModel::kPose));
-  auto common = makeStateFilter(spec("imu", MeasurementModel::kYaw, ExchangedLayout::kCommon));
+  auto shared = makeStateFilter(spec("beacons", "pose"));
+  auto common = makeStateFilter(spec("imu", "yaw", fc::LayoutId::kCommon));
   shared->reset(1.0);
   common->reset(1.0);
   fusion_msgs::InformationContribution msg;
   bool send = false;
   common->observe(reading(1.0, {0.31}), &msg, &send);
   ASSERT_TRUE(send);
-  EXPECT_EQ(shared->receive(msg), ReceiveOutcome::kWrongLayout);
+  EXPECT_EQ(shared->receive(msg, 1.0), ReceiveOutcome::kWrongLayout);
   // Same name but the wrong dimension is refused too.
-  msg.layout = layoutName(ExchangedLayout::kThesisShared);
-  EXPECT_EQ(shared->receive(msg), ReceiveOutcome::kWrongLayout);
+  msg.layout = fc::layoutName(fc::LayoutId::kThesisShared);
+  EXPECT_EQ(shared->receive(msg, 1.0), ReceiveOutcome::kWrongLayout);
   const auto peers = shared->peers();
   ASSERT_EQ(peers.size(), 1u);
   EXPECT_EQ(peers[0].wrong_layout, 2u);
@@ -93,38 +93,47 @@ TEST(StateFilter, AContributionOfAnotherLayoutIsRefusedAndCounted) {
 }
 
 TEST(StateFilter, MalformedOwnAndSurplusSendersAreRefused) {
-  auto beacons = makeStateFilter(spec("beacons", MeasurementModel::kPose));
-  auto odometry = makeStateFilter(spec("odometry", MeasurementModel::kOdometer));
+  auto beacons = makeStateFilter(spec("beacons", "pose"));
+  auto odometry = makeStateFilter(spec("odometry", "odometer"));
   beacons->reset(1.0);
   odometry->reset(1.0);
   fusion_msgs::InformationContribution msg;
   bool send = false;
   beacons->observe(reading(1.0, {1.0, 2.0, 0.3}), &msg, &send);
   ASSERT_TRUE(send);
-  EXPECT_EQ(beacons->receive(msg), ReceiveOutcome::kOwn);
+  EXPECT_EQ(beacons->receive(msg, 1.0), ReceiveOutcome::kOwn);
 
   auto bad = msg;
   bad.observation_matrix.pop_back();
-  EXPECT_EQ(odometry->receive(bad), ReceiveOutcome::kMalformed);
+  EXPECT_EQ(odometry->receive(bad, 1.0), ReceiveOutcome::kMalformed);
   bad = msg;
   bad.information_vector[0] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(odometry->receive(bad), ReceiveOutcome::kMalformed);
+  EXPECT_EQ(odometry->receive(bad, 1.0), ReceiveOutcome::kMalformed);
   bad = msg;
   bad.measurement_dim = 0;
-  EXPECT_EQ(odometry->receive(bad), ReceiveOutcome::kMalformed);
+  EXPECT_EQ(odometry->receive(bad, 1.0), ReceiveOutcome::kMalformed);
   EXPECT_EQ(odometry->peers()[0].malformed, 3u);
 
-  // fusion_core counts pairs in fixed arrays: 7 peers at most; beacons is one already.
-  for (int i = 0; i < 6; ++i) {
+  bad = msg;
+  bad.sender.clear();
+  EXPECT_EQ(odometry->receive(bad, 1.0), ReceiveOutcome::kMalformed);
+
+  // Any number of peers, each accounted by name.
+  for (int i = 0; i < 20; ++i) {
     msg.sender = "peer" + std::to_string(i);
-    EXPECT_EQ(odometry->receive(msg), ReceiveOutcome::kQueued) << i;
+    EXPECT_EQ(odometry->receive(msg, 1.0), ReceiveOutcome::kQueued) << i;
   }
-  msg.sender = "one_too_many";
-  EXPECT_EQ(odometry->receive(msg), ReceiveOutcome::kTooManyPeers);
+  odometry->assimilate();
+  EXPECT_EQ(odometry->peers().size(), 21u);  // beacons and 20 peers
+  // A contribution stamped beyond the receiver's clock + future_tolerance is refused.
+  msg.sender = "peer0";
+  msg.header.stamp.fromSec(1.0 + odometry->spec().options.future_tolerance + 1.0);
+  EXPECT_EQ(odometry->receive(msg, 1.0), ReceiveOutcome::kFuture);
+  EXPECT_EQ(odometry->stats().future, 1u);
 }
 
 TEST(StateFilter, AReadingFarFromThePredictionIsRejectedAndNotSent) {
-  auto beacons = makeStateFilter(spec("beacons", MeasurementModel::kPose));
+  auto beacons = makeStateFilter(spec("beacons", "pose"));
   beacons->reset(1.0);
   fusion_msgs::InformationContribution msg;
   bool send = true;
@@ -135,16 +144,17 @@ TEST(StateFilter, AReadingFarFromThePredictionIsRejectedAndNotSent) {
 }
 
 TEST(StateFilter, BeaconRangesLocaliseFromTheirGeometry) {
-  FilterSpec s = spec("beacons", MeasurementModel::kBeaconRanges);
-  s.beacon_geometry.receivers = {Eigen::Vector2d(0.0, 0.3), Eigen::Vector2d(0.0, -0.3)};
-  s.beacon_geometry.emitters = {Eigen::Vector2d(0.3, 7.7), Eigen::Vector2d(11.7, 0.3)};
-  s.beacon_geometry.height = 0.75;
-  s.measurement_variance = {0.0004, 0.0004, 0.0004, 0.0004};
+  fc::NodeSpec s = spec("beacons", "beacon_ranges");
+  fc::BeaconGeometry& geometry = s.measurement.beacons;
+  geometry.receivers = {Eigen::Vector2d(0.0, 0.3), Eigen::Vector2d(0.0, -0.3)};
+  geometry.emitters = {Eigen::Vector2d(0.3, 7.7), Eigen::Vector2d(11.7, 0.3)};
+  geometry.height = 0.75;
+  s.variance = {0.0004, 0.0004, 0.0004, 0.0004};
   auto filter = makeStateFilter(s);
   filter->reset(0.0);
   const Eigen::Vector3d truth(1.5, 1.7, 0.25);  // 0.5 m and 3 deg from the prior
   fc::BeaconRangeObservation<fc::SharedLayout> model;
-  model.geometry = s.beacon_geometry;
+  model.geometry = geometry;
   fc::StateVector<6> x = fc::StateVector<6>::Zero();
   x.head<3>() = truth;
   fc::Measurement<4> h;
@@ -161,31 +171,66 @@ TEST(StateFilter, BeaconRangesLocaliseFromTheirGeometry) {
 }
 
 TEST(StateFilter, SpecErrorsNameTheProblem) {
-  FilterSpec s = spec("compass", MeasurementModel::kCompass);
-  s.measurement_variance = {0.01, 0.01};
-  EXPECT_THROW(makeStateFilter(s), std::invalid_argument);
-  s.measurement_variance = {0.0};
-  EXPECT_THROW(makeStateFilter(s), std::invalid_argument);
-  s = spec("compass", MeasurementModel::kCompass);
+  fc::NodeSpec s = spec("compass", "compass");
+  s.variance = {0.01, 0.01};
+  EXPECT_THROW(makeStateFilter(s), fc::ConfigError);
+  s.variance = {0.0};
+  EXPECT_THROW(makeStateFilter(s), fc::ConfigError);
+  s = spec("compass", "compass");
   s.initial_covariance(0, 0) = -1.0;
-  EXPECT_THROW(makeStateFilter(s), std::invalid_argument);
-  EXPECT_THROW(parseMeasurementModel("sonar"), std::invalid_argument);
-  EXPECT_THROW(parseExchangedLayout("shared"), std::invalid_argument);
-  EXPECT_EQ(parseMeasurementModel("beacon_ranges"), MeasurementModel::kBeaconRanges);
-  EXPECT_EQ(std::string(modelName(MeasurementModel::kOdometer)), "odometer");
+  EXPECT_THROW(makeStateFilter(s), fc::ConfigError);
+  // The thesis's compass has its lag state only in the thesis's layouts; a rate is a state
+  // of the velocity layout only.
+  EXPECT_THROW(makeStateFilter(spec("compass", "compass", fc::LayoutId::kVelocity)),
+               fc::ConfigError);
+  EXPECT_THROW(makeStateFilter(spec("gyro", "yaw_rate", fc::LayoutId::kCommon)), fc::ConfigError);
+  s = spec("gnss", "gnss", fc::LayoutId::kVelocity);
+  s.covariance.floor_variance = Eigen::Vector3d(1.0, 1.0, 1.0);  // three values for z of two
+  EXPECT_THROW(makeStateFilter(s), fc::ConfigError);
+  EXPECT_THROW(fc::parseMeasurementModel("sonar"), fc::ConfigError);
+  EXPECT_THROW(fc::parseExchangedLayout("shared"), fc::ConfigError);
+  EXPECT_EQ(fc::parseMeasurementModel("beacon_ranges").kind, fc::MeasurementKind::kBeaconRanges);
+  EXPECT_EQ(fc::measurementModelName(fc::parseMeasurementModel("odometer")), "odometer");
+  EXPECT_EQ(fc::measurementModelName(fc::parseMeasurementModel("position")), "position");
 }
 
-TEST(StateFilter, LayoutsCarryTheirAugmentedStates) {
-  auto compass =
-      makeStateFilter(spec("compass", MeasurementModel::kCompass, ExchangedLayout::kCommon));
-  const auto names = compass->stateNames();
-  ASSERT_EQ(names.size(), 4u);
-  EXPECT_EQ(names[3], "theta_c");
-  EXPECT_DOUBLE_EQ(compass->state()(3), 0.3);  // the lag starts at the initial heading
-  EXPECT_EQ(compass->exchangedDim(), 3);
-  auto shared = makeStateFilter(spec("odometry", MeasurementModel::kOdometer));
-  EXPECT_EQ(shared->stateNames().size(), 6u);
-  EXPECT_EQ(shared->exchangedDim(), 6);
+// A robot whose odometry gives a twist: the velocity layout measures it; a yaw rate alone
+// updates omega; the reading's own covariance decides its weight when the node says so.
+TEST(StateFilter, VelocityLayoutFusesTwistAndReadingCovariance) {
+  fc::NodeSpec odom_spec = spec("odom", "body_velocity", fc::LayoutId::kVelocity);
+  odom_spec.covariance.source = fc::CovarianceSource::kReading;
+  auto odom = makeStateFilter(odom_spec);
+  auto gyro = makeStateFilter(spec("gyro", "yaw_rate", fc::LayoutId::kVelocity));
+  odom->reset(0.0);
+  gyro->reset(0.0);
+  EXPECT_EQ(odom->exchangedDim(), 5);
+  EXPECT_EQ(odom->stateNames().back(), "omega");
+  fusion_msgs::InformationContribution msg;
+  bool send = false;
+  fc::SensorReading r = reading(0.1, {0.5, 0.1});
+  r.R = Eigen::Vector2d(1e-4, 1e-4).asDiagonal();
+  ASSERT_EQ(odom->observe(r, &msg, &send), fc::ObservationOutcome::kValidated);
+  ASSERT_TRUE(send);
+  EXPECT_EQ(msg.layout, "velocity");
+  EXPECT_NEAR(odom->state()(3), 0.5, 0.01);  // precise reading: v follows it
+  ASSERT_EQ(gyro->receive(msg, 0.1), ReceiveOutcome::kQueued);
+  gyro->assimilate();
+  EXPECT_NEAR(gyro->state()(3), 0.5, 0.01);
+
+  // The same reading with a vague covariance moves v much less.
+  auto vague = makeStateFilter(odom_spec);
+  vague->reset(0.0);
+  r.R = Eigen::Vector2d(10.0, 10.0).asDiagonal();
+  vague->observe(r, &msg, &send);
+  EXPECT_LT(vague->state()(3), 0.1);
+  // A covariance that is not one is rejected, never used.
+  r.R(0, 0) = -1.0;
+  EXPECT_EQ(vague->observe(reading(0.2, {0.5, 0.1}), &msg, &send),
+            fc::ObservationOutcome::kValidated);  // no R: the fixed one (counted)
+  r.stamp = 0.3;
+  EXPECT_EQ(vague->observe(r, &msg, &send), fc::ObservationOutcome::kInvalid);
+  EXPECT_EQ(vague->stats().bad_covariance, 1u);
+  EXPECT_EQ(vague->stats().noise_fallback, 1u);
 }
 
 TEST(CovarianceHealth, DetectsNonFiniteAndIndefinite) {

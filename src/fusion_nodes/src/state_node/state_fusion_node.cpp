@@ -43,11 +43,10 @@ StateFusionNode::StateFusionNode(ros::NodeHandle nh, ros::NodeHandle pnh, const 
   }
   ros::NodeHandle sensor_pnh(pnh, "sensor");
   sensor_->initialize(name_, nh, sensor_pnh, this);
-  params_.filter.model = sensor_->model();
-  params_.filter.beacon_geometry = sensor_->beaconGeometry();
+  params_.filter.measurement = sensor_->model();
   try {
-    checkFilterSpec(params_.filter);
-  } catch (const std::invalid_argument& e) {
+    fc::checkNodeSpec(params_.filter);
+  } catch (const fc::ConfigError& e) {
     throw std::runtime_error("node " + pnh.getNamespace() + ": " + e.what());
   }
   buildFilter(params_.filter.initial_pose, params_.filter.initial_covariance,
@@ -90,7 +89,7 @@ StateFusionNode::~StateFusionNode() = default;
 
 void StateFusionNode::buildFilter(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance,
                                   double stamp) {
-  FilterSpec spec = params_.filter;
+  fc::NodeSpec spec = params_.filter;
   spec.initial_pose = pose;
   spec.initial_covariance = covariance;
   filter_ = makeStateFilter(spec);
@@ -150,6 +149,7 @@ void StateFusionNode::offer(const StateReading& reading) {
   r.stamp = reading.stamp;
   r.request_stamp = reading.request_stamp;
   r.z = reading.z;
+  r.R = reading.covariance;
   fusion_msgs::InformationContribution msg;
   bool send = false;
   const auto outcome = filter_->observe(r, &msg, &send);
@@ -174,7 +174,7 @@ void StateFusionNode::onContribution(const fusion_msgs::InformationContribution:
     return;
   }
   startClockIfNeeded(msg->header.stamp.toSec());
-  switch (filter_->receive(*msg)) {
+  switch (filter_->receive(*msg, ros::Time::now().toSec())) {
     case ReceiveOutcome::kQueued:
       last_peer_ = ros::Time::now().toSec();
       break;
@@ -184,13 +184,13 @@ void StateFusionNode::onContribution(const fusion_msgs::InformationContribution:
                         "%s: contribution from '%s' with layout '%s' (n = %d) refused: "
                         "this node exchanges '%s' (n = %d)",
                         name_.c_str(), msg->sender.c_str(), msg->layout.c_str(), msg->state_dim,
-                        layoutName(params_.filter.layout), filter_->exchangedDim());
+                        fc::layoutName(params_.filter.layout), filter_->exchangedDim());
       break;
     case ReceiveOutcome::kMalformed:
       ++counts_.malformed;
       break;
-    case ReceiveOutcome::kTooManyPeers:
-      ++counts_.too_many_peers;
+    case ReceiveOutcome::kFuture:
+      ++counts_.future;
       break;
     case ReceiveOutcome::kOverflow:
       ++counts_.overflow;
@@ -407,8 +407,8 @@ void StateFusionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   last_delivered_ = sensor_->delivered();
   last_sent_ = counts_.sent;
   status.add("sensor", params_.sensor_type);
-  status.add("model", modelName(params_.filter.model));
-  status.add("layout", layoutName(params_.filter.layout));
+  status.add("model", fc::measurementModelName(params_.filter.measurement));
+  status.add("layout", fc::layoutName(params_.filter.layout));
   status.add("life cycle", lifecycle.message);
   status.add("readings received", lifecycle.measurements);
   status.add("readings fused", sensor_->delivered());
@@ -421,7 +421,7 @@ void StateFusionNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat
   status.add("contributions sent", counts_.sent);
   status.add("peer contributions: wrong layout", counts_.wrong_layout);
   status.add("peer contributions: malformed", counts_.malformed);
-  status.add("peer contributions: too many peers", counts_.too_many_peers);
+  status.add("peer contributions: future stamp", counts_.future);
   status.add("peer contributions: queue overflow", counts_.overflow);
   status.add("dropped: incoming link down", counts_.dropped_link_in);
   status.add("dropped: outgoing link down", counts_.dropped_link_out);

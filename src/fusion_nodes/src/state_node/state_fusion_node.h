@@ -52,7 +52,7 @@ class StateFusionNode : public SensorHost {
   struct Counts {
     std::uint64_t sent = 0;
     std::uint64_t own_outcomes[5] = {};  // by fusion_core::state::ObservationOutcome
-    std::uint64_t wrong_layout = 0, malformed = 0, too_many_peers = 0, overflow = 0;
+    std::uint64_t wrong_layout = 0, malformed = 0, future = 0, overflow = 0;
     std::uint64_t dropped_link_in = 0, dropped_link_out = 0, dropped_removed = 0;
     std::uint64_t controls = 0, bad_controls = 0;
     std::uint64_t pose_resets = 0, filter_resets = 0;

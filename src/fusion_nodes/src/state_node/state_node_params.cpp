@@ -1,5 +1,7 @@
 #include "state_node_params.h"
 
+#include "fusion_nodes/state/logical_sensor.h"
+
 #include <XmlRpcValue.h>
 #include <fusion_core/state/state_fusion_config.h>
 #include <yaml-cpp/yaml.h>
@@ -30,37 +32,19 @@ double number(XmlRpc::XmlRpcValue& v) {
   throw std::runtime_error("not a number");
 }
 
-std::vector<double> numbers(const ros::NodeHandle& pnh, const std::string& key, std::size_t size,
-                            bool required, std::vector<double> fallback) {
-  XmlRpc::XmlRpcValue list;
-  if (!pnh.getParam(key, list)) {
-    if (required) fail(pnh, key, "is required");
-    return fallback;
-  }
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray ||
-      (size > 0 && static_cast<std::size_t>(list.size()) != size)) {
-    fail(pnh, key, "must be a list of " + std::to_string(size) + " numbers");
-  }
-  std::vector<double> out;
-  try {
-    for (int i = 0; i < list.size(); ++i) out.push_back(number(list[i]));
-  } catch (const std::exception&) {
-    fail(pnh, key, "must hold numbers only");
-  }
-  return out;
-}
-
 std::map<std::string, double> noiseEntries(const ros::NodeHandle& pnh, const std::string& key) {
   XmlRpc::XmlRpcValue map;
   std::map<std::string, double> out;
   if (!pnh.getParam(key, map)) return out;
   if (map.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    fail(pnh, key, "must map state names (x, y, theta, theta_c, x_e, y_e) to numbers");
+    fail(pnh, key, "must map state names (x, y, theta, theta_c, x_e, y_e, v, omega) to numbers");
   }
-  static const std::vector<std::string> kStates{"x", "y", "theta", "theta_c", "x_e", "y_e"};
+  static const std::vector<std::string> kStates{"x",   "y",   "theta", "theta_c",
+                                                "x_e", "y_e", "v",     "omega"};
   for (auto& entry : map) {
     if (std::find(kStates.begin(), kStates.end(), entry.first) == kStates.end()) {
-      fail(pnh, key + "/" + entry.first, "is not a state (x, y, theta, theta_c, x_e, y_e)");
+      fail(pnh, key + "/" + entry.first,
+           "is not a state (x, y, theta, theta_c, x_e, y_e, v, omega)");
     }
     try {
       out[entry.first] = number(entry.second);
@@ -90,19 +74,35 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   } catch (const std::exception& e) {
     throw std::runtime_error(filter_config + ": " + e.what());
   }
-  FilterSpec& f = p.filter;
+  fusion_core::state::NodeSpec& f = p.filter;
   f.name = name;
   f.process = core.process;
   f.options = core.node;
   p.cycle_period = core.listen_window;
   try {
-    f.layout = parseExchangedLayout(pnh.param<std::string>("layout", "thesis_shared"));
-  } catch (const std::invalid_argument& e) {
+    f.layout =
+        fusion_core::state::parseExchangedLayout(pnh.param<std::string>("layout", "thesis_shared"));
+  } catch (const fusion_core::state::ConfigError& e) {
     fail(pnh, "layout", e.what());
   }
-  f.measurement_variance = numbers(pnh, "measurement_variance", 0, true, {});
+  f.variance = numberListParam(pnh, "measurement_variance", 0, true, {});
+  const std::string source = pnh.param<std::string>("covariance", "fixed");
+  if (source == "fixed") {
+    f.covariance.source = fusion_core::state::CovarianceSource::kFixed;
+  } else if (source == "reading") {
+    f.covariance.source = fusion_core::state::CovarianceSource::kReading;
+  } else {
+    fail(pnh, "covariance", "must be fixed or reading (got '" + source + "')");
+  }
+  // Sizes are checked against the model once the sensor gives it (checkNodeSpec).
+  const auto vector = [](const std::vector<double>& v) {
+    return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  };
+  f.covariance.override_variance =
+      vector(numberListParam(pnh, "covariance_override", 0, false, {}));
+  f.covariance.floor_variance = vector(numberListParam(pnh, "covariance_floor", 0, false, {}));
   f.process_noise = noiseEntries(pnh, "process_noise");
-  auto pose = numbers(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
+  auto pose = numberListParam(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
   // A simulator world's start (world.yaml: start {x, y, yaw_deg}) instead of initial_pose.
   const std::string start_file = pnh.param<std::string>("start_pose_file", "");
   if (!start_file.empty()) {
@@ -115,10 +115,11 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
            "'" + start_file + "' has no start {x, y, yaw_deg}: " + std::string(e.what()));
     }
   }
-  const auto variance = numbers(pnh, "initial_variance", 3, false, {1000.0, 1000.0, 1000.0});
+  const auto variance =
+      numberListParam(pnh, "initial_variance", 3, false, {1000.0, 1000.0, 1000.0});
   f.initial_pose = Eigen::Vector3d(pose[0], pose[1], pose[2]);
   f.initial_covariance = Eigen::Vector3d(variance[0], variance[1], variance[2]).asDiagonal();
-  f.augmented_variance = positive(pnh, "augmented_variance", 1000.0);
+  f.default_variance = positive(pnh, "augmented_variance", 1000.0);
   f.options.assimilate_peers = pnh.param("assimilate_peers", true);
 
   p.map_frame = pnh.param<std::string>("map_frame", p.map_frame);

@@ -15,7 +15,7 @@ enum class ControlSource { kIncrement, kTwist, kOdometry, kNone };
 struct StateNodeParams {
   std::string sensor_type;  // pluginlib class of the logical sensor (state_sensor_plugins.xml)
   // The filter; its model comes from the sensor once it is initialised.
-  FilterSpec filter;
+  fusion_core::state::NodeSpec filter;
   double cycle_period = 0.05;  // s, listen window: assimilate, then publish the estimate
   std::string map_frame = "map";
   ControlSource control_source = ControlSource::kIncrement;

@@ -1,6 +1,8 @@
 // The driver as a stand-alone node (rosrun robot_driver robot_driver_node).
 #include <ros/ros.h>
 
+#include <cstdio>
+
 #include "driver.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,9 @@ int main(int argc, char** argv) {
     ros::waitForShutdown();
   } catch (const std::exception& e) {
     ROS_FATAL("%s", e.what());
+    // rosconsole loses the last messages of a process that exits at once: a configuration
+    // error must still be seen (as robot_sim's main).
+    std::fprintf(stderr, "%s: %s\n", ros::this_node::getName().c_str(), e.what());
     return 1;
   }
   return 0;

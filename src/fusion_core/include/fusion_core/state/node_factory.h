@@ -35,7 +35,7 @@ struct MeasurementSpec {
   // (speed, yaw rate). z holds the selected components in that order.
   unsigned components = kPoseXYYaw;
   Eigen::Vector2d lever_arm = Eigen::Vector2d::Zero();  // GNSS antenna in base_link, m
-  BeaconGeometry beacons;                                // kBeaconRanges
+  BeaconGeometry beacons;                               // kBeaconRanges
 };
 
 // The model names of the configuration: compass, yaw, position (x, y), pose (x, y, yaw),
@@ -60,7 +60,7 @@ struct NodeSpec {
   std::map<std::string, double> process_noise;  // W by state name; absent states: 0
   std::vector<double> variance;                 // the fixed R's diagonal, measurementDim values
   CovariancePolicy covariance;                  // fixed R or the reading's own, override, floor
-  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();  // x, y, theta
+  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();                     // x, y, theta
   Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity() * 1000.0;  // of the pose
   std::map<std::string, double> initial_variance;  // P(0) of the other states by name
   double default_variance = 1000.0;                // P(0) of the states not named there

@@ -36,8 +36,8 @@ struct StateReading {
   double stamp = 0.0;  // s, when the physical sensor observed
   double request_stamp = std::numeric_limits<double>::quiet_NaN();  // polled sensors only
   fusion_core::state::MeasurementVector z;
-  // The message's own covariance of z (empty when it has none). fusion_core's local node uses
-  // the fixed R of the configuration (measurement_variance); this is kept for diagnostics.
+  // The message's own covariance of z (empty when it has none), used when the node's
+  // `covariance` parameter is `reading` (otherwise the fixed measurement_variance).
   fusion_core::state::MeasurementMatrix covariance;
 };
 
@@ -66,10 +66,9 @@ class LogicalSensor {
   void initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
                   SensorHost* host);
 
-  // The measurement model of the readings; fixed once initialised.
-  virtual MeasurementModel model() const = 0;
-  // kBeaconRanges: the receivers and emitters (the plugin reads them at initialisation).
-  virtual fusion_core::state::BeaconGeometry beaconGeometry() const { return {}; }
+  // The measurement model of the readings (with the beacons' geometry, a GNSS lever arm);
+  // fixed once initialised.
+  virtual fusion_core::state::MeasurementSpec model() const = 0;
 
   void annul();
   void restore();
@@ -131,6 +130,11 @@ std::string robotTopic(const ros::NodeHandle& fusion_nh, const std::string& topi
 
 // Reads a non-negative number parameter; throws std::runtime_error naming it.
 double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback);
+// Reads a list of numbers (`size` of them unless 0); throws std::runtime_error naming it when
+// it is missing and required, not a list, of another size or holds a non-number.
+std::vector<double> numberListParam(const ros::NodeHandle& pnh, const std::string& key,
+                                    std::size_t size, bool required,
+                                    const std::vector<double>& fallback);
 // Reads a required string parameter.
 std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key);
 

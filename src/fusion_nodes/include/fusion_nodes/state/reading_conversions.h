@@ -32,6 +32,26 @@ std::optional<double> baseYawFromImu(const sensor_msgs::Imu& imu, const tf2::Qua
 // The yaw variance of an IMU's orientation covariance (rad^2), NaN if it gives none.
 double imuYawVariance(const sensor_msgs::Imu& imu);
 
+// Yaw rate of the robot (rad/s, about base_link's z) from an IMU's angular velocity, rotated
+// from the IMU's mount into base_link, with its variance (NaN if the message gives none).
+// Nothing if the message has no angular velocity (angular_velocity_covariance[0] == -1) or it
+// is not finite.
+struct YawRateMeasurement {
+  double rate = 0.0;
+  double variance = 0.0;
+};
+std::optional<YawRateMeasurement> baseYawRateFromImu(const sensor_msgs::Imu& imu,
+                                                     const tf2::Quaternion& mount);
+
+// Forward speed (twist.linear.x, m/s) and yaw rate (twist.angular.z, rad/s) of a
+// nav_msgs/Odometry twist (in its child frame, the robot's base) with their 2x2 covariance
+// (rows 0 and 5 of the message's 6x6). Nothing if not finite.
+struct BodyTwistMeasurement {
+  Eigen::Vector2d twist = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+};
+std::optional<BodyTwistMeasurement> bodyTwistFromOdometry(const nav_msgs::Odometry& odometry);
+
 // (x, y, theta) and its 3x3 covariance from a pose message (z, roll, pitch ignored).
 struct PlanarMeasurement {
   Eigen::Vector3d pose = Eigen::Vector3d::Zero();
