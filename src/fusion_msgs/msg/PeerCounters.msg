@@ -11,3 +11,5 @@ uint32 obsolete          # older than the receiver's last update - epsilon
 uint32 overflow          # dropped: the receiver's queue was full
 uint32 untestable        # Rao's S singular (also counted in validated or rejected)
 uint32 wrong_layout      # another state layout or dimension (not passed to the filter)
+uint32 future            # stamped later than the receiver's clock + tolerance (not passed)
+uint32 duplicate         # the same slot and stamp received again (not passed)

@@ -504,6 +504,16 @@ TEST(LocalFilterNode, OtherLayoutsAndFutureStampsAreRejectedAndCounted) {
   c.stamp = 10.0 + config.node.future_tolerance - 0.01;
   EXPECT_TRUE(node->receive(c));
   EXPECT_EQ(node->counters("odometer").received, 3u);
+  // Received twice (a duplicated message): dropped and counted; the next slot is taken.
+  EXPECT_FALSE(node->receive(c));
+  EXPECT_EQ(node->counters("odometer").duplicate, 1u);
+  c.slot += 1;
+  EXPECT_TRUE(node->receive(c));
+  // A sender that restarted reuses a slot with a new stamp: not a duplicate.
+  c.slot -= 1;
+  c.stamp -= 0.005;
+  EXPECT_TRUE(node->receive(c));
+  EXPECT_EQ(node->counters("odometer").duplicate, 1u);
 }
 
 TEST(LocalFilterNode, AFailedFactorisationIsDiagnosedNeverANan) {

@@ -11,6 +11,7 @@
 #include "fusion_core/state/state_types.h"
 #include "fusion_core/state/vehicle_model.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -74,7 +75,8 @@ const char* numericalFailureName(NumericalFailure failure);
 
 // Per ordered pair (this receiver, a sender): the columns of the thesis's tables 3-2/3-3.
 // Every received contribution ends in exactly one of validated / rejected / obsolete /
-// overflow, or is still pending; not received = sender's slots - received.
+// overflow / layout_mismatch / future / duplicate, or is still pending; not received =
+// sender's slots - received.
 struct PeerCounters {
   std::uint32_t received = 0;
   std::uint32_t validated = 0;
@@ -84,6 +86,7 @@ struct PeerCounters {
   std::uint32_t untestable = 0;       // Rao's S singular (also counted in validated or rejected)
   std::uint32_t layout_mismatch = 0;  // another state layout: dropped at receive()
   std::uint32_t future = 0;           // stamped beyond the clock + future_tolerance: dropped
+  std::uint32_t duplicate = 0;        // the same slot and stamp received again: dropped
   std::uint32_t malformed = 0;        // H Y H^T not positive definite (also in rejected)
   std::uint32_t slots_seen = 0;       // highest sender slot seen + 1
   std::uint32_t notReceived(std::uint32_t sender_slots) const {
@@ -211,6 +214,24 @@ class FusionNode {
     PeerName name;
     int id = -1;
     PeerCounters counters;
+    // The last contributions' (slot, stamp), to recognise one received twice (a duplicated
+    // message, a replayed bag). A sender that restarts reuses slots with new stamps.
+    static constexpr std::size_t kRecent = 8;
+    std::array<std::uint32_t, kRecent> recent_slot{};
+    std::array<double, kRecent> recent_stamp{};
+    std::size_t recent_count = 0;
+
+    // True if (slot, stamp) was seen; otherwise remembers it.
+    bool seenBefore(std::uint32_t slot, double stamp) {
+      const std::size_t n = std::min(recent_count, kRecent);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (recent_slot[i] == slot && recent_stamp[i] == stamp) return true;
+      }
+      recent_slot[recent_count % kRecent] = slot;
+      recent_stamp[recent_count % kRecent] = stamp;
+      ++recent_count;
+      return false;
+    }
   };
 
   void noteSlot(std::uint32_t slot) {

@@ -220,6 +220,10 @@ class LocalFilterNode final : public FusionNode<K> {
       ++this->stats_.future;
       return false;
     }
+    if (this->peers_[peer].seenBefore(c.slot, c.stamp)) {
+      ++counters.duplicate;
+      return false;
+    }
     if (queue_size_ == kQueueCapacity) {
       ++counters.overflow;
       return false;
