@@ -370,6 +370,8 @@ fusion_msgs::NodeAccounting StateFusionNode::accounting(const ros::Time& now) co
     c.overflow = p.counters.overflow;
     c.untestable = p.counters.untestable;
     c.wrong_layout = p.wrong_layout;
+    c.future = p.counters.future;
+    c.duplicate = p.counters.duplicate;
     a.peers.push_back(c);
   }
   return a;
