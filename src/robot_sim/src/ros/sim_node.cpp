@@ -92,6 +92,43 @@ bool handOffCompass(emu::BoardEmulators& emulators, double timeout, bool announc
   return waitUntilRead(emulators, emu::Board::kCompass, deadline) && announced;
 }
 
+// Optional parameters: absent keeps `value`; a value of another type is an error naming it.
+void strictBool(const ros::NodeHandle& pnh, const std::string& name, bool& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+    throw std::runtime_error("parameter ~" + name + " must be true or false");
+  value = static_cast<bool>(v);
+}
+
+void strictNumber(const ros::NodeHandle& pnh, const std::string& name, double& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    value = static_cast<int>(v);
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    value = static_cast<double>(v);
+  } else {
+    throw std::runtime_error("parameter ~" + name + " must be a number");
+  }
+}
+
+void strictInt(const ros::NodeHandle& pnh, const std::string& name, int& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
+    throw std::runtime_error("parameter ~" + name + " must be an integer");
+  value = static_cast<int>(v);
+}
+
+void strictString(const ros::NodeHandle& pnh, const std::string& name, std::string& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+    throw std::runtime_error("parameter ~" + name + " must be a string");
+  value = static_cast<std::string>(v);
+}
+
 // sim.yaml's node section, then the node's private parameters on top.
 NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& pnh) {
   NodeOptions o;
@@ -106,12 +143,12 @@ NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& p
     o.device_dir = node.get<std::string>("device_dir", o.device_dir);
     o.compass_handoff = node.number("compass_handoff", o.compass_handoff, 0.0, 1.0);
   }
-  pnh.param("output", o.output, o.output);
-  pnh.param("real_time_factor", o.real_time_factor, o.real_time_factor);
-  pnh.param("clock_step", o.clock_step, o.clock_step);
-  pnh.param("duration", o.duration, o.duration);
-  pnh.param("device_dir", o.device_dir, o.device_dir);
-  pnh.param("compass_handoff", o.compass_handoff, o.compass_handoff);
+  strictString(pnh, "output", o.output);
+  strictNumber(pnh, "real_time_factor", o.real_time_factor);
+  strictNumber(pnh, "clock_step", o.clock_step);
+  strictNumber(pnh, "duration", o.duration);
+  strictString(pnh, "device_dir", o.device_dir);
+  strictNumber(pnh, "compass_handoff", o.compass_handoff);
   if (o.output != "direct" && o.output != "pty")
     throw std::runtime_error("~output must be direct or pty, not '" + o.output + "'");
   if (!(o.real_time_factor >= 0.0) || !(o.clock_step > 0.0) || !(o.duration >= 0.0) ||
@@ -120,15 +157,6 @@ NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& p
         "~real_time_factor, ~clock_step and ~duration must be >= 0 (step > 0), "
         "~compass_handoff within [0, 1] s");
   return o;
-}
-
-// An optional boolean parameter: absent keeps `value`; anything but true/false is an error.
-void strictBool(const ros::NodeHandle& pnh, const std::string& name, bool& value) {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(name, v)) return;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
-    throw std::runtime_error("parameter ~" + name + " must be true or false");
-  value = static_cast<bool>(v);
 }
 
 std::string required(const ros::NodeHandle& pnh, const std::string& name) {
@@ -143,19 +171,21 @@ int run() {
   const std::string robot_file = required(pnh, "robot_description_file");
   const std::string world_dir = required(pnh, "world");
   std::string config_file, faults_file;
-  pnh.param<std::string>("config", config_file, "");
-  pnh.param<std::string>("faults", faults_file, "");
+  strictString(pnh, "config", config_file);
+  strictString(pnh, "faults", faults_file);
 
   RobotDescription robot = loadRobotDescription(robot_file);
   // As the driver's ~frame_prefix and robot_urdf.py --prefix: every frame and joint name.
-  pnh.param<std::string>("frame_prefix", robot.frame_prefix, "");
+  strictString(pnh, "frame_prefix", robot.frame_prefix);
   SimConfig config =
       config_file.empty() ? defaultSimConfig(robot) : loadSimConfig(config_file, robot);
-  int seed = -1;
-  if (pnh.getParam("seed", seed) && seed >= 0) config.seed = static_cast<uint64_t>(seed);
-  pnh.param("route", config.route_enabled, config.route_enabled);
+  int seed = -1;  // negative: sim.yaml's seed
+  strictInt(pnh, "seed", seed);
+  if (seed >= 0) config.seed = static_cast<uint64_t>(seed);
+  strictBool(pnh, "route", config.route_enabled);
   bool cameras = true;
-  if (pnh.getParam("cameras", cameras) && !cameras) config.cameras.clear();
+  strictBool(pnh, "cameras", cameras);
+  if (!cameras) config.cameras.clear();
   // The generic robot's sensors, on top of sim.yaml's imu.enabled and gnss.enabled.
   strictBool(pnh, "imu", config.imu.enabled);
   strictBool(pnh, "gnss", config.gnss.enabled);
@@ -205,7 +235,7 @@ int run() {
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Paused, the clock stands still: a test subscribes (and waits for the driver) first.
   bool paused = false;
-  pnh.param("paused", paused, paused);
+  strictBool(pnh, "paused", paused);
   ros::ServiceServer pause =
       nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("sim/pause",
                                                                                [&](auto&, auto&) {

@@ -33,7 +33,8 @@ TEST_P(ReadyWorld, LoadsAndIsConsistent) {
   for (const auto& p : w.route.waypoints) EXPECT_FALSE(w.truth.occupied(g.cellAt(p.position)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, ReadyWorld, ::testing::Values("lab", "lab_loop", "corridor", "hall"));
+INSTANTIATE_TEST_SUITE_P(Worlds, ReadyWorld,
+                         ::testing::Values("lab", "lab_loop", "corridor", "hall"));
 
 TEST(WorldDescription, ReportsTheFileAndKeyOfAProblem) {
   const std::string src = testing::sourceDir() + "/worlds/lab";
