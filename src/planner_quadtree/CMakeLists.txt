@@ -2,13 +2,21 @@ cmake_minimum_required(VERSION 3.10)
 project(planner_quadtree)
 include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fusion_project.cmake)
 
-find_package(catkin REQUIRED)
+set(PLANNER_CATKIN_COMPONENTS
+  roscpp nodelet pluginlib actionlib move_base_msgs nav_msgs map_msgs geometry_msgs std_msgs
+  std_srvs visualization_msgs diagnostic_msgs octomap_msgs tf2 tf2_ros tf2_geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS ${PLANNER_CATKIN_COMPONENTS} message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(octomap REQUIRED)
+
+add_message_files(FILES Setpoint.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES planner_quadtree_core
+  CATKIN_DEPENDS ${PLANNER_CATKIN_COMPONENTS} message_runtime
   DEPENDS EIGEN3)
 
 # The planning core is plain C++17 with no ROS includes, one concept per file under
@@ -50,8 +58,43 @@ if(benchmark_FOUND)
   endforeach()
 endif()
 
-install(TARGETS planner_quadtree_core
+# The ROS side (src/ros/): thin shells around the core, as nodelets (the planner with the
+# navigator, and motor control) and as stand-alone nodes running the same classes.
+file(GLOB PLANNER_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+list(FILTER PLANNER_ROS_SOURCES EXCLUDE REGEX "(_test|_node)\\.cpp$")
+add_library(planner_quadtree_nodelets ${PLANNER_ROS_SOURCES})
+target_include_directories(planner_quadtree_nodelets SYSTEM PRIVATE ${catkin_INCLUDE_DIRS}
+  ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(planner_quadtree_nodelets planner_quadtree_core ${catkin_LIBRARIES}
+  ${OCTOMAP_LIBRARIES})
+if(TARGET yaml-cpp::yaml-cpp)
+  target_link_libraries(planner_quadtree_nodelets yaml-cpp::yaml-cpp)
+elseif(TARGET yaml-cpp)
+  target_link_libraries(planner_quadtree_nodelets yaml-cpp)
+else()
+  target_link_libraries(planner_quadtree_nodelets ${YAML_CPP_LIBRARIES})
+endif()
+add_dependencies(planner_quadtree_nodelets ${catkin_EXPORTED_TARGETS}
+  ${PROJECT_NAME}_generate_messages_cpp)
+foreach(_node planner motor_control)
+  add_executable(${_node}_node src/ros/${_node}_node.cpp)
+  target_include_directories(${_node}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${_node}_node planner_quadtree_nodelets)
+endforeach()
+if(CATKIN_ENABLE_TESTING)
+  # The ROS parameter reading, on parameter trees (no master needed).
+  file(GLOB PLANNER_ROS_TESTS CONFIGURE_DEPENDS src/ros/*_test.cpp)
+  fusion_add_gtest(planner_quadtree_ros_test ${PLANNER_ROS_TESTS})
+  target_include_directories(planner_quadtree_ros_test SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(planner_quadtree_ros_test planner_quadtree_nodelets)
+  target_compile_definitions(planner_quadtree_ros_test PRIVATE
+    PLANNER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+endif()
+
+install(TARGETS planner_quadtree_core planner_quadtree_nodelets planner_node motor_control_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/planner_quadtree DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -109,6 +109,12 @@ std::string loadPlannerParameters(const std::string& path, PlannerParameters& ou
   } catch (const YAML::Exception& e) {
     return path + ": " + e.what();
   }
+  return readPlannerParameters(root, path, out);
+}
+
+std::string readPlannerParameters(const YAML::Node& root, const std::string& where,
+                                  PlannerParameters& out) {
+  const std::string& path = where;
   PlannerParameters p;
   const std::vector<Key> table = keys(p);
   std::map<std::string, std::set<std::string>> known;

@@ -8,6 +8,10 @@
 
 #include <string>
 
+namespace YAML {
+class Node;
+}
+
 namespace planner_quadtree {
 
 struct PlannerParameters {
@@ -19,6 +23,9 @@ struct PlannerParameters {
 
 // Empty string, or what is wrong (unreadable file, missing or unknown key, bad value).
 std::string loadPlannerParameters(const std::string& path, PlannerParameters& out);
+// The same from a parsed tree (e.g. the ROS parameter server's); `where` starts each error.
+std::string readPlannerParameters(const YAML::Node& root, const std::string& where,
+                                  PlannerParameters& out);
 std::string validatePlannerParameters(const PlannerParameters& p);
 
 }  // namespace planner_quadtree
