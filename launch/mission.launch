@@ -7,6 +7,10 @@
        world:=lab       the simulated world (robot_sim/worlds: lab, corridor, hall)
        real_time_factor:=R  simulated seconds per wall second (sim)
        environment:=true    run the environment fusion (the fused map; sim and bag)
+       planner:=true  the quadtree planner, navigator and motor control
+                            (planner_quadtree/launch/planner.launch; goals: move_base action,
+                            move_base_simple/goal)
+       route:=true          sim: drive the world's scripted route; false: cmd_vel (the planner)
      scripts/mission.sh ends the mission: after `duration` it calls environment_fusion/save_map
      (map.pgm + map.yaml, map_probability.png + .yaml, map.bt, map.ot, map.png in output_dir) and stops the launch; the recorder's
      own limit (`duration` + record_margin) is only a safety net. -->
@@ -20,6 +24,8 @@
   <arg name="world" default="lab"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="environment" default="true"/>
+  <arg name="planner" default="true"/>
+  <arg name="route" default="true"/>
 
   <!-- Replayed data carries its own clock. -->
   <param name="use_sim_time" value="true" if="$(eval mode == 'bag')"/>
@@ -35,6 +41,10 @@
     <arg name="start_manager" value="false"/>
   </include>
 
+  <include if="$(arg planner)" file="$(find planner_quadtree)/launch/planner.launch">
+    <arg name="start_manager" value="false"/>
+  </include>
+
   <!-- The real robot's boards: the driver in the same nodelet manager (ports: /dev/robot/*). -->
   <include if="$(eval mode == 'hardware')" file="$(dirname)/driver.launch">
     <arg name="start_manager" value="false"/>
@@ -46,6 +56,7 @@
     <arg name="start_manager" value="false"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="route" value="$(arg route)"/>
   </include>
 
   <!-- mission.sh saves the map when the bag has been played, then stops the launch. The

@@ -20,6 +20,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>robot_sim</exec_depend>
+  <exec_depend>planner_quadtree</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -18,6 +18,11 @@ planner:                      # planner_quadtree/Planner: map, goals, paths, nav
     footprint_margin: -0.05   # m added to the robot's half size for the obstacle check along
                               # the path; negative so that a shortest path running along a
                               # grown obstacle's edge is not itself an obstacle (the pose noise)
+    clear_radius: 0.6         # m, unknown cells within this distance of the robot's centre are
+                              # planned as free: the robot stands there, and the fused map leaves
+                              # them unknown (the sonar's 0.3 m dead zone); occupied ones stay,
+                              # except under the robot's own footprint (robot_size_x/y), which is
+                              # always planned free: nothing else can be where the robot is
     obstacle_horizon: 2.0     # m of path ahead checked for obstacles (slow down and stop)
     blocked_replan_period: 2.0  # s between global replans while stopped before an obstacle
     blocked_timeout: 20.0     # s stopped with no path before the goal is aborted

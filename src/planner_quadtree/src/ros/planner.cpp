@@ -77,7 +77,7 @@ void Planner::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 void Planner::onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
   if (!has_map_) return;  // offsets into a map not seen yet
   CellRect changed;
-  const std::string why = applyUpdate(*msg, &grid_, &changed);
+  const std::string why = applyUpdate(*msg, &received_, &changed);
   if (!why.empty()) {
     ++map_messages_refused_;
     last_map_error_ = "map update refused: " + why;
@@ -85,7 +85,7 @@ void Planner::onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
     return;
   }
   last_map_time_ = ros::Time::now();
-  mapChanged(changed);
+  refreshMap();
 }
 
 void Planner::onOctomap(const octomap_msgs::Octomap::ConstPtr& msg) {
@@ -102,14 +102,14 @@ void Planner::onOctomap(const octomap_msgs::Octomap::ConstPtr& msg) {
 
 void Planner::useMap(OccupancyGrid grid) {
   last_map_time_ = ros::Time::now();
-  if (has_map_ && sameGeometry(grid_, grid)) {
-    // The same map again with some cells changed: an incremental update.
-    const CellRect changed = changedCells(grid_, grid);
-    grid_ = std::move(grid);
-    if (!changed.empty()) mapChanged(changed);
+  const bool same = has_map_ && sameGeometry(received_, grid);
+  received_ = std::move(grid);
+  if (same) {
+    refreshMap();  // the same map again with some cells changed: an incremental update
     return;
   }
-  grid_ = std::move(grid);
+  has_map_ = false;
+  refreshMap();
   const std::string why = planner_.setMap(grid_);
   has_map_ = why.empty();
   if (!has_map_) {
@@ -124,6 +124,42 @@ void Planner::useMap(OccupancyGrid grid) {
     const auto pose = robotPose(&pose_error);
     if (pose) planner_.planTo(pose->position(), goal_);
   }
+}
+
+void Planner::refreshMap() {
+  OccupancyGrid next = received_;
+  std::string why;
+  if (const auto pose = robotPose(&why)) {
+    const double r = params_.clear_radius, res = next.resolution;
+    const RoadmapConfig& rc = params_.core.planner.global.roadmap;
+    const Vec2 half = Vec2(rc.robot_size_x, rc.robot_size_y) / 2.0;
+    const int cx = static_cast<int>(std::floor((pose->x - next.origin_x) / res));
+    const int cy = static_cast<int>(std::floor((pose->y - next.origin_y) / res));
+    const int n = static_cast<int>(std::ceil(std::max(r, half.norm()) / res));
+    for (int y = cy - n; y <= cy + n; ++y) {
+      for (int x = cx - n; x <= cx + n; ++x) {
+        if (!next.contains(x, y)) continue;
+        const Vec2 centre = next.toWorld(x + 0.5, y + 0.5);
+        const Vec2 offset = (centre - pose->position()).cwiseAbs();
+        float& v = next.at(x, y);
+        // Under the robot's own footprint nothing else can be (a sonar arc may say so);
+        // around it, what the sonar cannot see stays unknown.
+        const bool under_robot = offset.x() <= half.x() && offset.y() <= half.y();
+        const bool unknown_near =
+            offset.norm() <= r &&
+            classify(v, next.encoding, params_.core.planner.global.quadtree.thresholds) ==
+                CellClass::Unknown;
+        if (under_robot || unknown_near) v = 0.0f;  // free in both encodings
+      }
+    }
+  }
+  if (!has_map_) {
+    grid_ = std::move(next);  // useMap() hands it to the planner
+    return;
+  }
+  const CellRect changed = changedCells(grid_, next);
+  grid_ = std::move(next);
+  if (!changed.empty()) mapChanged(changed);
 }
 
 void Planner::mapChanged(const CellRect& changed) {
@@ -164,8 +200,8 @@ void Planner::onActionGoal() {
 void Planner::onActionPreempt() {
   // A new goal also preempts; onActionGoal takes that one.
   if (action_->isNewGoalAvailable() || !action_->isActive()) return;
-  finish(false, "cancelled");
   action_->setPreempted(move_base_msgs::MoveBaseResult(), "cancelled");
+  finish(false, "cancelled");  // the action is no longer active: only stops
 }
 
 std::string Planner::startGoal(const geometry_msgs::PoseStamped& goal) {
@@ -197,6 +233,7 @@ std::string Planner::startGoal(const geometry_msgs::PoseStamped& goal) {
     if (!robot) why = "no robot pose: " + why;
   }
   if (why.empty()) {
+    if (has_map_) refreshMap();  // the cells around where the robot is now
     const Vec2 g(in_map.pose.position.x, in_map.pose.position.y);
     const Plan plan = planner_.planTo(robot->position(), g);
     if (!plan.ok()) {

@@ -38,6 +38,9 @@ class Planner {
   void onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
   void onOctomap(const octomap_msgs::Octomap::ConstPtr& msg);
   void useMap(OccupancyGrid grid);
+  // The planning map: the received one with the unknown cells around the robot free (the
+  // robot stands there; the sonar's dead zone leaves them unknown), to the planner.
+  void refreshMap();
   void mapChanged(const CellRect& changed);
 
   // Goals. Both sources end in startGoal(); a refused goal gets the reason.
@@ -63,7 +66,8 @@ class Planner {
 
   PathPlanner planner_;
   Navigator navigator_;
-  OccupancyGrid grid_;
+  OccupancyGrid received_;  // the last map as received (plus its updates)
+  OccupancyGrid grid_;      // what the planner has: received_ with the robot's cells cleared
   bool has_map_ = false;
 
   // The active goal (map frame) and where it came from.

@@ -143,6 +143,7 @@ PlannerNodeParams readPlannerNodeParams(const YAML::Node& tree, const std::strin
   p.footprint_margin = r.number("footprint_margin", -0.5 * std::min(p.core.planner.global.roadmap.robot_size_x,
                                                                       p.core.planner.global.roadmap.robot_size_y),
                                 1.0);
+  p.clear_radius = r.number("clear_radius", 0.0, 10.0);
   p.obstacle_horizon = r.number("obstacle_horizon", 0.0, 100.0);
   p.blocked_replan_period = r.number("blocked_replan_period", 0.01, 3600.0);
   p.blocked_timeout = r.number("blocked_timeout", 0.0, 3600.0);

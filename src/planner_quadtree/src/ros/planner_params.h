@@ -28,6 +28,7 @@ struct PlannerNodeParams {
   double navigator_period = 0.2;      // s between setpoints
   double transform_timeout = 0.2;     // s to wait for a goal's or the robot's transform
   double footprint_margin = -0.05;    // m added to the half size for the obstacle check
+  double clear_radius = 0.6;          // m, unknown cells this close to the robot are free
   double obstacle_horizon = 2.0;      // m along the path that the navigator checks
   double blocked_replan_period = 2.0;  // s between global replans while stopped
   double blocked_timeout = 20.0;      // s stopped before an obstacle before aborting

@@ -37,6 +37,7 @@ TEST(PlannerParams, ShippedFilesReadAsTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(p.navigator_period, defaults.navigator_period);
   EXPECT_DOUBLE_EQ(p.transform_timeout, defaults.transform_timeout);
   EXPECT_DOUBLE_EQ(p.footprint_margin, defaults.footprint_margin);
+  EXPECT_DOUBLE_EQ(p.clear_radius, defaults.clear_radius);
   EXPECT_DOUBLE_EQ(p.obstacle_horizon, defaults.obstacle_horizon);
   EXPECT_DOUBLE_EQ(p.blocked_replan_period, defaults.blocked_replan_period);
   EXPECT_DOUBLE_EQ(p.blocked_timeout, defaults.blocked_timeout);
