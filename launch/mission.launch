@@ -7,7 +7,7 @@
        world:=lab       the simulated world (robot_sim/worlds: lab, corridor, hall)
        real_time_factor:=R  simulated seconds per wall second (sim)
        environment:=true    run the environment fusion (the fused map; sim and bag)
-       planner:=true  the quadtree planner, navigator and motor control
+       planner:=true        the quadtree planner, navigator and motor control (sim, hardware)
                             (planner_quadtree/launch/planner.launch; goals: move_base action,
                             move_base_simple/goal)
        route:=true          sim: drive the world's scripted route; false: cmd_vel (the planner)
@@ -41,7 +41,7 @@
     <arg name="start_manager" value="false"/>
   </include>
 
-  <include if="$(arg planner)" file="$(find planner_quadtree)/launch/planner.launch">
+  <include if="$(eval planner and mode != 'bag')" file="$(find planner_quadtree)/launch/planner.launch">
     <arg name="start_manager" value="false"/>
   </include>
 

@@ -65,8 +65,8 @@ std::string applyUpdate(const map_msgs::OccupancyGridUpdate& msg, OccupancyGrid*
 
 std::string fromOctomap(const octomap_msgs::Octomap& msg, double min_z, double max_z,
                         OccupancyGrid* grid) {
-  std::unique_ptr<octomap::AbstractOcTree> abstract(
-      msg.binary ? octomap_msgs::binaryMsgToMap(msg) : octomap_msgs::fullMsgToMap(msg));
+  std::unique_ptr<octomap::AbstractOcTree> abstract(msg.binary ? octomap_msgs::binaryMsgToMap(msg)
+                                                               : octomap_msgs::fullMsgToMap(msg));
   auto* tree = dynamic_cast<octomap::OcTree*>(abstract.get());
   if (!tree) return "the OctoMap message is not an OcTree (id " + msg.id + ")";
   const double res = tree->getResolution();

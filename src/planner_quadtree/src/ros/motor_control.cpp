@@ -1,6 +1,7 @@
 #include "motor_control.h"
 
-#include <diagnostic_msgs/DiagnosticArray.h>
+#include "diagnostics.h"
+
 #include <geometry_msgs/Twist.h>
 #include <tf2/utils.h>
 
@@ -21,8 +22,8 @@ MotorControlNode::MotorControlNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   reset_bumper_srv_ = pnh_.advertiseService("reset_bumper", &MotorControlNode::onResetBumper, this);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 5);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
-  timer_ = nh_.createTimer(ros::Duration(1.0 / params_.command_rate), &MotorControlNode::onTimer,
-                           this);
+  timer_ =
+      nh_.createTimer(ros::Duration(1.0 / params_.command_rate), &MotorControlNode::onTimer, this);
   diag_timer_ = nh_.createTimer(ros::Duration(params_.diagnostic_period),
                                 &MotorControlNode::publishDiagnostics, this);
 }
@@ -65,20 +66,18 @@ bool MotorControlNode::onResetBumper(std_srvs::Trigger::Request&,
 void MotorControlNode::onTimer(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   try {
-    const auto t =
-        tf_buffer_.lookupTransform(params_.map_frame, params_.robot_frame, ros::Time(0));
+    const auto t = tf_buffer_.lookupTransform(params_.map_frame, params_.robot_frame, ros::Time(0));
     // The transform's own stamp: a pose source that stops publishing leaves it old (stale).
     if (t.header.stamp != last_tf_stamp_) {
       last_tf_stamp_ = t.header.stamp;
       // Covariance older than the pose timeout counts as unknown (too uncertain).
       const bool fresh =
-          !covariance_time_.isZero() &&
-          std::abs((t.header.stamp - covariance_time_).toSec()) <=
-              params_.core.motor.safety.pose_timeout;
-      control_.setPose(t.header.stamp.toSec(),
-                       {t.transform.translation.x, t.transform.translation.y,
-                        tf2::getYaw(t.transform.rotation)},
-                       fresh ? var_x_ : NAN, fresh ? var_y_ : NAN, fresh ? var_yaw_ : NAN);
+          !covariance_time_.isZero() && std::abs((t.header.stamp - covariance_time_).toSec()) <=
+                                            params_.core.motor.safety.pose_timeout;
+      control_.setPose(
+          t.header.stamp.toSec(),
+          {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)},
+          fresh ? var_x_ : NAN, fresh ? var_y_ : NAN, fresh ? var_yaw_ : NAN);
     }
   } catch (const tf2::TransformException&) {
     // No pose: the monitor reports NoPose or PoseStale.
@@ -97,29 +96,20 @@ void MotorControlNode::onTimer(const ros::TimerEvent&) {
 }
 
 void MotorControlNode::publishDiagnostics(const ros::TimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
   diagnostic_msgs::DiagnosticStatus s;
   s.name = pnh_.getNamespace() + ": motor control";
-  s.hardware_id = "none";
   // Idle (no setpoint yet) is normal; any other stop is worth a warning.
   s.level = stop_ == StopReason::None || stop_ == StopReason::NoSetpoint
                 ? diagnostic_msgs::DiagnosticStatus::OK
                 : diagnostic_msgs::DiagnosticStatus::WARN;
   s.message = stop_ == StopReason::None ? "driving" : std::string("stopped: ") + toString(stop_);
-  auto add = [&s](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue kv;
-    kv.key = k;
-    kv.value = v;
-    s.values.push_back(kv);
-  };
+  const auto add = [&s](const std::string& k, const std::string& v) { addValue(s, k, v); };
   add("navigator mode", mode_);
   add("v (m/s)", std::to_string(last_twist_.linear.x));
   add("w (rad/s)", std::to_string(last_twist_.angular.z));
   add("stops", std::to_string(stops_));
   add("setpoints refused", std::to_string(setpoints_refused_));
-  array.status.push_back(s);
-  diag_pub_.publish(array);
+  publishStatus(diag_pub_, s);
 }
 
 }  // namespace ros_adapter

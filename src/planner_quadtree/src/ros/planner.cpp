@@ -7,10 +7,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "diagnostics.h"
 #include "map_conversion.h"
+#include "planner_markers.h"
 #include "planner_quadtree/Setpoint.h"
 #include "planner_quadtree/core/navigation/safety_zones.h"
-#include "planner_markers.h"
 
 namespace planner_quadtree {
 namespace ros_adapter {
@@ -62,15 +63,16 @@ Planner::Planner(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 // ---- Map input --------------------------------------------------------------------------
 
+void Planner::refuseMap(const std::string& why) {
+  ++map_messages_refused_;
+  last_map_error_ = why;
+  ROS_WARN_THROTTLE(5.0, "%s", why.c_str());
+}
+
 void Planner::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   OccupancyGrid grid;
   const std::string why = fromMessage(*msg, &grid);
-  if (!why.empty()) {
-    ++map_messages_refused_;
-    last_map_error_ = "map refused: " + why;
-    ROS_WARN_THROTTLE(5.0, "%s", last_map_error_.c_str());
-    return;
-  }
+  if (!why.empty()) return refuseMap("map refused: " + why);
   useMap(std::move(grid));
 }
 
@@ -78,12 +80,7 @@ void Planner::onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
   if (!has_map_) return;  // offsets into a map not seen yet
   CellRect changed;
   const std::string why = applyUpdate(*msg, &received_, &changed);
-  if (!why.empty()) {
-    ++map_messages_refused_;
-    last_map_error_ = "map update refused: " + why;
-    ROS_WARN_THROTTLE(5.0, "%s", last_map_error_.c_str());
-    return;
-  }
+  if (!why.empty()) return refuseMap("map update refused: " + why);
   last_map_time_ = ros::Time::now();
   refreshMap();
 }
@@ -91,12 +88,7 @@ void Planner::onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg) {
 void Planner::onOctomap(const octomap_msgs::Octomap::ConstPtr& msg) {
   OccupancyGrid grid;
   const std::string why = fromOctomap(*msg, params_.octomap_min_z, params_.octomap_max_z, &grid);
-  if (!why.empty()) {
-    ++map_messages_refused_;
-    last_map_error_ = "OctoMap refused: " + why;
-    ROS_WARN_THROTTLE(5.0, "%s", last_map_error_.c_str());
-    return;
-  }
+  if (!why.empty()) return refuseMap("OctoMap refused: " + why);
   useMap(std::move(grid));
 }
 
@@ -112,12 +104,7 @@ void Planner::useMap(OccupancyGrid grid) {
   refreshMap();
   const std::string why = planner_.setMap(grid_);
   has_map_ = why.empty();
-  if (!has_map_) {
-    ++map_messages_refused_;
-    last_map_error_ = "map refused by the planner: " + why;
-    ROS_WARN("%s", last_map_error_.c_str());
-    return;
-  }
+  if (!has_map_) return refuseMap("map refused by the planner: " + why);
   ROS_INFO("planner: map %d x %d cells at %.3f m", grid_.width, grid_.height, grid_.resolution);
   if (active_) {
     std::string pose_error;
@@ -215,16 +202,17 @@ std::string Planner::startGoal(const geometry_msgs::PoseStamped& goal) {
   }
   geometry_msgs::PoseStamped in_map;
   if (why.empty()) {
-    const std::string frame = goal.header.frame_id.empty() ? params_.map_frame : goal.header.frame_id;
+    const std::string frame =
+        goal.header.frame_id.empty() ? params_.map_frame : goal.header.frame_id;
     geometry_msgs::PoseStamped latest = goal;
     latest.header.frame_id = frame;
     latest.header.stamp = ros::Time(0);  // the latest transform: a goal is not a measurement
     try {
-      in_map = tf_buffer_.transform(latest, params_.map_frame,
-                                    ros::Duration(params_.transform_timeout));
+      in_map =
+          tf_buffer_.transform(latest, params_.map_frame, ros::Duration(params_.transform_timeout));
     } catch (const tf2::TransformException& e) {
-      why = "cannot transform the goal from " + frame + " to " + params_.map_frame + ": " +
-            e.what();
+      why =
+          "cannot transform the goal from " + frame + " to " + params_.map_frame + ": " + e.what();
     }
   }
   std::optional<Pose2> robot;
@@ -293,8 +281,8 @@ void Planner::onNavigatorTimer(const ros::TimerEvent&) {
   if (!pose) return;  // no setpoint: motor control's watchdog stops the robot
   last_pose_error_.clear();
   if (last_pose_ && now > last_pose_time_) {
-    const double v = (pose->position() - last_pose_->position()).norm() /
-                     (now - last_pose_time_).toSec();
+    const double v =
+        (pose->position() - last_pose_->position()).norm() / (now - last_pose_time_).toSec();
     speed_ = 0.5 * speed_ + 0.5 * v;  // the estimate only sets the look-ahead distance
   }
   last_pose_ = pose;
@@ -379,19 +367,16 @@ void Planner::publishPaths(const Pose2& robot) {
 void Planner::publishMarkers(const ros::TimerEvent&) {
   if (!has_map_ || marker_pub_.getNumSubscribers() == 0) return;
   const RoadmapConfig& rc = params_.core.planner.global.roadmap;
-  const double half = std::max(rc.robot_size_x, rc.robot_size_y) / 2.0 +
-                      params_.core.zones.corridor_half_width;
+  const double half =
+      std::max(rc.robot_size_x, rc.robot_size_y) / 2.0 + params_.core.zones.corridor_half_width;
   marker_pub_.publish(plannerMarkers(planner_.global().quadtree(), planner_.global().roadmap(),
-                                     navigator_.zones(), planner_.path(), half,
-                                     params_.map_frame, ros::Time::now()));
+                                     navigator_.zones(), planner_.path(), half, params_.map_frame,
+                                     ros::Time::now()));
 }
 
 void Planner::publishDiagnostics(const ros::TimerEvent&) {
-  diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = ros::Time::now();
   diagnostic_msgs::DiagnosticStatus s;
   s.name = pnh_.getNamespace() + ": quadtree planner";
-  s.hardware_id = "none";
   if (!has_map_) {
     s.level = diagnostic_msgs::DiagnosticStatus::WARN;
     s.message = last_map_error_.empty() ? "no map yet" : last_map_error_;
@@ -402,25 +387,19 @@ void Planner::publishDiagnostics(const ros::TimerEvent&) {
     s.level = diagnostic_msgs::DiagnosticStatus::OK;
     s.message = active_ ? std::string(toString(mode_)) : "idle";
   }
-  auto add = [&s](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue kv;
-    kv.key = k;
-    kv.value = v;
-    s.values.push_back(kv);
-  };
+  const auto add = [&s](const std::string& k, const std::string& v) { addValue(s, k, v); };
   add("last result", last_result_);
-  add("map", has_map_ ? std::to_string(grid_.width) + " x " + std::to_string(grid_.height) +
-                            " cells, " + std::to_string(planner_.global().quadtree().leafCount()) +
-                            " leaves"
-                      : "none");
+  add("map", has_map_
+                 ? std::to_string(grid_.width) + " x " + std::to_string(grid_.height) + " cells, " +
+                       std::to_string(planner_.global().quadtree().leafCount()) + " leaves"
+                 : "none");
   add("last map error", last_map_error_);
   add("map messages refused", std::to_string(map_messages_refused_));
   add("goals refused", std::to_string(goals_refused_));
   add("local replans", std::to_string(local_replans_));
   add("global replans", std::to_string(global_replans_));
   add("path points", std::to_string(planner_.path().size()));
-  array.status.push_back(s);
-  diag_pub_.publish(array);
+  publishStatus(diag_pub_, s);
 }
 
 }  // namespace ros_adapter

@@ -37,6 +37,7 @@ class Planner {
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void onGridUpdate(const map_msgs::OccupancyGridUpdate::ConstPtr& msg);
   void onOctomap(const octomap_msgs::Octomap::ConstPtr& msg);
+  void refuseMap(const std::string& why);  // counted, logged, on /diagnostics
   void useMap(OccupancyGrid grid);
   // The planning map: the received one with the unknown cells around the robot free (the
   // robot stands there; the sonar's dead zone leaves them unknown), to the planner.
@@ -85,8 +86,7 @@ class Planner {
   std::string last_result_ = "no goal yet";
   std::string last_map_error_;
   std::string last_pose_error_;
-  unsigned goals_refused_ = 0, map_messages_refused_ = 0, local_replans_ = 0,
-           global_replans_ = 0;
+  unsigned goals_refused_ = 0, map_messages_refused_ = 0, local_replans_ = 0, global_replans_ = 0;
   ros::Time last_map_time_;
 
   ros::Subscriber grid_sub_, update_sub_, octomap_sub_, simple_goal_sub_;

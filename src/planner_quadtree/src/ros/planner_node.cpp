@@ -3,6 +3,6 @@
 #include "shell_main.h"
 
 int main(int argc, char** argv) {
-  return planner_quadtree::ros_adapter::runNode<planner_quadtree::ros_adapter::Planner>(
-      argc, argv, "planner");
+  return planner_quadtree::ros_adapter::runNode<planner_quadtree::ros_adapter::Planner>(argc, argv,
+                                                                                        "planner");
 }

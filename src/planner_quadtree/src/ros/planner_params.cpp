@@ -21,14 +21,12 @@ class RosSection {
     const YAML::Node v = get(key);
     double d = 0.0;
     // A YAML boolean would read as 1/0 through some paths: refuse anything but a number.
-    if (!v.IsScalar() || v.Tag() == "!" || !YAML::convert<double>::decode(v, d) ||
-        isBool(v)) {
+    if (!v.IsScalar() || v.Tag() == "!" || !YAML::convert<double>::decode(v, d) || isBool(v)) {
       fail("ros/" + key, "must be a number");
     }
     if (!(d >= min && d <= max)) {
-      fail("ros/" + key,
-           "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], not " +
-               v.Scalar());
+      fail("ros/" + key, "must be in [" + std::to_string(min) + ", " + std::to_string(max) +
+                             "], not " + v.Scalar());
     }
     return d;
   }
@@ -85,6 +83,12 @@ PlannerParameters readCore(const YAML::Node& tree, const std::string& ns) {
   return p;
 }
 
+// Both nodes: the map frame and the frame whose tf from it is the robot's pose.
+void readFrames(RosSection& r, std::string* map_frame, std::string* robot_frame) {
+  *map_frame = r.text("map_frame");
+  *robot_frame = r.text("robot_frame");
+}
+
 constexpr double kHuge = std::numeric_limits<double>::max();
 
 YAML::Node fetch(const ros::NodeHandle& pnh) {
@@ -126,8 +130,7 @@ PlannerNodeParams readPlannerNodeParams(const YAML::Node& tree, const std::strin
   PlannerNodeParams p;
   p.core = readCore(tree, ns);
   RosSection r(tree, ns);
-  p.map_frame = r.text("map_frame");
-  p.robot_frame = r.text("robot_frame");
+  readFrames(r, &p.map_frame, &p.robot_frame);
   const std::string source = r.text("map_source");
   if (source == "grid") {
     p.map_source = MapSource::Grid;
@@ -140,8 +143,9 @@ PlannerNodeParams readPlannerNodeParams(const YAML::Node& tree, const std::strin
   p.octomap_max_z = r.number("octomap_max_z", p.octomap_min_z, kHuge);
   p.navigator_period = r.number("navigator_period", 0.01, 10.0);
   p.transform_timeout = r.number("transform_timeout", 0.0, 10.0);
-  p.footprint_margin = r.number("footprint_margin", -0.5 * std::min(p.core.planner.global.roadmap.robot_size_x,
-                                                                      p.core.planner.global.roadmap.robot_size_y),
+  p.footprint_margin = r.number("footprint_margin",
+                                -0.5 * std::min(p.core.planner.global.roadmap.robot_size_x,
+                                                p.core.planner.global.roadmap.robot_size_y),
                                 1.0);
   p.clear_radius = r.number("clear_radius", 0.0, 10.0);
   p.obstacle_horizon = r.number("obstacle_horizon", 0.0, 100.0);
@@ -157,8 +161,7 @@ MotorControlNodeParams readMotorControlNodeParams(const YAML::Node& tree, const 
   MotorControlNodeParams p;
   p.core = readCore(tree, ns);
   RosSection r(tree, ns);
-  p.map_frame = r.text("map_frame");
-  p.robot_frame = r.text("robot_frame");
+  readFrames(r, &p.map_frame, &p.robot_frame);
   p.bumper_topic = r.text("bumper_topic");
   p.command_rate = r.number("command_rate", 0.1, 1000.0);
   p.diagnostic_period = r.number("diagnostic_period", 0.01, 3600.0);

@@ -23,17 +23,17 @@ struct PlannerNodeParams {
   std::string map_frame = "map";
   std::string robot_frame = "base_link";
   MapSource map_source = MapSource::Grid;
-  double octomap_min_z = -0.25;       // m, voxels in [min_z, max_z] make the 2-D map
-  double octomap_max_z = 0.25;        // m
-  double navigator_period = 0.2;      // s between setpoints
-  double transform_timeout = 0.2;     // s to wait for a goal's or the robot's transform
-  double footprint_margin = -0.05;    // m added to the half size for the obstacle check
-  double clear_radius = 0.6;          // m, unknown cells this close to the robot are free
-  double obstacle_horizon = 2.0;      // m along the path that the navigator checks
+  double octomap_min_z = -0.25;        // m, voxels in [min_z, max_z] make the 2-D map
+  double octomap_max_z = 0.25;         // m
+  double navigator_period = 0.2;       // s between setpoints
+  double transform_timeout = 0.2;      // s to wait for a goal's or the robot's transform
+  double footprint_margin = -0.05;     // m added to the half size for the obstacle check
+  double clear_radius = 0.6;           // m, unknown cells this close to the robot are free
+  double obstacle_horizon = 2.0;       // m along the path that the navigator checks
   double blocked_replan_period = 2.0;  // s between global replans while stopped
-  double blocked_timeout = 20.0;      // s stopped before an obstacle before aborting
-  double marker_period = 1.0;         // s between MarkerArrays (0: none)
-  double diagnostic_period = 1.0;     // s
+  double blocked_timeout = 20.0;       // s stopped before an obstacle before aborting
+  double marker_period = 1.0;          // s between MarkerArrays (0: none)
+  double diagnostic_period = 1.0;      // s
 };
 
 // The motor-control nodelet (motor_control_nodelet.cpp).
@@ -42,7 +42,7 @@ struct MotorControlNodeParams {
   std::string map_frame = "map";
   std::string robot_frame = "base_link";
   std::string bumper_topic = "bumper";
-  double command_rate = 10.0;     // Hz of cmd_vel
+  double command_rate = 10.0;      // Hz of cmd_vel
   double diagnostic_period = 1.0;  // s
 };
 
