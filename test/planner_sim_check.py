@@ -98,7 +98,12 @@ class PlannerSim(unittest.TestCase):
         self.assertEqual(state, GoalStatus.ABORTED, text)
         self.assertIn('cannot transform', text)
 
-        # The goal behind the unmapped box.
+        # The goal behind the unmapped box: the straight line there would hit it.
+        if self.truth:
+            _, sx, sy, _ = self.truth[-1]
+            line = min(box_distance(self.box, sx + k / 100.0 * (self.goal[0] - sx),
+                                    sy + k / 100.0 * (self.goal[1] - sy)) for k in range(101))
+            self.assertLess(line, self.half, 'the box is not in the way of the goal')
         start = rospy.Time.now().to_sec()
         feedback = []
         client.send_goal(goal_at(*self.goal), feedback_cb=feedback.append)
