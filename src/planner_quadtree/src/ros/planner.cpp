@@ -109,7 +109,7 @@ void Planner::useMap(OccupancyGrid grid) {
   if (active_) {
     std::string pose_error;
     const auto pose = robotPose(&pose_error);
-    if (pose) planner_.planTo(pose->position(), goal_);
+    if (pose) syncPath(planner_.planTo(pose->position(), goal_).status);
   }
 }
 
@@ -131,7 +131,8 @@ void Planner::refreshMap() {
         float& v = next.at(x, y);
         // Under the robot's own footprint nothing else can be (a sonar arc may say so);
         // around it, what the sonar cannot see stays unknown.
-        const bool under_robot = offset.x() <= half.x() && offset.y() <= half.y();
+        const double cell = res / 2.0;  // any cell the footprint overlaps
+        const bool under_robot = offset.x() < half.x() + cell && offset.y() < half.y() + cell;
         const bool unknown_near =
             offset.norm() <= r &&
             classify(v, next.encoding, params_.core.planner.global.quadtree.thresholds) ==
@@ -159,6 +160,17 @@ void Planner::mapChanged(const CellRect& changed) {
   if (r.action == Replan::Failed && active_) {
     ROS_WARN_THROTTLE(2.0, "planner: no path after a map change (%s)", toString(r.status));
   }
+  syncPath(r.status);
+}
+
+void Planner::syncPath(PlanStatus status) {
+  if (!planner_.path().empty()) {
+    path_ = planner_.path();
+    failing_since_ = ros::Time();
+    return;
+  }
+  if (failing_since_.isZero()) failing_since_ = ros::Time::now();
+  last_failure_ = status;
 }
 
 // ---- Goals ------------------------------------------------------------------------------
@@ -232,6 +244,8 @@ std::string Planner::startGoal(const geometry_msgs::PoseStamped& goal) {
       goal_ = g;
       goal_yaw_ = tf2::getYaw(in_map.pose.orientation);
       blocked_since_ = ros::Time();
+      failing_since_ = ros::Time();
+      path_ = plan.path;
       navigator_.newLocalMap(robot->position());
       last_result_ = "driving to " + describe(g) + ", path " + std::to_string(plan.length) + " m";
       ROS_INFO("planner: %s", last_result_.c_str());
@@ -288,7 +302,7 @@ void Planner::onNavigatorTimer(const ros::TimerEvent&) {
   last_pose_ = pose;
   last_pose_time_ = now;
 
-  const std::vector<Vec2>& path = planner_.path();
+  const std::vector<Vec2>& path = path_;
   double obstacle = std::numeric_limits<double>::infinity();
   if (path.size() >= 2) {
     const RoadmapConfig& rc = params_.core.planner.global.roadmap;
@@ -306,24 +320,30 @@ void Planner::onNavigatorTimer(const ros::TimerEvent&) {
     finish(true, "goal reached " + describe(goal_));
     return;
   }
-  if (cmd.mode == NavigationMode::Stopped || cmd.mode == NavigationMode::NoPath) {
+  const bool blocked = cmd.mode == NavigationMode::Stopped || cmd.mode == NavigationMode::NoPath;
+  if (blocked) {
     publishSetpoint(*pose, 0.0, toString(cmd.mode));
     if (blocked_since_.isZero()) blocked_since_ = now;
-    if ((now - last_blocked_replan_).toSec() >= params_.blocked_replan_period) {
-      // Blocked on the path: a global replan from here, around what is now in the map.
-      last_blocked_replan_ = now;
-      const Plan plan = planner_.planTo(pose->position(), goal_);
-      if (plan.ok()) {
-        ++global_replans_;
-      } else if ((now - blocked_since_).toSec() >= params_.blocked_timeout) {
-        finish(false, std::string("blocked for ") + std::to_string(params_.blocked_timeout) +
-                          " s and no path: " + toString(plan.status));
-        return;
-      }
-    }
   } else {
     blocked_since_ = ros::Time();
     publishSetpoint(cmd.setpoint, cmd.speed_limit, toString(cmd.mode));
+  }
+  if ((blocked || !failing_since_.isZero()) &&
+      (now - last_blocked_replan_).toSec() >= params_.blocked_replan_period) {
+    // Blocked on the path, or the last replan failed: a global replan from here, around
+    // what is now in the map.
+    last_blocked_replan_ = now;
+    const Plan plan = planner_.planTo(pose->position(), goal_);
+    if (plan.ok()) ++global_replans_;
+    syncPath(plan.status);
+  }
+  const ros::Time since = blocked ? blocked_since_ : failing_since_;
+  if (!since.isZero() && (now - since).toSec() >= params_.blocked_timeout) {
+    finish(false, std::string(blocked ? "stopped" : "no new path") + " for " +
+                      std::to_string(params_.blocked_timeout) + " s: " +
+                      (failing_since_.isZero() ? std::string(toString(cmd.mode))
+                                               : std::string(toString(last_failure_))));
+    return;
   }
   if (from_action_ && action_->isActive()) {
     move_base_msgs::MoveBaseFeedback feedback;
@@ -351,7 +371,7 @@ void Planner::publishSetpoint(const Pose2& pose, double speed_limit, const std::
 }
 
 void Planner::publishPaths(const Pose2& robot) {
-  const std::vector<Vec2>& path = planner_.path();
+  const std::vector<Vec2>& path = path_;
   const ros::Time now = ros::Time::now();
   global_plan_pub_.publish(toPathMessage(path, params_.map_frame, now));
   // The local plan: the part of the path inside the local planner's window.
@@ -370,7 +390,7 @@ void Planner::publishMarkers(const ros::TimerEvent&) {
   const double half =
       std::max(rc.robot_size_x, rc.robot_size_y) / 2.0 + params_.core.zones.corridor_half_width;
   marker_pub_.publish(plannerMarkers(planner_.global().quadtree(), planner_.global().roadmap(),
-                                     navigator_.zones(), planner_.path(), half, params_.map_frame,
+                                     navigator_.zones(), path_, half, params_.map_frame,
                                      ros::Time::now()));
 }
 
@@ -398,7 +418,8 @@ void Planner::publishDiagnostics(const ros::TimerEvent&) {
   add("goals refused", std::to_string(goals_refused_));
   add("local replans", std::to_string(local_replans_));
   add("global replans", std::to_string(global_replans_));
-  add("path points", std::to_string(planner_.path().size()));
+  add("path points", std::to_string(path_.size()));
+  add("replans failing", failing_since_.isZero() ? "no" : toString(last_failure_));
   publishStatus(diag_pub_, s);
 }
 

@@ -43,6 +43,9 @@ class Planner {
   // robot stands there; the sonar's dead zone leaves them unknown), to the planner.
   void refreshMap();
   void mapChanged(const CellRect& changed);
+  // After a replan: the planner's path, or, when it has none (the replan failed), the last
+  // one stays the navigator's, whose obstacle check stops the robot before anything on it.
+  void syncPath(PlanStatus status);
 
   // Goals. Both sources end in startGoal(); a refused goal gets the reason.
   void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
@@ -76,7 +79,10 @@ class Planner {
   bool from_action_ = false;
   Vec2 goal_ = Vec2::Zero();
   double goal_yaw_ = 0.0;
+  std::vector<Vec2> path_;  // what the navigator follows
   ros::Time blocked_since_, last_blocked_replan_;
+  ros::Time failing_since_;  // replans failing since (zero: the path is current)
+  PlanStatus last_failure_ = PlanStatus::Ok;
   std::optional<Pose2> last_pose_;
   ros::Time last_pose_time_;
   double speed_ = 0.0;
