@@ -111,7 +111,7 @@ TEST(PlannerParams, ErrorsNameTheKey) {
     EXPECT_EQ(plannerError(t), "/planner: missing navigator.max_speed");
     t = shippedTree("planner");
     t["navigator"]["max_speed"] = -0.1;
-    EXPECT_NE(plannerError(t).find("/planner: navigator"), std::string::npos);
+    EXPECT_NE(plannerError(t).find("/planner: navigator.max_speed = -0.1"), std::string::npos);
   }
 }
 

@@ -142,7 +142,21 @@ std::string readPlannerParameters(const YAML::Node& root, const std::string& whe
     if (!why.empty()) return path + ": " + k.section + "." + k.name + " " + why;
   }
   const std::string why = validatePlannerParameters(p);
-  if (!why.empty()) return path + ": " + why;
+  if (!why.empty()) {
+    // Name the key: the file's values taken one by one over the defaults, the first one
+    // after which the parameters are invalid.
+    PlannerParameters d;
+    const std::vector<Key> defaults = keys(d);
+    for (const Key& k : defaults) {
+      const YAML::Node node = root[k.section][k.name];
+      k.read(node);
+      const std::string bad = validatePlannerParameters(d);
+      if (!bad.empty()) {
+        return path + ": " + k.section + "." + k.name + " = " + node.Scalar() + ": " + bad;
+      }
+    }
+    return path + ": " + why;
+  }
   out = p;
   return {};
 }

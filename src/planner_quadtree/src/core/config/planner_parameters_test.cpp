@@ -91,7 +91,16 @@ TEST(PlannerParameters, RefusesUnknownMissingWrongAndBadValues) {
             std::string::npos);
   EXPECT_NE(loadText(edited("max_speed: 0.1", "max_speed: fast"), p).find("wrong type"),
             std::string::npos);
-  EXPECT_NE(loadText(edited("window_size: 2.5", "window_size: -1"), p), "");
+  // Out-of-range values name their key.
+  EXPECT_NE(loadText(edited("window_size: 2.5", "window_size: -1"), p)
+                .find("local_planner.window_size = -1: window_size must be > 0"),
+            std::string::npos);
+  EXPECT_NE(
+      loadText(edited("max_speed: 0.1", "max_speed: -0.1"), p).find("navigator.max_speed = -0.1: "),
+      std::string::npos);
+  EXPECT_NE(loadText(edited("free_threshold: 0.64", "free_threshold: 0.7"), p)
+                .find("quadtree.free_threshold = 0.7: "),
+            std::string::npos);
   EXPECT_NE(loadPlannerParameters("/nonexistent/planner.yaml", p), "");
 }
 
