@@ -9,6 +9,12 @@
    (y 5.0-6.4); the goal beyond it is planned through A. While the robot is still more than
    the local window away from the wall, gap A is closed: the planner must replan globally
    (/diagnostics) with a path through gap B.
+3. Crossing obstacle: driving west along the line, a 0.3 m box comes in from the north,
+   stands on the path 1 m ahead of the robot's front until the robot is past it, and leaves
+   to the north. The robot
+   drives straight before it, goes around it (more than 0.3 m off the line, its centre
+   farther from the box than the half size less the navigator's deviation margin), and
+   straight again to the goal.
 """
 import math
 import threading
@@ -43,6 +49,7 @@ class Replan(unittest.TestCase):
         self.settle = rospy.get_param('~settle', 3.0)
         self.half = rospy.get_param('~robot_half_size')
         self.stop_distance = rospy.get_param('~stop_distance')
+        self.deviation_margin = rospy.get_param('~deviation_margin')
         self.lock = threading.Lock()
         self.cmd = []
         self.truth = []
@@ -53,7 +60,7 @@ class Replan(unittest.TestCase):
         self.update_pub = rospy.Publisher('test/map_updates', OccupancyGridUpdate, queue_size=10)
         rospy.Subscriber('cmd_vel', Twist, self.on_cmd, queue_size=200)
         rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=200)
-        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics, queue_size=50)
+        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics, queue_size=500)
         rospy.Subscriber('planner/global_plan', Path, self.on_plan, queue_size=5)
 
     def on_cmd(self, msg):
@@ -119,7 +126,8 @@ class Replan(unittest.TestCase):
         front = x + self.half
         bx0 = front + 0.1  # < stop_distance ahead
         self.assertLess(bx0 - front, self.stop_distance)
-        self.block(bx0, y - 0.4, bx0 + 0.3, y + 0.4)
+        stop_block = (bx0, y - 0.4, bx0 + 0.3, y + 0.4)
+        self.block(*stop_block)
         appeared = rospy.Time.now().to_sec()
         furthest = x
         while rospy.Time.now().to_sec() < appeared + 1.5:
@@ -151,12 +159,84 @@ class Replan(unittest.TestCase):
         x, _ = self.pose()
         self.assertLess(x + 1.25 + 0.5, 7.0, 'the wall is inside the local window already')
         self.block(7.0, 1.0, 7.2, 2.4)  # close gap A
-        self.wait_sim(2.0)
+        # /diagnostics is busy (every node's status): wait for the planner's next ones.
+        end = rospy.Time.now().to_sec() + 5.0
+        while self.replans() <= before and rospy.Time.now().to_sec() < end:
+            self.wait_sim(0.2)
         self.assertGreater(self.replans(), before, 'no global replan: %s' % self.status)
         self.assertTrue(any(5.0 <= p[1] <= 6.4 and 6.5 < p[0] < 7.7 for p in self.plan),
                         'the new path does not go through gap B: %s' % self.plan)
         self.assertEqual(client.get_state(), GoalStatus.ACTIVE, client.get_goal_status_text())
         client.cancel_goal()
+        self.assertTrue(client.wait_for_result(rospy.Duration(10.0)))
+
+        # 3. An obstacle crosses the path: straight, then around it, then straight again.
+        self.block(7.0, 0.0, 7.2, 8.0, value=0)  # the wall and the first block are gone
+        self.block(*stop_block, value=0)
+        self.wait_sim(1.0)
+        x0, y0 = self.pose()
+        goal = (x0 - 3.5, y0)  # west, along the bench
+        client.send_goal(goal_at(*goal))
+        track = []
+        while not rospy.is_shutdown():
+            self.wait_sim(0.1)
+            track.append(self.pose())
+            if track[-1][0] < x0 - 0.2:
+                break
+        self.assertLess(max(abs(y - y0) for x, y in track), 0.1, 'not straight before')
+        before = int(self.status['local replans']) + self.replans()
+        # It comes in from the north, stands on the path 1 m ahead of the robot's front until
+        # the robot is past it, and leaves to the north.
+        bx = track[-1][0] - self.half - 1.0
+        box = [None]
+
+        def move_box(by):
+            if box[0]:
+                self.block(*box[0], value=0)
+            box[0] = (bx - 0.15, by - 0.15, bx + 0.15, by + 0.15) if by is not None else None
+            if box[0]:
+                self.block(*box[0])
+            self.wait_sim(0.1)
+            track.append(self.pose())
+
+        for k in range(9):
+            move_box(y0 + 1.6 - 0.2 * k)
+        still = box[0]
+        deadline = rospy.Time.now().to_sec() + 40.0
+        while track[-1][0] > bx - 0.6 and rospy.Time.now().to_sec() < deadline:
+            self.wait_sim(0.1)
+            track.append(self.pose())
+        for k in range(1, 9):
+            move_box(y0 + 0.2 * k)
+        move_box(None)
+        deadline = rospy.Time.now().to_sec() + 60.0
+        while client.get_state() in (GoalStatus.PENDING, GoalStatus.ACTIVE) and \
+                rospy.Time.now().to_sec() < deadline:
+            self.wait_sim(0.1)
+            track.append(self.pose())
+        self.assertTrue(client.wait_for_result(rospy.Duration(1.0)), 'goal not reached')
+        self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED, client.get_goal_status_text())
+        after = int(self.status['local replans']) + self.replans()
+        self.assertGreater(after, before, 'no replan around the crossing obstacle')
+        clearance = min(math.hypot(max(still[0] - x, 0.0, x - still[2]),
+                                   max(still[1] - y, 0.0, y - still[3])) for x, y in track)
+        deviation = max(abs(y - y0) for x, y in track)
+        rospy.loginfo('crossing obstacle: deviation %.2f m, clearance %.2f m', deviation, clearance)
+        self.assertGreater(deviation, 0.3, 'the robot did not go around the obstacle')
+        # The path keeps the half size from it (footprint visibility); the navigator lets the
+        # robot deviate by up to deviation_margin before it corrects.
+        self.assertGreater(clearance, self.half - self.deviation_margin,
+                           'the robot came too close to it')
+        x, y = self.pose()
+        self.assertLess(math.hypot(x - goal[0], y - goal[1]), 0.2)
+        # Straight again once past it: the track from 0.9 m beyond it to the goal is a line.
+        tail = [p for p in track if p[0] < bx - 0.9 and p[0] > goal[0] + 0.1]
+        self.assertGreater(len(tail), 5, 'no track after the obstacle')
+        (ax, ay), (ex, ey) = tail[0], tail[-1]
+        chord = math.hypot(ex - ax, ey - ay)
+        off = max(abs((ex - ax) * (y - ay) - (ey - ay) * (x - ax)) / chord for x, y in tail)
+        rospy.loginfo('after the obstacle: %.2f m of track, %.3f m off its chord', chord, off)
+        self.assertLess(off, 0.05, 'not straight again after the obstacle')
 
 
 if __name__ == '__main__':

@@ -51,7 +51,7 @@ class PlannerSim(unittest.TestCase):
         self.planner_status = None
         self.cmd_vel = []
         rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=200)
-        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics, queue_size=50)
+        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics, queue_size=500)
         rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=200)
 
     def on_truth(self, msg):

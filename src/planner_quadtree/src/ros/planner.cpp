@@ -157,6 +157,12 @@ void Planner::mapChanged(const CellRect& changed) {
   const ReplanResult r = planner_.mapChanged(grid_, changed, robot);
   if (r.action == Replan::Local) ++local_replans_;
   if (r.action == Replan::Global) ++global_replans_;
+  ROS_DEBUG("planner: map change [%d, %d) x [%d, %d): %s", changed.x0, changed.x1, changed.y0,
+            changed.y1, toString(r.action));
+  if (r.action == Replan::Local || r.action == Replan::Global) {
+    ROS_INFO("planner: %s replan after a map change, path %zu points",
+             r.action == Replan::Local ? "local" : "global", planner_.path().size());
+  }
   if (r.action == Replan::Failed && active_) {
     ROS_WARN_THROTTLE(2.0, "planner: no path after a map change (%s)", toString(r.status));
   }
