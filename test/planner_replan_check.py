@@ -229,8 +229,9 @@ class Replan(unittest.TestCase):
                            'the robot came too close to it')
         x, y = self.pose()
         self.assertLess(math.hypot(x - goal[0], y - goal[1]), 0.2)
-        # Straight again once past it: the track from 0.9 m beyond it to the goal is a line.
-        tail = [p for p in track if p[0] < bx - 0.9 and p[0] > goal[0] + 0.1]
+        # Straight again once past it: the last 0.8 m to the goal is a straight line.
+        tail = [p for p in track
+                if p[0] < bx - 0.6 and math.hypot(p[0] - goal[0], p[1] - goal[1]) < 0.9]
         self.assertGreater(len(tail), 5, 'no track after the obstacle')
         (ax, ay), (ex, ey) = tail[0], tail[-1]
         chord = math.hypot(ex - ax, ey - ay)
