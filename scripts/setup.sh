@@ -27,6 +27,7 @@ PACKAGES=(
   python3-diagnostic-msgs python3-visualization-msgs python3-map-msgs python3-tf2-ros
   python3-tf2-msgs python3-rosgraph-msgs python3-std-srvs python3-cv-bridge python3-rosnode
   python3-nodelet python3-rosbag
+  python3-actionlib python3-actionlib-msgs python3-move-base-msgs   # the planner rostests
   # visualisation under a virtual display
   rviz xvfb imagemagick ninja-build
 )
