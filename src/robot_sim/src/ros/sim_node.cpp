@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <thread>
 
@@ -121,6 +122,15 @@ NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& p
   return o;
 }
 
+// An optional boolean parameter: absent keeps `value`; anything but true/false is an error.
+void strictBool(const ros::NodeHandle& pnh, const std::string& name, bool& value) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam(name, v)) return;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+    throw std::runtime_error("parameter ~" + name + " must be true or false");
+  value = static_cast<bool>(v);
+}
+
 std::string required(const ros::NodeHandle& pnh, const std::string& name) {
   std::string value;
   if (!pnh.getParam(name, value) || value.empty())
@@ -146,6 +156,9 @@ int run() {
   pnh.param("route", config.route_enabled, config.route_enabled);
   bool cameras = true;
   if (pnh.getParam("cameras", cameras) && !cameras) config.cameras.clear();
+  // The generic robot's sensors, on top of sim.yaml's imu.enabled and gnss.enabled.
+  strictBool(pnh, "imu", config.imu.enabled);
+  strictBool(pnh, "gnss", config.gnss.enabled);
   const NodeOptions options = nodeOptions(config_file, pnh);
   WorldDescription world = loadWorld(world_dir);
   FaultSchedule faults = faults_file.empty() ? FaultSchedule() : FaultSchedule::load(faults_file);
@@ -304,6 +317,9 @@ int main(int argc, char** argv) {
     return robot_sim::run();
   } catch (const std::exception& e) {
     ROS_FATAL("robot_sim: %s", e.what());
+    // rosconsole's log4cxx backend here loses the last messages of a process that exits at
+    // once: a configuration error must still be seen.
+    std::fprintf(stderr, "robot_sim: %s\n", e.what());
     return 1;
   }
 }
