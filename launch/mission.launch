@@ -9,6 +9,10 @@
        environment:=true    run the environment fusion (the fused map; sim and bag)
        pose_source:=fused   the map's robot pose: fused (the state fusion's map -> base_link,
                             default) or truth (the simulator's ground truth, for evaluation)
+       planner:=true        the quadtree planner, navigator and motor control (sim, hardware)
+                            (planner_quadtree/launch/planner.launch; goals: move_base action,
+                            move_base_simple/goal)
+       route:=true          sim: drive the world's scripted route; false: cmd_vel (the planner)
      scripts/mission.sh ends the mission: after `duration` it calls environment_fusion/save_map
      (map.pgm + map.yaml, map_probability.png + .yaml, map.bt, map.ot, map.png in output_dir) and stops the launch; the recorder's
      own limit (`duration` + record_margin) is only a safety net. -->
@@ -23,6 +27,8 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="environment" default="true"/>
   <arg name="pose_source" default="fused"/>
+  <arg name="planner" default="true"/>
+  <arg name="route" default="true"/>
 
   <!-- Replayed data carries its own clock. -->
   <param name="use_sim_time" value="true" if="$(eval mode == 'bag')"/>
@@ -40,6 +46,10 @@
     <arg name="pose_frame" value="$(eval 'truth/base_link' if pose_source == 'truth' else 'base_link')"/>
   </include>
 
+  <include if="$(eval planner and mode != 'bag')" file="$(find planner_quadtree)/launch/planner.launch">
+    <arg name="start_manager" value="false"/>
+  </include>
+
   <!-- The real robot's boards: the driver in the same nodelet manager (ports: /dev/robot/*). -->
   <include if="$(eval mode == 'hardware')" file="$(dirname)/driver.launch">
     <arg name="start_manager" value="false"/>
@@ -51,6 +61,7 @@
     <arg name="start_manager" value="false"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="route" value="$(arg route)"/>
   </include>
 
   <!-- mission.sh saves the map when the bag has been played, then stops the launch. The
