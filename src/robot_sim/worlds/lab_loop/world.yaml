@@ -3,13 +3,13 @@
 # bookshelf and a desk. Two boxes are missing from the robot's a-priori map (prior.pgm): one
 # stands on the way from point (1) to point (2), the other hides beacon emitter_1 for part
 # of the run, as in Fig. 6-11. Maps drawn by scripts/make_worlds.py.
-# lab_loop: the same room, maps and beacons (../lab), with the route from (1) to (2) and back
+# lab_loop: the same room, maps and beacons (links to ../lab), with the route from (1) to (2) and back
 # driven in a loop, for long missions (test/state_fusion_mission.test: 5 minutes).
 name: lab_loop
 description: Thesis laboratory, route from (1) to (2) and back, looped
-map: ../lab/map.yaml         # true world (map_server)
-prior: ../lab/prior.yaml     # a-priori map given to the robot
-beacons: ../lab/beacons.yaml # fixed ultrasonic emitters
+map: map.yaml            # true world (map_server)
+prior: prior.yaml        # a-priori map given to the robot
+beacons: beacons.yaml    # fixed ultrasonic emitters
 wall_height: 2.5         # m, for the camera
 
 start: {x: 1.2, y: 1.6, yaw_deg: 0.0}   # point (1)
