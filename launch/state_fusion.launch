@@ -4,7 +4,13 @@
      manager, or as separate processes (as_nodelets:=false, e.g. for sensors on other hosts).
        config:=FILE              the nodes' parameters (fusion_nodes/config/state_fusion_nodes.yaml)
        filter_config:=FILE       the filter options shared by all (fusion_nodes/config/state_filter.yaml)
-       odometry:=, compass:=, beacons:=true|false   which of the robot's sensors take part
+       compass:=, beacons:=true|false   which of the robot's sensors take part
+       odometry:=false           also the odometer node (the thesis's S3). Off by default: its
+                                 readings integrate the same increments every node already
+                                 predicts with (control/type increment), so fusing them counts
+                                 the odometry twice (measured in test/state_fusion_mission.test:
+                                 mean NEES 95 and a lock-out after a 40 s beacon outage; without
+                                 it 2.8 and a 0.2 m worst error)
        world:=lab                the simulator world: its beacons.yaml gives the emitters (or
                                  beacons_file:=), its world.yaml's start the initial pose
        initial_pose:="[x, y, yaw]"  the robot's start in map (m, rad) instead of the world's
@@ -20,7 +26,7 @@
   <arg name="config" default="$(find fusion_nodes)/config/state_fusion_nodes.yaml"/>
   <arg name="filter_config" default="$(find fusion_nodes)/config/state_filter.yaml"/>
   <arg name="selector_config" default="$(find fusion_nodes)/config/best_estimate_selector.yaml"/>
-  <arg name="odometry" default="true"/>
+  <arg name="odometry" default="false"/>
   <arg name="compass" default="true"/>
   <arg name="beacons" default="true"/>
   <arg name="world" default="lab"/>

@@ -57,7 +57,7 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         self.annulled_position_bound = rospy.get_param('~annulled_position_bound', 0.6)
         self.annulled_heading_bound = math.radians(
             rospy.get_param('~annulled_heading_bound_deg', 10.0))
-        self.nodes = rospy.get_param('~nodes', ['odometry', 'compass', 'beacons'])
+        self.nodes = rospy.get_param('~nodes', ['compass', 'beacons'])
         self.set_pose_at = rospy.get_param('~set_pose_at', 0.0)
         self.set_pose_recovery = rospy.get_param('~set_pose_recovery', 6.0)
 

@@ -86,7 +86,10 @@ class ThesisRobotMission(unittest.TestCase):
         self.link_cut = Window(p('~link_cut_start'), p('~link_cut_end'))  # exp. 2
         self.remove = Window(p('~remove_at'), p('~rejoin_at'))
         self.inject_at = p('~inject_at')
-        self.nodes = ['odometry', 'compass', 'beacons']
+        self.nodes = rospy.get_param('~nodes', ['compass', 'beacons'])
+        # The peer whose contributions are republished as bad data, and its receivers.
+        self.inject_sender = p('~inject_sender', 'beacons')
+        self.receivers = p('~receivers', ['compass'])
 
         self.truth_t, self.truth = [], []
         self.poses = []
@@ -113,7 +116,7 @@ class ThesisRobotMission(unittest.TestCase):
 
     def on_contribution(self, msg):
         self.contributions.setdefault(msg.sender, []).append(msg.header.stamp.to_sec())
-        if msg.sender == 'odometry':
+        if msg.sender == self.inject_sender:
             self.last_contribution = msg
 
     def on_estimate(self, msg):
@@ -155,10 +158,10 @@ class ThesisRobotMission(unittest.TestCase):
 
     def inject_bad_data(self):
         """Republishes real data unchanged, from the future and from the past."""
-        self.assertIsNotNone(self.last_contribution, 'no odometry contribution seen')
+        self.assertIsNotNone(self.last_contribution, 'no %s contribution seen' % self.inject_sender)
         self.assertIsNotNone(self.last_imu, 'no compass reading seen')
-        before = {n: self.accounting(n) for n in ('compass', 'beacons')}
-        c = copy.deepcopy(self.last_contribution)
+        before = {n: self.accounting(n) for n in set(self.receivers) | {'compass'}}
+        c = copy.deepcopy(self.last_contribution)  # ours come back too: odometry's only
         self.contribution_pub.publish(c)  # a duplicate
         future = copy.deepcopy(c)
         future.header.stamp = rospy.Time.now() + rospy.Duration(5.0)
@@ -168,26 +171,27 @@ class ThesisRobotMission(unittest.TestCase):
         past.header.stamp -= rospy.Duration(5.0)
         past.slot += 200000
         self.contribution_pub.publish(past)
-        imu = copy.deepcopy(self.last_imu)
+        real = copy.deepcopy(self.last_imu)  # before our own messages come back
+        imu = copy.deepcopy(real)
         imu.header.stamp = rospy.Time.now() + rospy.Duration(5.0)
         self.imu_pub.publish(imu)   # compass reading from the future
-        imu = copy.deepcopy(self.last_imu)
+        imu = copy.deepcopy(real)
         imu.header.stamp -= rospy.Duration(2.0)
         self.imu_pub.publish(imu)   # out of order
         rospy.sleep(1.0)
         return before
 
     def check_bad_data(self, before):
-        for node in ('compass', 'beacons'):
+        for node in self.receivers:
             a0, a1 = before[node], self.accounting(node)
-            p0, p1 = self.peer(a0, 'odometry'), self.peer(a1, 'odometry')
+            p0, p1 = self.peer(a0, self.inject_sender), self.peer(a1, self.inject_sender)
             self.assertGreaterEqual(p1.duplicate - p0.duplicate, 1, '%s: duplicate' % node)
             self.assertGreaterEqual(p1.future - p0.future, 1, '%s: future' % node)
             self.assertGreaterEqual(p1.obsolete - p0.obsolete, 1, '%s: from the past' % node)
         a0, a1 = before['compass'], self.accounting('compass')
         self.assertGreaterEqual(a1.future - a0.future, 1, 'compass reading from the future')
         self.assertGreaterEqual(a1.out_of_order - a0.out_of_order, 1,
-                                'compass reading out of order')
+                                'compass reading out of order: %s -> %s' % (a0, a1))
 
     def test_mission(self):
         for node in self.nodes:
@@ -206,6 +210,13 @@ class ThesisRobotMission(unittest.TestCase):
         self.command('compass', SensorCommandRequest.ENABLE)
         self.wait_until(self.duration)
         end = rospy.Time.now().to_sec()
+        for node in self.nodes:
+            a = self.accounting(node)
+            rospy.loginfo('%s: %d readings, %d validated, %d internally rejected, %d late, %d '
+                          'obsolete; peers: %s', node, a.readings, a.validated,
+                          a.internal_rejected, a.late, a.obsolete,
+                          ', '.join('%s %d/%d validated' % (p.sender, p.validated, p.received)
+                                    for p in a.peers))
         self.check_pose(end)
         self.check_outage()
         self.check_link_cut()
@@ -227,6 +238,28 @@ class ThesisRobotMission(unittest.TestCase):
             inside += CHI2_3_LOW <= n <= CHI2_3_HIGH
             key = 'outage' if any(t in w for w in disturbed) else 'all'
             groups[key].append((math.hypot(e[0], e[1]), abs(e[2]), n))
+        # The worst error in each 20 s of the mission, to see when a bound is broken.
+        windows = {}
+        for p in self.poses:
+            t = p.header.stamp.to_sec()
+            truth = self.truth_at(t)
+            if truth is not None and self.settle <= t <= end:
+                q = p.pose.pose.position
+                k = int(t // 20.0)
+                windows[k] = max(windows.get(k, 0.0), math.hypot(q.x - truth[0], q.y - truth[1]))
+        rospy.loginfo('worst position error per 20 s: %s',
+                      ', '.join('%d s: %.2f m' % (20 * k, e) for k, e in sorted(windows.items())))
+        for node, estimates in sorted(self.estimates.items()):
+            per = {}
+            for m in estimates:
+                t = m.header.stamp.to_sec()
+                truth = self.truth_at(t)
+                if truth is not None and self.settle <= t <= end:
+                    q = m.pose.pose.position
+                    k = int(t // 20.0)
+                    per[k] = max(per.get(k, 0.0), math.hypot(q.x - truth[0], q.y - truth[1]))
+            rospy.loginfo('node %s, worst position error per 20 s: %s', node,
+                          ', '.join('%.2f' % e for _, e in sorted(per.items())))
         total = len(groups['all']) + len(groups['outage'])
         self.assertGreater(total, 10.0 * (end - self.settle), 'too few fused poses')
         for key, xy_bound, yaw_bound in (

@@ -71,15 +71,19 @@ defaults: &defaults
   augmented_variance: 0.25
   # Odometry-driven prediction: the process noise stands for the odometry's errors (slip,
   # wheel radius). Every node has the same W, so that each alone would be the centralized filter.
-  # The odometer's biases x_e, y_e wander fast enough to absorb its drift: its readings come
-  # from the same increments as the control input, so they must not pin the position.
-  process_noise: {x: 0.004, y: 0.004, theta: 0.002, theta_c: 0.0, x_e: 0.005, y_e: 0.005}
+  # Values from test/state_fusion_mission.test (5 minutes, the simulator's systematic odometry
+  # error, beacon outage): mean NEES 2.8 of 3 expected, 86 % of the poses within its 95 %
+  # bounds; 4 times more W gives a covariance 2.5 times too large (mean NEES 1.2).
+  # The odometer's biases x_e, y_e wander fast enough to absorb its drift.
+  process_noise: {x: 0.0003, y: 0.0003, theta: 0.0002, theta_c: 0.0, x_e: 0.005, y_e: 0.005}
   control: {type: increment, topic: odometry/increment}
   peer_timeout: 2.0
   sensor_timeout: 5.0
   diagnostic_period: 1.0
 
 # The encoders (the thesis's S3): the driver's odometry increments dead-reckoned into a pose,
+# (not launched by default, state_fusion.launch odometry:=true: with control/type increment
+# every node already predicts with these increments, and fusing them again counts them twice),
 # z = (x + x_e, y + y_e, theta). One reading per 0.5 s (the thesis's Ch. 6 cycle): successive
 # dead-reckoned poses are not independent, and R is per reading. R: the thesis's R_e = 0.2 I.
 odometry:

@@ -299,8 +299,10 @@ bool StateFusionNode::onCommand(fusion_msgs::SensorCommand::Request& req,
   switch (req.command) {
     case Cmd::ENABLE:
       if (sensor_->lifecycle() == Lifecycle::LIFECYCLE_REMOVED) {
-        // Rejoining: a fresh filter that reconverges from its peers' contributions.
-        buildFilter(params_.filter.initial_pose, params_.filter.initial_covariance,
+        // Rejoining: a fresh filter at its last estimate but uninformative (the thesis's
+        // P(0|0) = 1000 I), so that it reconverges from its peers' contributions and the
+        // selector does not pick it before (its stale estimate is not to be trusted).
+        buildFilter(filter_->estimate().mean, Eigen::Matrix3d::Identity() * 1000.0,
                     ros::Time::now().toSec());
         ++counts_.filter_resets;
       }
