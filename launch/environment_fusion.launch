@@ -5,7 +5,7 @@
        params:=FILE          the nodelets' parameters (fusion_nodes/config/environment_fusion.yaml)
        models_file:=FILE     fusion_core's sensor models and forgetting factors
        map_config:=FILE      fusion_core's map parameters (grid, evidence geometry, OctoMap)
-       belt:= turrets:= vision:=true|false   which logical sensors run
+       belt:= turrets:= vision:= laser:= cloud:=true|false   which logical sensors run
        pose_frame:=FRAME     the robot's pose source in `map` (truth/base_link: the simulator)
        prior_file:=FILE      a map_server YAML to use as the a-priori map instead of prior_map
        robot_file:=FILE      the robot's layout, whose sonar topics the sensor nodes read -->
@@ -18,6 +18,8 @@
   <arg name="belt" default="true"/>
   <arg name="turrets" default="true"/>
   <arg name="vision" default="false"/>
+  <arg name="laser" default="false"/>
+  <arg name="cloud" default="false"/>
   <arg name="pose_frame" default="truth/base_link"/>
   <arg name="prior_file" default=""/>
   <arg name="robot_file" default="$(find robot_driver)/config/robot.yaml"/>
@@ -51,6 +53,18 @@
     <param name="robot_file" value="$(arg robot_file)"/>
   </node>
   <node if="$(arg vision)" pkg="nodelet" type="nodelet" name="environment_vision"
+        output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
+    <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
+    <param name="pose_frame" value="$(arg pose_frame)"/>
+  </node>
+  <node if="$(arg laser)" pkg="nodelet" type="nodelet" name="environment_laser"
+        output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
+    <param name="models_file" value="$(arg models_file)"/>
+    <param name="map_config" value="$(arg map_config)"/>
+    <param name="pose_frame" value="$(arg pose_frame)"/>
+  </node>
+  <node if="$(arg cloud)" pkg="nodelet" type="nodelet" name="environment_cloud"
         output="screen" args="load fusion_nodes/EnvironmentSensor /$(arg manager)">
     <param name="models_file" value="$(arg models_file)"/>
     <param name="map_config" value="$(arg map_config)"/>

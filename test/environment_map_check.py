@@ -17,9 +17,14 @@ The probability layer is `environment_fusion/map_probability` (a cell is occupie
 >= ~occupied_value percent).
 The simulator starts paused; this node unpauses it once the fusion is up.
 
+Other layouts reuse the check with parameters: ~annul_sensor (the sensor node whose annul /
+enable is checked; '' skips it), ~check_path_bound and ~check_trails (false skips those),
+~min_walls_seen and ~min_free_seen (how much the route must have seen).
+
 "Seen" (the definition of the check, on the true map, at every ~pose_period of the true
-route) follows what a sonar can learn: rays from the robot's centre every ~ray_step_deg, up
-to ~seen_range (the sensors' mapping_range: beyond it a cone's arc is too wide to map). A ray
+route) follows what a sonar can learn: rays from the robot's centre every ~ray_step_deg (all
+round, or with ~sensor_bearings_deg only within ~sensor_half_cone_deg of those bearings from
+the robot's heading: a robot whose sonars do not cover every direction), up to ~seen_range (the sensors' mapping_range: beyond it a cone's arc is too wide to map). A ray
 whose first occupied cell lies within range and can return an echo -- a corner or post
 (diffuse), or a plane within ~critical_angle_deg of its normal (the simulator's own rule and
 parameters, sim.yaml) -- sees that wall cell, and sees free the cells it crosses before it,
@@ -108,6 +113,8 @@ class EnvironmentMapCheck(unittest.TestCase):
         cls.wall_tolerance = p('wall_tolerance', 0.1)
         cls.free_margin = p('free_margin', 0.2)
         cls.robot_radius = p('robot_radius', 0.33)
+        cls.bearings = [math.radians(b) for b in p('sensor_bearings_deg', [])]
+        cls.half_cone = math.radians(p('sensor_half_cone_deg', 0.0))
         cls.trail_delay = p('trail_delay', 2.0)
         cls.bt_check = p('bt_check', '') or cls.find_tool('fusion_core', 'fusion_core_bt_check')
         cls.output_dir = p('output_dir', '') or tempfile.mkdtemp(prefix='environment_map_')
@@ -188,16 +195,21 @@ class EnvironmentMapCheck(unittest.TestCase):
         # Fused-grid bookkeeping, keyed by fused (row, col).
         seen_wall = set()          # true-map cells (row, col)
         seen_free = {}             # fused cell -> last time seen free
-        angles = np.arange(0.0, 2 * math.pi, cls.ray_step)
+        if cls.bearings:  # relative to the robot's heading
+            offsets = np.arange(-cls.half_cone, cls.half_cone + 1e-9, cls.ray_step)
+            relative = np.concatenate([b + offsets for b in cls.bearings])
+        else:
+            relative = np.arange(0.0, 2 * math.pi, cls.ray_step)
         steps = np.arange(0.0, cls.seen_range, world.res / 2)
         # The transducers are on the robot's edge: cells under it are never seen.
         start = int(np.searchsorted(steps, cls.robot_radius))
-        dirs = np.stack([np.cos(angles), np.sin(angles)], axis=1)
         next_t = -1e9
-        for t, x, y, _ in sorted(cls.msgs['truth']):
+        for t, x, y, yaw in sorted(cls.msgs['truth']):
             if t < next_t:
                 continue
             next_t = t + cls.pose_period
+            angles = relative + (yaw if cls.bearings else 0.0)
+            dirs = np.stack([np.cos(angles), np.sin(angles)], axis=1)
             px = x + dirs[:, 0:1] * steps[None, :]
             py = y + dirs[:, 1:2] * steps[None, :]
             r, c = world.index(px, py)
@@ -404,17 +416,21 @@ class EnvironmentMapCheck(unittest.TestCase):
         map the walls are found and free space and trails are free as on the beliefs."""
         s = self.trinary_stats
         self.assertIsNotNone(s)
-        self.assertGreater(s['walls_seen'], 100, s)
+        self.assertGreater(s['walls_seen'], rospy.get_param('~min_walls_seen', 100), s)
         self.assertGreaterEqual(s['walls_found'] / s['walls_seen'],
                                 rospy.get_param('~min_wall_fraction', 0.9), s)
-        self.assertGreater(s['free_seen'], 500, s)
+        self.assertGreater(s['free_seen'], rospy.get_param('~min_free_seen', 500), s)
         self.assertLessEqual(s['free_occupied'] / s['free_seen'],
                              rospy.get_param('~max_free_occupied_fraction', 0.02), s)
+        if not rospy.get_param('~check_trails', True):
+            return
         self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
         self.assertLessEqual(s['trail_occupied'] / s['trail_seen'],
                              rospy.get_param('~max_trail_occupied_fraction', 0.02), s)
 
     def test_robot_path_is_bounded(self):
+        if not rospy.get_param('~check_path_bound', True):
+            return
         path = self.msgs['path']
         self.assertIsNotNone(path, 'no environment_fusion/robot_path')
         bound = rospy.get_param('~path_max_poses', 2000)
@@ -428,18 +444,20 @@ class EnvironmentMapCheck(unittest.TestCase):
     def test_walls_seen_are_occupied(self):
         self.assertIsNotNone(self.stats)
         s = self.stats
-        self.assertGreater(s['walls_seen'], 100, s)
+        self.assertGreater(s['walls_seen'], rospy.get_param('~min_walls_seen', 100), s)
         fraction = s['walls_found'] / s['walls_seen']
         self.assertGreaterEqual(fraction, rospy.get_param('~min_wall_fraction', 0.9), s)
 
     def test_free_seen_is_not_occupied(self):
         self.assertIsNotNone(self.stats)
         s = self.stats
-        self.assertGreater(s['free_seen'], 500, s)
+        self.assertGreater(s['free_seen'], rospy.get_param('~min_free_seen', 500), s)
         fraction = s['free_occupied'] / s['free_seen']
         self.assertLessEqual(fraction, rospy.get_param('~max_free_occupied_fraction', 0.02), s)
 
     def test_moving_obstacle_leaves_no_trail(self):
+        if not rospy.get_param('~check_trails', True):
+            return
         self.assertIsNotNone(self.stats)
         s = self.stats
         self.assertGreater(s['trail_seen'], rospy.get_param('~min_trail_cells', 20), s)
@@ -466,9 +484,12 @@ class EnvironmentMapCheck(unittest.TestCase):
 
     def test_annul_withdraws_and_enable_restores(self):
         """Commands to a logical sensor (the clock is paused: no new readings): annulling the
-        turrets withdraws their evidence from the global map, enabling them sends their local
+        turrets (~annul_sensor) withdraws their evidence from the global map, enabling them sends their local
         map again and restores the very same map."""
-        command = rospy.ServiceProxy('environment_turrets/command', SensorCommand)
+        sensor = rospy.get_param('~annul_sensor', 'environment_turrets')
+        if not sensor:
+            return
+        command = rospy.ServiceProxy(sensor + '/command', SensorCommand)
         # Readings fused since the last evidence message are still in the local map: annul and
         # enable once so that the global map holds all of it.
         self.assertTrue(command(command=SensorCommandRequest.ANNUL).success)

@@ -3,9 +3,13 @@
 `probe`) with hand-made sensor_msgs/Range readings, its pose from two static transforms
 (map -> truth/base_link, the ground truth, and base_link -> probe_link, the mounting), and
 checks: an echo gives fusion_msgs/CellEvidence with occupied cells at the echo and free
-ones before it, in the map frame; NaN, -Inf (dead zone), out-of-limits, stale and
-untransformable readings are rejected and counted by reason in /diagnostics; +Inf (no echo) is
-no evidence; the command service (RESET, ANNUL, ENABLE, REMOVE) and its status messages."""
+ones before it, in the map frame; NaN, -Inf (dead zone), out-of-limits, stale, future and
+untransformable readings are rejected and counted by reason in /diagnostics (the queue's in
+the status too), without blocking the readings behind them; +Inf (no echo) is
+no evidence; the command service (RESET, ANNUL, ENABLE, REMOVE) and its status messages.
+Two more sensors on the same mounting, on their own evidence topic: a sensor_msgs/LaserScan
+(`lidar`) and a sensor_msgs/PointCloud2 slice (`cloud`) give occupied cells where their
+ranges end and free ones before."""
 import math
 import time
 import unittest
@@ -17,7 +21,9 @@ from diagnostic_msgs.msg import DiagnosticArray
 from fusion_msgs.msg import CellEvidence, SensorStatus
 from fusion_msgs.srv import SensorCommand, SensorCommandRequest
 from geometry_msgs.msg import TransformStamped
-from sensor_msgs.msg import Range
+from sensor_msgs import point_cloud2
+from sensor_msgs.msg import LaserScan, PointCloud2, Range
+from std_msgs.msg import Header
 
 # Where the static transforms put the transducer: at (2.05, 3.05) in map, looking along +x.
 SENSOR_X, SENSOR_Y = 2.05, 3.05
@@ -46,7 +52,11 @@ class EnvironmentSensorCheck(unittest.TestCase):
             rospy.Subscriber('environment/evidence', CellEvidence, cls.evidence.append),
             rospy.Subscriber('environment/sensor_status', SensorStatus, cls.status.append),
             rospy.Subscriber('/diagnostics', DiagnosticArray, cls.keep_diagnostics),
+            rospy.Subscriber('environment/scan_evidence', CellEvidence, cls.keep_scan_evidence),
         ]
+        cls.scan_evidence = {}
+        cls.scan_pub = rospy.Publisher('probe/scan', LaserScan, queue_size=5)
+        cls.cloud_pub = rospy.Publisher('probe/points', PointCloud2, queue_size=5)
         cls.pub = rospy.Publisher('probe/range', Range, queue_size=20)
         rospy.wait_for_service('environment_probe/command', timeout=30.0)
         cls.command = rospy.ServiceProxy('environment_probe/command', SensorCommand)
@@ -54,6 +64,10 @@ class EnvironmentSensorCheck(unittest.TestCase):
         while time.time() < deadline and cls.pub.get_num_connections() == 0:
             time.sleep(0.05)
         time.sleep(1.0)  # the static transforms reach the node's buffer
+
+    @classmethod
+    def keep_scan_evidence(cls, msg):
+        cls.scan_evidence.setdefault(msg.sensor, []).append(msg)
 
     @classmethod
     def keep_diagnostics(cls, msg):
@@ -126,6 +140,30 @@ class EnvironmentSensorCheck(unittest.TestCase):
         self.wait_counter('rejected: no transform', 1)  # after tf_wait
         self.assertEqual(self.counter('readings fused (echo)'), 3)
 
+    def test_2b_future_and_untransformable_readings_do_not_block(self):
+        """A reading stamped beyond future_tolerance_s is rejected at once (it used to wait
+        forever and block the sensor); one whose transform never comes waits tf_wait at most;
+        the readings behind both are fused meanwhile. Each reason is in /diagnostics and in
+        the sensor's status."""
+        fused = self.counter('readings fused (echo)')
+        future = self.counter('rejected: future stamp')
+        untransformable = self.counter('rejected: no transform')
+        self.reading(1.0, age=-10.0)                  # 10 s ahead
+        self.reading(1.0, frame='no_such_frame')
+        self.reading(1.2)
+        self.reading(1.4)
+        self.wait_counter('readings fused (echo)', fused + 2, timeout=2.0)
+        self.wait_counter('rejected: future stamp', future + 1)
+        self.wait_counter('rejected: no transform', untransformable + 1)
+        self.assertEqual(self.counter('readings fused (echo)'), fused + 2)
+        self.assertEqual(self.counter('waiting for tf'), 0)
+        deadline = time.time() + 3.0
+        while time.time() < deadline and not any('future %d' % (future + 1) in s.message
+                                                 for s in self.status):
+            time.sleep(0.05)
+        self.assertTrue(any('future %d' % (future + 1) in s.message for s in self.status),
+                        [s.message for s in self.status[-3:]])
+
     def test_3_no_echo_is_no_evidence(self):
         time.sleep(0.5)
         del self.evidence[:]
@@ -163,6 +201,61 @@ class EnvironmentSensorCheck(unittest.TestCase):
         self.assertFalse(self.command(command=SensorCommandRequest.ENABLE).success)
         time.sleep(0.3)
         self.assertEqual(self.status[-1].lifecycle, SensorStatus.LIFECYCLE_REMOVED)
+
+    def scan_cells(self, sensor, publish):
+        """Publishes until `sensor` sends cells; its occupied and free cells (map x, y)."""
+        deadline = time.time() + 10.0
+        while time.time() < deadline and not any(m.cell_x for m in
+                                                 self.scan_evidence.get(sensor, [])):
+            publish()
+            time.sleep(0.2)
+        msgs = [m for m in self.scan_evidence.get(sensor, []) if m.cell_x]
+        self.assertTrue(msgs, 'no evidence from ' + sensor)
+        cells = [c for m in msgs for c in self.cells(m)]
+        return [c[:2] for c in cells if c[2] > 0], [c[:2] for c in cells if c[2] < 0]
+
+    def test_5_laser_scan_through_the_range_scan_evidence(self):
+        """A 90 degree scan, every beam 2 m: occupied cells on the 2 m arc ahead, free before."""
+        def publish():
+            s = LaserScan()
+            s.header.stamp = rospy.Time.now()
+            s.header.frame_id = 'probe_link'
+            s.angle_min = -math.pi / 4
+            s.angle_increment = math.radians(1.0)
+            s.range_min = 0.1
+            s.range_max = 10.0
+            s.ranges = [2.0] * 90
+            self.scan_pub.publish(s)
+        occupied, free = self.scan_cells('lidar', publish)
+        self.assertGreater(len(occupied), 20)
+        self.assertGreater(len(free), 100)
+        for x, y in occupied:
+            self.assertLess(abs(math.hypot(x - SENSOR_X, y - SENSOR_Y) - 2.0), 0.15, (x, y))
+            self.assertLessEqual(abs(math.atan2(y - SENSOR_Y, x - SENSOR_X)),
+                                 math.pi / 4 + 0.1, (x, y))
+        for x, y in free:
+            self.assertLess(math.hypot(x - SENSOR_X, y - SENSOR_Y), 2.0)
+        # Both sides of the fan: the bearings span +-45 degrees about the frame's x axis.
+        bearings = [math.atan2(y - SENSOR_Y, x - SENSOR_X) for x, y in occupied]
+        self.assertLess(min(bearings), -0.6)
+        self.assertGreater(max(bearings), 0.6)
+
+    def test_6_point_cloud_slice_through_the_range_scan_evidence(self):
+        """A wall 3 m ahead (y from -1 to 1 m) between heights -1 and 1 m, and points above
+        the slice nearer (a ceiling at 1 m ahead, 1.5 m up): the wall is occupied, the
+        ceiling's bearings are free up to the wall."""
+        wall = [(3.0, 0.05 * i, 0.1 * k) for i in range(-20, 21) for k in range(-10, 11)]
+        ceiling = [(1.0, 0.05 * i, 1.5) for i in range(-20, 21)]
+
+        def publish():
+            header = Header(stamp=rospy.Time.now(), frame_id='probe_link')
+            self.cloud_pub.publish(point_cloud2.create_cloud_xyz32(header, wall + ceiling))
+        occupied, free = self.scan_cells('cloud', publish)
+        self.assertGreater(len(occupied), 10)
+        for x, y in occupied:
+            self.assertLess(abs(x - (SENSOR_X + 3.0)), 0.15, (x, y))
+            self.assertLess(abs(y - SENSOR_Y), 1.1, (x, y))
+        self.assertTrue(any(abs(x - (SENSOR_X + 1.0)) < 0.1 for x, y in free))
 
 
 if __name__ == '__main__':

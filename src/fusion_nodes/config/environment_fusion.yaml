@@ -72,7 +72,10 @@ environment_fusion:
 # One logical environment sensor per node (thesis 4.5.1: "always one per sensor; the whole
 # ultrasonic ring counts as one sensor").
 #   model            key under `sensors:` in fusion_core's models file
-#   kind             sonar (sensor_msgs/Range topics) or vision (a depth image)
+#   kind             sonar (sensor_msgs/Range topics), vision (a depth image, 32FC1 in m or
+#                    16UC1 in mm), laser_scan (a sensor_msgs/LaserScan) or point_cloud (a
+#                    horizontal slice of a sensor_msgs/PointCloud2); the last three go through
+#                    the range-scan evidence (fusion_core scan_evidence.h)
 #   range_topics     the transducers of the logical sensor
 #   pose_frame       the robot's pose in `map_frame`: truth/base_link (the simulator's ground
 #                    truth) until the state fusion publishes map -> base_link; the sensor frames
@@ -80,7 +83,19 @@ environment_fusion:
 #                    map -> pose_frame composed with base_frame -> sensor frame
 #   publish_period   s between two CellEvidence messages (the changed cells since the last)
 #   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
-#   tf_wait          s of ROS time a reading waits for its transforms before it is rejected
+#   future_tolerance_s  s; a reading stamped further ahead of ROS time is rejected as future
+#                    (default 0.2: clock offsets between the sensor's computer and this one)
+#   tf_wait          s of ROS time past its stamp a reading waits for its transforms before it
+#                    is rejected (no transform); waiting readings never block the others
+#   max_pending      count of readings waiting for transforms at most (default 50); beyond it the
+#                    oldest is dropped. Every rejection is counted by reason in /diagnostics and
+#                    in the SensorStatus message
+#   min_range_m, max_range_m  m, the range limits of a scan (vision, laser_scan, point_cloud;
+#                    default map_config's vision min_range / max_range); a laser's own
+#                    range_min / range_max narrow them; a range beyond is no echo. A Range
+#                    carries its own limits and field of view: one wider or longer than the
+#                    sensor model's reliability table extends the table (counted,
+#                    "reliability table extensions")
 #   silence_timeout  s without any reading after which the sensor reports LIFECYCLE_FAILED
 #   range_sensors    belt or turrets: the Range topics of every belt transducer or every turret
 #                    receiver of robot_file (robot.yaml, set by the launch file); or
@@ -175,3 +190,41 @@ environment_vision:
   publish_period: 1.0
   max_stamp_age: 3.0
   tf_wait: 1.0
+# A laser scanner (not started by default: environment_fusion.launch laser:=true). Its model
+# is a key of models_file (the vision model here: replace it with the scanner's own).
+#   scan_topic       the sensor_msgs/LaserScan topic; its frame hangs off base_frame
+environment_laser:
+  sensor: laser
+  model: vision
+  kind: laser_scan
+  scan_topic: scan
+  max_range_m: 8.0
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+  silence_timeout: 5.0
+# A 3-D sensor's point cloud (not started by default: environment_fusion.launch cloud:=true):
+# the points between slice_min_height_m and slice_max_height_m (m above base_frame) become a
+# planar scan from the cloud frame's origin, slice_beams bearings over +-slice_half_span_deg
+# (deg) of the cloud frame's x axis, each the nearest point's distance.
+#   cloud_topic      the sensor_msgs/PointCloud2 topic (float32 or float64 fields x, y, z)
+environment_cloud:
+  sensor: cloud
+  model: vision
+  kind: point_cloud
+  cloud_topic: points
+  slice_min_height_m: 0.1
+  slice_max_height_m: 1.0
+  slice_beams: 360
+  slice_half_span_deg: 180.0
+  max_range_m: 8.0
+  map_frame: map
+  pose_frame: truth/base_link
+  base_frame: base_link
+  publish_period: 0.5
+  max_stamp_age: 3.0
+  tf_wait: 1.0
+  silence_timeout: 5.0

@@ -136,14 +136,14 @@ RangeEvidenceParams EnvironmentMapConfig::evidenceParams(const EvidenceGeometryC
 SonarEvidence EnvironmentMapConfig::sonarEvidence(const SensorSettings& sensor) const {
   return SonarEvidence(
       evidenceParams(sonar, sensor),
-      ReliabilityLookup::fromModel(*sensor.model, sonar.max_range + sonar.arc_thickness,
+      ReliabilityLookup::fromModel(sensor.model, sonar.max_range + sonar.arc_thickness,
                                    0.5 * sonar.field_of_view));
 }
 
 VisionScanEvidence EnvironmentMapConfig::visionEvidence(const SensorSettings& sensor) const {
   return VisionScanEvidence(
       evidenceParams(vision, sensor),
-      ReliabilityLookup::fromModel(*sensor.model, vision.max_range + vision.arc_thickness,
+      ReliabilityLookup::fromModel(sensor.model, vision.max_range + vision.arc_thickness,
                                    0.5 * vision.field_of_view));
 }
 

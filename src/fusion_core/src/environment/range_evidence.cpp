@@ -42,6 +42,14 @@ void EvidenceCounters::count(ReadingStatus status) {
   }
 }
 
+bool coverReading(ReliabilityLookup& table, EvidenceCounters& counters, double reach,
+                  double max_angle) {
+  if (table.covers(reach, max_angle)) return true;
+  if (!table.extendTo(reach, max_angle)) return false;
+  ++counters.table_extensions;
+  return true;
+}
+
 ReadingStatus classifyRange(double range, double min_range, double max_range) {
   if (std::isnan(range)) return ReadingStatus::kRejectedNaN;
   if (range == std::numeric_limits<double>::infinity() || range == max_range) {

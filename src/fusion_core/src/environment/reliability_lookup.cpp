@@ -1,7 +1,9 @@
 #include "fusion_core/environment/reliability_lookup.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace fusion_core::environment {
 
@@ -14,6 +16,10 @@ void checkProbability(float p, const char* what, double range, double angle) {
                                 " rad");
   }
 }
+
+double binsFor(double max_range, double max_angle, double range_step, double angle_step) {
+  return (std::ceil(max_range / range_step) + 1.0) * (std::ceil(max_angle / angle_step) + 1.0);
+}
 }  // namespace
 
 ReliabilityLookup::ReliabilityLookup(Reliability constant) {
@@ -22,8 +28,13 @@ ReliabilityLookup::ReliabilityLookup(Reliability constant) {
   entries_.assign(1, QuantizedReliability::from(constant));
 }
 
-ReliabilityLookup::ReliabilityLookup(const Model& model, double max_range, double max_angle,
-                                     double range_step, double angle_step) {
+ReliabilityLookup::ReliabilityLookup(Model model, double max_range, double max_angle,
+                                     double range_step, double angle_step)
+    : model_(std::move(model)),
+      max_range_(max_range),
+      max_angle_(max_angle),
+      range_step_(range_step),
+      angle_step_(angle_step) {
   auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
       throw std::invalid_argument(std::string("ReliabilityLookup: ") + name +
@@ -34,25 +45,51 @@ ReliabilityLookup::ReliabilityLookup(const Model& model, double max_range, doubl
   positive(max_angle, "max_angle");
   positive(range_step, "range_step");
   positive(angle_step, "angle_step");
-  if (!model) throw std::invalid_argument("ReliabilityLookup: no sensor model");
-  range_bins_ = static_cast<int>(std::ceil(max_range / range_step)) + 1;
-  angle_bins_ = static_cast<int>(std::ceil(max_angle / angle_step)) + 1;
-  if (static_cast<double>(range_bins_) * angle_bins_ > 1.0e7) {
+  if (!model_) throw std::invalid_argument("ReliabilityLookup: no sensor model");
+  if (binsFor(max_range, max_angle, range_step, angle_step) > kMaxBins) {
     throw std::invalid_argument("ReliabilityLookup: more than 1e7 bins; use coarser steps");
   }
-  inverse_range_step_ = static_cast<float>(1.0 / range_step);
-  inverse_angle_step_ = static_cast<float>(1.0 / angle_step);
-  entries_.resize(static_cast<std::size_t>(range_bins_) * angle_bins_);
-  for (int r = 0; r < range_bins_; ++r) {
-    const double range = (r + 0.5) * range_step;
-    for (int a = 0; a < angle_bins_; ++a) {
-      const double angle = (a + 0.5) * angle_step;
-      const Reliability value = model(range, angle);
+  build(max_range, max_angle);
+}
+
+bool ReliabilityLookup::extendTo(double range, double angle) {
+  if (covers(range, angle)) return true;
+  if (!model_ || !std::isfinite(range) || !std::isfinite(angle)) return false;
+  const double new_range = range > max_range_ ? std::max(range, 1.25 * max_range_) : max_range_;
+  const double wanted_angle = std::min(std::fabs(angle), M_PI);
+  const double new_angle = wanted_angle > max_angle_
+                               ? std::min(M_PI, std::max(wanted_angle, 1.25 * max_angle_))
+                               : max_angle_;
+  if (binsFor(new_range, new_angle, range_step_, angle_step_) > kMaxBins) return false;
+  try {
+    build(new_range, new_angle);
+  } catch (const std::invalid_argument&) {
+    return false;  // the model is invalid out there: the table stays as it was
+  }
+  return covers(range, wanted_angle);
+}
+
+void ReliabilityLookup::build(double max_range, double max_angle) {
+  const int range_bins = static_cast<int>(std::ceil(max_range / range_step_)) + 1;
+  const int angle_bins = static_cast<int>(std::ceil(max_angle / angle_step_)) + 1;
+  std::vector<QuantizedReliability> entries(static_cast<std::size_t>(range_bins) * angle_bins);
+  for (int r = 0; r < range_bins; ++r) {
+    const double range = (r + 0.5) * range_step_;
+    for (int a = 0; a < angle_bins; ++a) {
+      const double angle = (a + 0.5) * angle_step_;
+      const Reliability value = model_(range, angle);
       checkProbability(value.hit, "hit", range, angle);
       checkProbability(value.false_alarm, "false_alarm", range, angle);
-      entries_[static_cast<std::size_t>(r) * angle_bins_ + a] = QuantizedReliability::from(value);
+      entries[static_cast<std::size_t>(r) * angle_bins + a] = QuantizedReliability::from(value);
     }
   }
+  entries_ = std::move(entries);
+  range_bins_ = range_bins;
+  angle_bins_ = angle_bins;
+  inverse_range_step_ = static_cast<float>(1.0 / range_step_);
+  inverse_angle_step_ = static_cast<float>(1.0 / angle_step_);
+  max_range_ = max_range;
+  max_angle_ = max_angle;
 }
 
 }  // namespace fusion_core::environment

@@ -19,7 +19,10 @@ bool VisionScanEvidence::prepare(const RangeScan& scan, ScanOutcome& outcome, do
                            scan.angle_increment != 0.0 && span <= 2.0 * M_PI &&
                            scan.min_range >= 0.0 && std::isfinite(scan.max_range) &&
                            scan.max_range > scan.min_range;
-  if (!geometry_ok) {
+  const double centre = scan.angle_min + 0.5 * scan.angle_increment * (scan.count - 1.0);
+  if (!geometry_ok ||
+      !coverReading(reliability_, counters_, scan.max_range + 0.5 * params_.arc_thickness,
+                    std::fabs(centre) + 0.5 * span)) {
     counters_.count(ReadingStatus::kRejectedBadGeometry);
     outcome.rejected = true;
     return false;

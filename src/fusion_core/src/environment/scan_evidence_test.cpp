@@ -1,9 +1,11 @@
 #include "fusion_core/environment/scan_evidence.h"
+#include "fusion_core/environment/sensor_model.h"
 #include "fusion_core/environment/sonar_evidence.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <set>
 #include <utility>
 #include <vector>
@@ -93,6 +95,31 @@ TEST(VisionScanEvidence, RejectsMalformedScans) {
     EXPECT_TRUE(outcome.rejected);
   }
   EXPECT_EQ(evidence.counters().rejected_bad_geometry, 3u);
+}
+
+// A 270 degree laser scan on a table built for a 45 degree camera: extended, each cell gets the
+// model's value at its angle from the sensor's axis.
+TEST(VisionScanEvidence, AScanWiderThanTheTableExtendsIt) {
+  const GridGeometry g(0.1);
+  DecayingReliability wide = defaultVisionReliability();
+  wide.field_of_view = kFullCircle;
+  auto model = std::make_shared<VisionModel>(wide);
+  VisionScanEvidence evidence(RangeEvidenceParams{},
+                              ReliabilityLookup::fromModel(model, 5.05, 22.5 * M_PI / 180.0));
+  const std::vector<float> ranges(270, 3.0f);
+  const RangeScan scan = scanOf(ranges, 270.0 * M_PI / 180.0);
+  ScanOutcome outcome;
+  const auto cells = evidence.cells(g, scan, &outcome);
+  EXPECT_FALSE(outcome.rejected);
+  EXPECT_EQ(evidence.counters().table_extensions, 1u);
+  int beyond = 0;
+  for (const CellEvidence& e : cells) {
+    const Reliability r = model->reliability(e.distance, e.off_axis_angle);
+    EXPECT_NEAR(e.reliability.value().hit, r.hit, 0.006) << e.off_axis_angle;
+    EXPECT_NEAR(e.reliability.value().false_alarm, r.false_alarm, 0.006) << e.off_axis_angle;
+    if (std::fabs(e.off_axis_angle) > 0.5f) ++beyond;
+  }
+  EXPECT_GT(beyond, 100);
 }
 
 TEST(VisionScanEvidence, OneBeamScanEqualsASonarReading) {

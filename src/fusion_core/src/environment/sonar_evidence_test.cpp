@@ -1,9 +1,12 @@
 #include "fusion_core/environment/sonar_evidence.h"
 
+#include "fusion_core/environment/sensor_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <utility>
 
@@ -178,6 +181,45 @@ TEST(SonarEvidence, ReliabilityComesFromTheModelAtEachCellsDistanceAndAngle) {
     EXPECT_NEAR(r.false_alarm, 0.05f, 0.003f);
     EXPECT_EQ(e.reliability, lookup.at(e.distance, e.off_axis_angle));
   }
+}
+
+// A Range whose cone is wider and longer than the table the sensor's model was tabulated for
+// (25 deg, 5 m): the table is rebuilt from the model to cover it, so every cell gets the model's
+// value at its own distance and angle, not the table edge's.
+TEST(SonarEvidence, AReadingBeyondTheTableExtendsIt) {
+  const GridGeometry g(0.1);
+  auto model = std::make_shared<SonarModel>();
+  SonarEvidence evidence(RangeEvidenceParams{},
+                         ReliabilityLookup::fromModel(model, 5.05, kHalfCone));
+  RangeReading wide = reading(7.0);
+  wide.field_of_view = 40.0 * M_PI / 180.0;
+  wide.max_range = 8.0;
+  const auto cells = evidence.cells(g, wide);
+  EXPECT_EQ(evidence.counters().accepted, 1u);
+  EXPECT_EQ(evidence.counters().table_extensions, 1u);
+  EXPECT_GE(evidence.reliability().maxRange(), 8.05);
+  EXPECT_GE(evidence.reliability().maxAngle(), 20.0 * M_PI / 180.0);
+  int beyond = 0;
+  for (const CellEvidence& e : cells) {
+    const Reliability r = model->reliability(e.distance, e.off_axis_angle);
+    EXPECT_NEAR(e.reliability.value().hit, r.hit, 0.006) << e.distance << " " << e.off_axis_angle;
+    EXPECT_NEAR(e.reliability.value().false_alarm, r.false_alarm, 0.006) << e.distance;
+    if (e.distance > 5.1f || std::fabs(e.off_axis_angle) > kHalfCone + 0.01f) ++beyond;
+  }
+  EXPECT_GT(beyond, 100);  // the test covers cells the old table clamped
+  // Outside its 25 degree cone the model is uninformative: those cells carry no weight.
+  const Reliability outside = model->reliability(2.0, 15.0 * M_PI / 180.0);
+  EXPECT_FLOAT_EQ(outside.hit, outside.false_alarm);
+  // Covered now: the next such reading does not rebuild it.
+  evidence.cells(g, wide);
+  EXPECT_EQ(evidence.counters().table_extensions, 1u);
+  // A reading no table can hold (1e6 m) is rejected and counted, not clamped.
+  RangeReading absurd = reading(1.0);
+  absurd.max_range = 1.0e6;
+  ReadingStatus status;
+  EXPECT_TRUE(evidence.cells(g, absurd, &status).empty());
+  EXPECT_EQ(status, ReadingStatus::kRejectedBadGeometry);
+  EXPECT_EQ(evidence.counters().rejected_bad_geometry, 1u);
 }
 
 TEST(SonarEvidence, RejectsInvalidParameters) {

@@ -107,18 +107,40 @@ void toOctomapMsg(const env::OctomapPayload& payload, const std::string& frame_i
   msg.data.assign(payload.data.begin(), payload.data.end());
 }
 
+namespace {
+
+template <typename T>
+T readValue(const std::uint8_t* p, bool swap) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  if (swap) {
+    std::uint8_t bytes[sizeof(T)];
+    std::memcpy(bytes, &v, sizeof(T));
+    std::reverse(bytes, bytes + sizeof(T));
+    std::memcpy(&v, bytes, sizeof(T));
+  }
+  return v;
+}
+
+constexpr bool kHostIsBigEndian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+
+}  // namespace
+
 bool depthImageToScan(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
-                      int rows, int beams, DepthScan& scan, std::string& error) {
-  if (image.encoding != "32FC1") {
-    error = "depth encoding '" + image.encoding + "', expected 32FC1";
+                      int rows, int beams, PlanarScan& scan, std::string& error) {
+  const bool metres = image.encoding == "32FC1";
+  const bool millimetres = image.encoding == "16UC1" || image.encoding == "mono16";
+  if (!metres && !millimetres) {
+    error = "depth encoding '" + image.encoding + "', expected 32FC1 (m) or 16UC1 (mm)";
     return false;
   }
+  const std::size_t pixel_bytes = metres ? sizeof(float) : sizeof(std::uint16_t);
   if (image.width == 0 || image.height == 0 || image.width != info.width ||
       image.height != info.height) {
     error = "image and camera_info sizes differ";
     return false;
   }
-  if (image.step < image.width * sizeof(float) ||
+  if (image.step < image.width * pixel_bytes ||
       image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
     error = "image data shorter than its step and size";
     return false;
@@ -134,11 +156,21 @@ bool depthImageToScan(const sensor_msgs::Image& image, const sensor_msgs::Camera
     error = "rows or beams out of the image";
     return false;
   }
+  const bool swap = static_cast<bool>(image.is_bigendian) != kHostIsBigEndian;
+  // Depth in m at a pixel; NaN where the camera saw nothing (32FC1 NaN or <= 0, 16UC1 0).
+  auto depthAt = [&](int r, int u) -> float {
+    const std::uint8_t* p = &image.data[static_cast<std::size_t>(r) * image.step + u * pixel_bytes];
+    if (metres) return readValue<float>(p, swap);
+    const std::uint16_t mm = readValue<std::uint16_t>(p, swap);
+    return mm == 0 ? std::numeric_limits<float>::quiet_NaN() : 0.001f * mm;
+  };
   // Bearing of the pixel column edges: the field of view the columns span.
   const double left = std::atan2(cx, fx);                  // bearing of u = 0
   const double right = -std::atan2(image.width - cx, fx);  // bearing of u = width
   scan.angle_increment = (right - left) / beams;           // negative: left to right
   scan.angle_min = left + 0.5 * scan.angle_increment;
+  scan.range_min = 0.0;
+  scan.range_max = std::numeric_limits<double>::infinity();
   scan.ranges.assign(static_cast<std::size_t>(beams), std::numeric_limits<float>::infinity());
   const int first_row = static_cast<int>(image.height) / 2 - rows / 2;
   for (int b = 0; b < beams; ++b) {
@@ -149,15 +181,7 @@ bool depthImageToScan(const sensor_msgs::Image& image, const sensor_msgs::Camera
     const double x_over_z = (u + 0.5 - cx) / fx;
     float best = std::numeric_limits<float>::infinity();
     for (int r = first_row; r < first_row + rows; ++r) {
-      float z;
-      std::memcpy(&z, &image.data[static_cast<std::size_t>(r) * image.step + u * sizeof(float)],
-                  sizeof(float));
-      if (image.is_bigendian) {
-        std::uint32_t bits;
-        std::memcpy(&bits, &z, sizeof(bits));
-        bits = __builtin_bswap32(bits);
-        std::memcpy(&z, &bits, sizeof(bits));
-      }
+      const float z = depthAt(r, u);
       if (std::isfinite(z) && z > 0.0f) {
         const float range = static_cast<float>(z * std::sqrt(1.0 + x_over_z * x_over_z));
         best = std::min(best, range);
@@ -166,6 +190,111 @@ bool depthImageToScan(const sensor_msgs::Image& image, const sensor_msgs::Camera
     scan.ranges[static_cast<std::size_t>(b)] = best;
   }
   return true;
+}
+
+bool laserScanToScan(const sensor_msgs::LaserScan& msg, PlanarScan& scan, std::string& error) {
+  const double span = std::fabs(msg.angle_increment) * static_cast<double>(msg.ranges.size());
+  if (!std::isfinite(msg.angle_increment) || msg.angle_increment == 0.0f ||
+      !std::isfinite(msg.angle_min)) {
+    error = "angle_increment zero or not finite";
+    return false;
+  }
+  if (msg.ranges.empty()) {
+    error = "no ranges";
+    return false;
+  }
+  if (span > 2.0 * M_PI + 1e-4) {
+    error = "the beams span more than 2 pi";
+    return false;
+  }
+  if (!(msg.range_min >= 0.0f) || !std::isfinite(msg.range_max) ||
+      !(msg.range_max > msg.range_min)) {
+    error = "range limits are not 0 <= range_min < range_max";
+    return false;
+  }
+  scan.angle_min = msg.angle_min;
+  scan.angle_increment = msg.angle_increment;
+  scan.ranges.assign(msg.ranges.begin(), msg.ranges.end());
+  scan.range_min = msg.range_min;
+  scan.range_max = msg.range_max;
+  return true;
+}
+
+bool pointCloudToScan(const sensor_msgs::PointCloud2& cloud, const tf2::Transform& base_from_cloud,
+                      const CloudSlice& slice, PlanarScan& scan, std::string& error) {
+  if (!(slice.min_height <= slice.max_height) || slice.beams < 1 ||
+      !(slice.half_span > 0.0 && slice.half_span <= M_PI)) {
+    error = "slice: min_height > max_height, beams < 1 or half_span not in (0, pi]";
+    return false;
+  }
+  const sensor_msgs::PointField* fields[3] = {nullptr, nullptr, nullptr};
+  const char* names[3] = {"x", "y", "z"};
+  for (const auto& f : cloud.fields) {
+    for (int k = 0; k < 3; ++k) {
+      if (f.name == names[k]) fields[k] = &f;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!fields[k] || (fields[k]->datatype != sensor_msgs::PointField::FLOAT32 &&
+                       fields[k]->datatype != sensor_msgs::PointField::FLOAT64)) {
+      error = std::string("no float32/float64 field ") + names[k];
+      return false;
+    }
+    const std::size_t size = fields[k]->datatype == sensor_msgs::PointField::FLOAT32 ? 4 : 8;
+    if (fields[k]->offset + size > cloud.point_step) {
+      error = std::string("field ") + names[k] + " beyond point_step";
+      return false;
+    }
+  }
+  if (static_cast<bool>(cloud.is_bigendian) != kHostIsBigEndian) {
+    error = "byte order other than the host's";
+    return false;
+  }
+  if (cloud.point_step == 0 || cloud.row_step < cloud.width * cloud.point_step ||
+      cloud.data.size() < static_cast<std::size_t>(cloud.row_step) * cloud.height) {
+    error = "cloud data shorter than its size";
+    return false;
+  }
+  auto coordinate = [&](const std::uint8_t* point, int k) {
+    const std::uint8_t* p = point + fields[k]->offset;
+    return fields[k]->datatype == sensor_msgs::PointField::FLOAT32
+               ? static_cast<double>(readValue<float>(p, false))
+               : readValue<double>(p, false);
+  };
+  // The scan's origin and axis: the cloud frame's, projected on the base frame's plane.
+  const tf2::Vector3 origin = base_from_cloud.getOrigin();
+  const tf2::Vector3 axis = tf2::quatRotate(base_from_cloud.getRotation(), tf2::Vector3(1, 0, 0));
+  const double axis_yaw = std::atan2(axis.y(), axis.x());
+  scan.angle_increment = 2.0 * slice.half_span / slice.beams;
+  scan.angle_min = -slice.half_span + 0.5 * scan.angle_increment;
+  scan.range_min = 0.0;
+  scan.range_max = std::numeric_limits<double>::infinity();
+  scan.ranges.assign(static_cast<std::size_t>(slice.beams), std::numeric_limits<float>::infinity());
+  for (std::size_t row = 0; row < cloud.height; ++row) {
+    for (std::size_t col = 0; col < cloud.width; ++col) {
+      const std::uint8_t* point = &cloud.data[row * cloud.row_step + col * cloud.point_step];
+      const tf2::Vector3 p(coordinate(point, 0), coordinate(point, 1), coordinate(point, 2));
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+      const tf2::Vector3 b = base_from_cloud * p;
+      if (b.z() < slice.min_height || b.z() > slice.max_height) continue;
+      const double dx = b.x() - origin.x();
+      const double dy = b.y() - origin.y();
+      const double bearing = std::remainder(std::atan2(dy, dx) - axis_yaw, 2.0 * M_PI);
+      const int beam =
+          static_cast<int>(std::floor((bearing + slice.half_span) / scan.angle_increment));
+      if (beam < 0 || beam >= slice.beams) continue;
+      float& r = scan.ranges[static_cast<std::size_t>(beam)];
+      r = std::min(r, static_cast<float>(std::hypot(dx, dy)));
+    }
+  }
+  return true;
+}
+
+void orientScan(const tf2::Transform& map_from_sensor, PlanarScan& scan) {
+  const tf2::Vector3 up = tf2::quatRotate(map_from_sensor.getRotation(), tf2::Vector3(0, 0, 1));
+  if (up.z() >= 0.0) return;
+  scan.angle_min = -scan.angle_min;
+  scan.angle_increment = -scan.angle_increment;
 }
 
 PlanarPose planarPoseOf(const tf2::Transform& map_from_sensor, const tf2::Vector3& axis) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace fusion_nodes {
 namespace {
@@ -152,7 +154,7 @@ TEST(EnvironmentConversions, BadDepthImagesAreRejected) {
   DepthScan scan;
   std::string error;
   auto image = depthImage(40, 20, 1.0f);
-  image.encoding = "16UC1";
+  image.encoding = "8UC1";
   EXPECT_FALSE(depthImageToScan(image, cameraInfo(40, 20, 1.0), 3, 20, scan, error));
   image = depthImage(40, 20, 1.0f);
   EXPECT_FALSE(depthImageToScan(image, cameraInfo(41, 20, 1.0), 3, 20, scan, error));
@@ -163,6 +165,161 @@ TEST(EnvironmentConversions, BadDepthImagesAreRejected) {
   EXPECT_FALSE(depthImageToScan(image, cameraInfo(40, 20, 1.0), 3, 41, scan, error));
   image.data.resize(10);
   EXPECT_FALSE(depthImageToScan(image, cameraInfo(40, 20, 1.0), 3, 20, scan, error));
+}
+
+// The same wall in a 16UC1 image (millimetres, 0 = nothing seen) gives the 32FC1 ranges.
+TEST(EnvironmentConversions, DepthInMillimetresEqualsDepthInMetres) {
+  const int w = 160, h = 40;
+  const double fov = 45.0 * M_PI / 180.0;
+  const auto metres = depthImage(w, h, 2.0f);
+  sensor_msgs::Image mm;
+  mm.encoding = "16UC1";
+  mm.width = w;
+  mm.height = h;
+  mm.step = w * sizeof(std::uint16_t);
+  mm.data.resize(mm.step * h);
+  for (int i = 0; i < w * h; ++i) {
+    const std::uint16_t v = (i % w) < w / 4 ? 0 : 2000;  // the left quarter sees nothing
+    std::memcpy(&mm.data[i * sizeof(v)], &v, sizeof(v));
+  }
+  DepthScan a, b;
+  std::string error;
+  ASSERT_TRUE(depthImageToScan(metres, cameraInfo(w, h, fov), 5, 40, a, error)) << error;
+  ASSERT_TRUE(depthImageToScan(mm, cameraInfo(w, h, fov), 5, 40, b, error)) << error;
+  ASSERT_EQ(a.ranges.size(), b.ranges.size());
+  EXPECT_EQ(a.angle_min, b.angle_min);
+  for (std::size_t i = 0; i < a.ranges.size(); ++i) {
+    if (i < a.ranges.size() / 4) {
+      EXPECT_TRUE(std::isinf(b.ranges[i])) << i;  // left: bearings from +fov/2 down
+    } else {
+      EXPECT_NEAR(b.ranges[i], a.ranges[i], 1e-4) << i;
+    }
+  }
+  // Big-endian data is read as such.
+  sensor_msgs::Image swapped = mm;
+  swapped.is_bigendian = true;
+  for (std::size_t i = 0; i + 1 < swapped.data.size(); i += 2) {
+    std::swap(swapped.data[i], swapped.data[i + 1]);
+  }
+  DepthScan c;
+  ASSERT_TRUE(depthImageToScan(swapped, cameraInfo(w, h, fov), 5, 40, c, error)) << error;
+  EXPECT_EQ(c.ranges, b.ranges);
+}
+
+TEST(EnvironmentConversions, LaserScanKeepsItsBearingsAndLimits) {
+  sensor_msgs::LaserScan msg;
+  msg.angle_min = -1.0f;
+  msg.angle_increment = 0.5f;
+  msg.range_min = 0.1f;
+  msg.range_max = 20.0f;
+  msg.ranges = {1.0f, std::numeric_limits<float>::infinity(), kNaN, 3.0f, 0.05f};
+  PlanarScan scan;
+  std::string error;
+  ASSERT_TRUE(laserScanToScan(msg, scan, error)) << error;
+  EXPECT_DOUBLE_EQ(scan.angle_min, -1.0);
+  EXPECT_DOUBLE_EQ(scan.angle_increment, 0.5);
+  EXPECT_DOUBLE_EQ(scan.range_min, 0.1f);
+  EXPECT_DOUBLE_EQ(scan.range_max, 20.0);
+  ASSERT_EQ(scan.ranges.size(), 5u);
+  EXPECT_EQ(scan.ranges[0], 1.0f);
+  EXPECT_TRUE(std::isinf(scan.ranges[1]));
+  EXPECT_TRUE(std::isnan(scan.ranges[2]));  // left to the evidence, which rejects and counts it
+  sensor_msgs::LaserScan bad = msg;
+  bad.angle_increment = 0.0f;
+  EXPECT_FALSE(laserScanToScan(bad, scan, error));
+  bad = msg;
+  bad.ranges.clear();
+  EXPECT_FALSE(laserScanToScan(bad, scan, error));
+  bad = msg;
+  bad.range_max = 0.05f;
+  EXPECT_FALSE(laserScanToScan(bad, scan, error));
+  bad = msg;
+  bad.angle_increment = 2.0f;  // 5 beams over 10 rad
+  EXPECT_FALSE(laserScanToScan(bad, scan, error));
+}
+
+// A cloud of float32 x, y, z points (and a padding field), in a frame of its own.
+sensor_msgs::PointCloud2 cloudOf(const std::vector<tf2::Vector3>& points) {
+  sensor_msgs::PointCloud2 cloud;
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    sensor_msgs::PointField f;
+    f.name = names[k];
+    f.offset = 4 * k;
+    f.datatype = sensor_msgs::PointField::FLOAT32;
+    f.count = 1;
+    cloud.fields.push_back(f);
+  }
+  cloud.point_step = 16;
+  cloud.height = 1;
+  cloud.width = points.size();
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_bigendian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+  cloud.data.resize(cloud.row_step);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const float xyz[3] = {static_cast<float>(points[i].x()), static_cast<float>(points[i].y()),
+                          static_cast<float>(points[i].z())};
+    std::memcpy(&cloud.data[i * cloud.point_step], xyz, sizeof(xyz));
+  }
+  return cloud;
+}
+
+TEST(EnvironmentConversions, PointCloudSliceKeepsTheNearestPointPerBeamBetweenHeights) {
+  // The cloud frame 0.5 m above the base, turned 90 degrees left.
+  tf2::Transform base_from_cloud(tf2::Quaternion(tf2::Vector3(0, 0, 1), M_PI / 2),
+                                 tf2::Vector3(0.2, 0.0, 0.5));
+  const std::vector<tf2::Vector3> points = {
+      {2.0, 0.0, 0.0},   // ahead of the cloud frame, 0.5 m high in the base frame: kept
+      {3.0, 0.0, 0.0},   // same beam, farther: the nearer wins
+      {0.0, 1.0, -0.4},  // its left (base: behind... bearing +90 deg), 0.1 m high: kept
+      {0.0, -1.5, 1.0},  // its right, 1.5 m high: above the slice
+      {1.0, 1.0, -0.45}, {kNaN, 0.0, 0.0},  // skipped
+  };
+  CloudSlice slice;
+  slice.min_height = 0.05;
+  slice.max_height = 1.0;
+  slice.beams = 36;  // 10 degrees each
+  PlanarScan scan;
+  std::string error;
+  ASSERT_TRUE(pointCloudToScan(cloudOf(points), base_from_cloud, slice, scan, error)) << error;
+  ASSERT_EQ(scan.ranges.size(), 36u);
+  EXPECT_NEAR(scan.angle_increment, 10.0 * M_PI / 180.0, 1e-12);
+  auto beamOf = [&](double bearing) {
+    return static_cast<std::size_t>(std::floor((bearing + M_PI) / scan.angle_increment));
+  };
+  EXPECT_NEAR(scan.ranges[beamOf(0.0)], 2.0, 1e-5);
+  EXPECT_NEAR(scan.ranges[beamOf(M_PI / 2)], 1.0, 1e-5);
+  EXPECT_NEAR(scan.ranges[beamOf(M_PI / 4)], std::sqrt(2.0), 1e-5);
+  int finite = 0;
+  for (float r : scan.ranges) finite += std::isfinite(r) ? 1 : 0;
+  EXPECT_EQ(finite, 3);  // the point above the slice and the NaN gave nothing
+  // The bearing of each beam centre is that of its points.
+  EXPECT_LE(std::fabs(scan.angle_min + beamOf(M_PI / 2) * scan.angle_increment - M_PI / 2),
+            0.5 * scan.angle_increment);
+
+  auto bad = cloudOf(points);
+  bad.fields[2].name = "intensity";
+  EXPECT_FALSE(pointCloudToScan(bad, base_from_cloud, slice, scan, error));
+  bad = cloudOf(points);
+  bad.data.resize(8);
+  EXPECT_FALSE(pointCloudToScan(bad, base_from_cloud, slice, scan, error));
+  bad = cloudOf(points);
+  bad.is_bigendian = !bad.is_bigendian;
+  EXPECT_FALSE(pointCloudToScan(bad, base_from_cloud, slice, scan, error));
+  CloudSlice inverted = slice;
+  inverted.min_height = 2.0;
+  EXPECT_FALSE(pointCloudToScan(cloudOf(points), base_from_cloud, inverted, scan, error));
+}
+
+TEST(EnvironmentConversions, UpsideDownScanIsMirrored) {
+  PlanarScan scan;
+  scan.angle_min = -1.0;
+  scan.angle_increment = 0.1;
+  orientScan(tf2::Transform::getIdentity(), scan);
+  EXPECT_EQ(scan.angle_min, -1.0);
+  orientScan(tf2::Transform(tf2::Quaternion(tf2::Vector3(1, 0, 0), M_PI)), scan);
+  EXPECT_EQ(scan.angle_min, 1.0);
+  EXPECT_EQ(scan.angle_increment, -0.1);
 }
 
 TEST(EnvironmentConversions, PlanarPoseOfRangeAndOpticalAxes) {

@@ -1,8 +1,10 @@
 // Thin ROS adapter of one environment logical sensor's node (thesis 4.5.1 "sensor node", Ch. 5
-// nodoBayes): readings (sensor_msgs/Range per transducer, or a depth image) -> the sensor's
-// LocalMap (fusion_core::environment) -> fusion_msgs/CellEvidence with the lambda messages of
-// the changed cells, every publish_period. Also its life cycle (fusion_msgs/SensorStatus), a
-// command service (fusion_msgs/SensorCommand) and diagnostics with every rejection counted.
+// nodoBayes): readings (sensor_msgs/Range per transducer, a depth image, a sensor_msgs/LaserScan
+// or a horizontal slice of a sensor_msgs/PointCloud2), each waiting in a bounded queue for its
+// transforms (environment_reading_queue.h) -> the sensor's LocalMap (fusion_core::environment) ->
+// fusion_msgs/CellEvidence with the lambda messages of the changed cells, every publish_period.
+// Also its life cycle (fusion_msgs/SensorStatus), a command service (fusion_msgs/SensorCommand) and
+// diagnostics with every rejection counted.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <fusion_core/environment/environment_map_config.h>
 #include <fusion_core/environment/environment_models.h>
@@ -18,6 +20,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/Range.h>
 #include <tf2/exceptions.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -26,13 +30,14 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "fusion_nodes/environment_conversions.h"
+#include "fusion_nodes/environment_reading_queue.h"
 #include "robot_driver/config/robot_description.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -49,8 +54,6 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   // Rejections the adapter counts itself (the evidence builders count the rest).
   struct Counts {
     std::uint64_t readings = 0;
-    std::uint64_t stale = 0;
-    std::uint64_t tf_failures = 0;
     std::uint64_t annulled = 0;
     std::uint64_t link_down = 0;
     std::uint64_t bad_image = 0;
@@ -71,8 +74,14 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     pose_frame_ = pnh.param<std::string>("pose_frame", "truth/base_link");
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     publish_period_ = positive(pnh, "publish_period", 0.5);
-    max_stamp_age_ = positive(pnh, "max_stamp_age", 3.0);
-    tf_wait_ = positive(pnh, "tf_wait", 1.0);
+    ReadingQueueParams queue;
+    queue.max_age_s = positive(pnh, "max_stamp_age", 3.0);
+    queue.tf_wait_s = positive(pnh, "tf_wait", 1.0);
+    queue.future_tolerance_s = pnh.param("future_tolerance_s", 0.2);
+    const int max_pending = pnh.param("max_pending", 50);
+    if (max_pending < 1) throw std::invalid_argument("~max_pending must be >= 1");
+    queue.capacity = static_cast<std::size_t>(max_pending);
+    pending_ = std::make_unique<ReadingQueue<Pending>>(queue);  // throws naming a bad value
     silence_timeout_ = positive(pnh, "silence_timeout", 5.0);
     forgetting_interval_ = pnh.param("forgetting_interval", 0.0);
     if (!(forgetting_interval_ >= 0.0) || !std::isfinite(forgetting_interval_)) {
@@ -83,9 +92,11 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     mapping_range_ = pnh.param("mapping_range", 0.0);
     far_echo_is_free_ = pnh.param("far_echo_is_free", true);
     link_ = pnh.param<std::string>("link", sensor_);
-    if (kind_ != "sonar" && kind_ != "vision") {
-      NODELET_FATAL("%s: ~kind must be sonar or vision, got '%s'", sensor_.c_str(), kind_.c_str());
-      throw std::invalid_argument("EnvironmentSensor: ~kind must be sonar or vision");
+    if (kind_ != "sonar" && kind_ != "vision" && kind_ != "laser_scan" && kind_ != "point_cloud") {
+      NODELET_FATAL("%s: ~kind must be sonar, vision, laser_scan or point_cloud, got '%s'",
+                    sensor_.c_str(), kind_.c_str());
+      throw std::invalid_argument(
+          "EnvironmentSensor: ~kind must be sonar, vision, laser_scan or point_cloud");
     }
     loadModels(pnh);
 
@@ -108,7 +119,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       for (const auto& topic : topics) {
         range_subs_.push_back(nh.subscribe(topic, 50, &EnvironmentSensorNodelet::onRange, this));
       }
-    } else {
+    } else if (kind_ == "vision") {
       rows_ = pnh.param("rows", 5);
       column_step_ = std::max(1, pnh.param("column_step", 4));
       depth_sub_ =
@@ -117,6 +128,22 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       info_sub_ =
           nh.subscribe(pnh.param<std::string>("camera_info_topic", "camera/left/camera_info"), 2,
                        &EnvironmentSensorNodelet::onCameraInfo, this);
+    } else if (kind_ == "laser_scan") {
+      scan_sub_ = nh.subscribe(pnh.param<std::string>("scan_topic", "scan"), 5,
+                               &EnvironmentSensorNodelet::onLaserScan, this);
+    } else {
+      slice_.min_height = pnh.param("slice_min_height_m", 0.1);
+      slice_.max_height = pnh.param("slice_max_height_m", 1.0);
+      slice_.beams = pnh.param("slice_beams", 360);
+      slice_.half_span = pnh.param("slice_half_span_deg", 180.0) * M_PI / 180.0;
+      if (!(slice_.min_height <= slice_.max_height) || slice_.beams < 1 ||
+          !(slice_.half_span > 0.0 && slice_.half_span <= M_PI)) {
+        throw std::invalid_argument(
+            "~slice_min_height_m <= ~slice_max_height_m, ~slice_beams >= 1 and "
+            "~slice_half_span_deg in (0, 180] are required");
+      }
+      cloud_sub_ = nh.subscribe(pnh.param<std::string>("cloud_topic", "points"), 2,
+                                &EnvironmentSensorNodelet::onPointCloud, this);
     }
 
     setUpSweeps(nh, pnh);
@@ -128,11 +155,11 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
                                         [this](const ros::TimerEvent&) { diagnostics_->update(); });
     publish_timer_ = nh.createTimer(ros::Duration(publish_period_),
                                     &EnvironmentSensorNodelet::onPublishTimer, this);
-    pending_timer_ =
-        nh.createTimer(ros::Duration(std::min(0.1, tf_wait_ / 4)), [this](const ros::TimerEvent&) {
-          std::lock_guard<std::mutex> lock(mutex_);
-          processPending();
-        });
+    pending_timer_ = nh.createTimer(ros::Duration(std::min(0.1, queue.tf_wait_s / 4)),
+                                    [this](const ros::TimerEvent&) {
+                                      std::lock_guard<std::mutex> lock(mutex_);
+                                      processPending();
+                                    });
     {
       std::lock_guard<std::mutex> lock(mutex_);  // readings may already be arriving
       if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_CREATED) {
@@ -306,6 +333,13 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
         }
         geometry.arc_thickness = arc;
       }
+      // The range evidence's limits for scans (depth, laser, cloud; a Range carries its own).
+      pnh.getParam("min_range_m", geometry.min_range);
+      pnh.getParam("max_range_m", geometry.max_range);
+      if (!(geometry.min_range >= 0.0) || !std::isfinite(geometry.max_range) ||
+          !(geometry.max_range > geometry.min_range)) {
+        throw std::invalid_argument("~min_range_m / ~max_range_m: need 0 <= min < max, finite");
+      }
       geometry_config_ = geometry;
       evidence_params_ = config_.evidenceParams(geometry_config_, settings_);
       std::vector<double> free_reading;
@@ -332,9 +366,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   void resetLocalMap() {
     local_map_ = std::make_unique<env::LocalMap>(config_.grid.geometry(), local_params_);
     // As EnvironmentMapConfig::sonarEvidence / visionEvidence, with the overridden parameters.
+    // A reading wider or longer than this table extends it (counted: "table extensions"); a
+    // laser or a cloud slice starts with every direction.
+    const bool all_round = kind_ == "laser_scan" || kind_ == "point_cloud";
     auto lookup = env::ReliabilityLookup::fromModel(
-        *settings_.model, geometry_config_.max_range + geometry_config_.arc_thickness,
-        0.5 * geometry_config_.field_of_view);
+        settings_.model, geometry_config_.max_range + geometry_config_.arc_thickness,
+        all_round ? M_PI : 0.5 * geometry_config_.field_of_view);
     if (kind_ == "sonar") {
       sonar_ = std::make_unique<env::SonarEvidence>(evidence_params_, lookup);
       // An echo beyond the mapping range: free space up to it, no arc.
@@ -347,54 +384,59 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   }
 
   // -- readings ---------------------------------------------------------------------------
-  struct PendingRange {
-    sensor_msgs::Range::ConstPtr msg;
+  // A reading waiting for its transforms: fuse(robot, mount) assimilates it with map ->
+  // pose_frame (robot) and base_frame -> its frame (mount) at its stamp.
+  struct Pending {
+    std::string frame;
+    ros::Time stamp;
+    std::function<void(const tf2::Transform& robot, const tf2::Transform& mount)> fuse;
   };
 
-  void onRange(const sensor_msgs::Range::ConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex_);
+  // Queues a reading (life cycle, link, age and stamp checks first), then fuses what can be.
+  void enqueue(Pending pending) {
     ++counts_.readings;
     last_reading_ = ros::Time::now();
-    if (!accepting(msg->header.stamp)) return;
-    pending_.push_back({msg});
+    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) return;
+    if (!incoming_up_) {
+      ++counts_.link_down;
+      return;
+    }
+    const ros::Time now = ros::Time::now();
+    const ros::Time stamp = pending.stamp;
+    const Admission admission = pending_->push(std::move(pending), stamp.toSec(), now.toSec());
+    if (admission != Admission::kQueued) {
+      NODELET_WARN_THROTTLE(5.0, "%s: rejected a reading stamped %.3f at %.3f (%s)",
+                            sensor_.c_str(), stamp.toSec(), now.toSec(),
+                            admission == Admission::kStale ? "stale" : "in the future");
+      return;
+    }
     processPending();
   }
 
-  // Whether a reading at `stamp` is fused at all (life cycle, link, age).
-  bool accepting(const ros::Time& stamp) {
-    if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) return false;
-    if (!incoming_up_) {
-      ++counts_.link_down;
-      return false;
+  void processPending() {
+    const std::uint64_t untransformable = pending_->counts().untransformable;
+    pending_->process(ros::Time::now().toSec(), [this](const Pending& p) {
+      tf2::Transform robot, mount;
+      std::string error;
+      if (!sensorPose(p.frame, p.stamp, robot, mount, error)) {
+        last_tf_error_ = error;
+        return false;
+      }
+      p.fuse(robot, mount);
+      return true;
+    });
+    if (pending_->counts().untransformable != untransformable) {
+      NODELET_WARN_THROTTLE(5.0, "%s: no pose for a reading within tf_wait: %s", sensor_.c_str(),
+                            last_tf_error_.c_str());
     }
-    const ros::Time now = ros::Time::now();
-    if (stamp.isZero() || (now - stamp).toSec() > max_stamp_age_) {
-      ++counts_.stale;
-      NODELET_WARN_THROTTLE(5.0, "%s: rejected a reading stamped %.3f at %.3f (older than %.1f s)",
-                            sensor_.c_str(), stamp.toSec(), now.toSec(), max_stamp_age_);
-      return false;
-    }
-    return true;
   }
 
-  // Readings wait (at most tf_wait) for the transforms at their stamps.
-  void processPending() {
-    const ros::Time now = ros::Time::now();
-    while (!pending_.empty()) {
-      const auto& msg = pending_.front().msg;
-      tf2::Transform pose;
-      std::string error;
-      if (!sensorPose(msg->header.frame_id, msg->header.stamp, pose, error)) {
-        if ((now - msg->header.stamp).toSec() <= tf_wait_) return;  // later
-        ++counts_.tf_failures;
-        NODELET_WARN_THROTTLE(5.0, "%s: no pose for a reading of %s: %s", sensor_.c_str(),
-                              msg->header.frame_id.c_str(), error.c_str());
-        pending_.pop_front();
-        continue;
-      }
-      assimilateRange(*msg, planarPoseOf(pose, tf2::Vector3(1, 0, 0)));
-      pending_.pop_front();
-    }
+  void onRange(const sensor_msgs::Range::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    enqueue({msg->header.frame_id, msg->header.stamp,
+             [this, msg](const tf2::Transform& robot, const tf2::Transform& mount) {
+               assimilateRange(*msg, planarPoseOf(robot * mount, tf2::Vector3(1, 0, 0)));
+             }});
   }
 
   void assimilateRange(const sensor_msgs::Range& msg, const PlanarPose& pose) {
@@ -433,51 +475,81 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
 
   void onDepth(const sensor_msgs::Image::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    ++counts_.readings;
-    last_reading_ = ros::Time::now();
-    if (!accepting(msg->header.stamp)) return;
     if (!camera_info_) {
+      ++counts_.readings;
       ++counts_.bad_image;
       return;
     }
-    DepthScan scan;
-    std::string error;
-    const int beams = std::max(2, static_cast<int>(msg->width) / column_step_);
-    if (!depthImageToScan(*msg, *camera_info_, rows_, beams, scan, error)) {
-      ++counts_.bad_image;
-      NODELET_WARN_THROTTLE(5.0, "%s: rejected a depth image: %s", sensor_.c_str(), error.c_str());
-      return;
-    }
-    // Images are few: wait for the transform synchronously, bounded by tf_wait.
-    tf2::Transform pose;
-    const ros::Time deadline = ros::Time::now() + ros::Duration(tf_wait_);
-    while (!sensorPose(msg->header.frame_id, msg->header.stamp, pose, error)) {
-      if (ros::Time::now() > deadline || !ros::ok()) {
-        ++counts_.tf_failures;
-        NODELET_WARN_THROTTLE(5.0, "%s: no pose for an image: %s", sensor_.c_str(), error.c_str());
-        return;
-      }
-      mutex_.unlock();
-      ros::WallDuration(0.005).sleep();
-      mutex_.lock();
-    }
-    const PlanarPose p = planarPoseOf(pose, tf2::Vector3(0, 0, 1));
+    enqueue({msg->header.frame_id, msg->header.stamp,
+             [this, msg, info = camera_info_](const tf2::Transform& robot,
+                                              const tf2::Transform& mount) {
+               PlanarScan scan;
+               std::string error;
+               const int beams = std::max(2, static_cast<int>(msg->width) / column_step_);
+               if (!depthImageToScan(*msg, *info, rows_, beams, scan, error)) {
+                 rejectScan("depth image", error);
+                 return;
+               }
+               // The optical axis is z.
+               assimilateScan(scan, planarPoseOf(robot * mount, tf2::Vector3(0, 0, 1)),
+                              msg->header.stamp);
+             }});
+  }
+
+  void onLaserScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    enqueue({msg->header.frame_id, msg->header.stamp,
+             [this, msg](const tf2::Transform& robot, const tf2::Transform& mount) {
+               PlanarScan scan;
+               std::string error;
+               if (!laserScanToScan(*msg, scan, error)) {
+                 rejectScan("laser scan", error);
+                 return;
+               }
+               const tf2::Transform sensor = robot * mount;
+               orientScan(sensor, scan);
+               assimilateScan(scan, planarPoseOf(sensor, tf2::Vector3(1, 0, 0)), msg->header.stamp);
+             }});
+  }
+
+  void onPointCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    enqueue({msg->header.frame_id, msg->header.stamp,
+             [this, msg](const tf2::Transform& robot, const tf2::Transform& mount) {
+               PlanarScan scan;
+               std::string error;
+               if (!pointCloudToScan(*msg, mount, slice_, scan, error)) {
+                 rejectScan("point cloud", error);
+                 return;
+               }
+               assimilateScan(scan, planarPoseOf(robot * mount, tf2::Vector3(1, 0, 0)),
+                              msg->header.stamp);
+             }});
+  }
+
+  void rejectScan(const char* what, const std::string& error) {
+    ++counts_.bad_image;
+    NODELET_WARN_THROTTLE(5.0, "%s: rejected a %s: %s", sensor_.c_str(), what, error.c_str());
+  }
+
+  // A planar scan through the range-scan evidence: within the sensor's limits (its own, if it
+  // states them, within ~min_range_m / ~max_range_m) and the mapping range; a range beyond
+  // them is no echo.
+  void assimilateScan(PlanarScan& scan, const PlanarPose& pose, const ros::Time& stamp) {
     env::RangeScan range_scan;
-    range_scan.pose = env::SensorPose{p.x, p.y, p.yaw};
+    range_scan.pose = env::SensorPose{pose.x, pose.y, pose.yaw};
     range_scan.angle_min = scan.angle_min;
     range_scan.angle_increment = scan.angle_increment;
     range_scan.ranges = scan.ranges.data();
     range_scan.count = scan.ranges.size();
-    range_scan.min_range = geometry_config_.min_range;
-    range_scan.max_range = mapping_range_ > 0.0
-                               ? std::min(mapping_range_, geometry_config_.max_range)
-                               : geometry_config_.max_range;
-    // Beyond the sensor's range a depth is no evidence (no echo).
+    range_scan.min_range = std::max(geometry_config_.min_range, scan.range_min);
+    range_scan.max_range = std::min(geometry_config_.max_range, scan.range_max);
+    if (mapping_range_ > 0.0) range_scan.max_range = std::min(mapping_range_, range_scan.max_range);
     for (float& r : scan.ranges) {
       if (r > range_scan.max_range) r = std::numeric_limits<float>::infinity();
     }
     const env::ScanOutcome outcome = local_map_->assimilate(*vision_, range_scan);
-    noteMeasurement(msg->header.stamp, !outcome.rejected);
+    noteMeasurement(stamp, !outcome.rejected);
   }
 
   void noteMeasurement(const ros::Time& stamp, bool used) {
@@ -491,18 +563,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     }
   }
 
-  // map -> sensor at `stamp`: map -> pose_frame composed with base_frame -> sensor frame.
-  bool sensorPose(const std::string& frame, const ros::Time& stamp, tf2::Transform& out,
-                  std::string& error) {
+  // map -> pose_frame (robot) and base_frame -> `frame` (mount) at `stamp`.
+  bool sensorPose(const std::string& frame, const ros::Time& stamp, tf2::Transform& robot,
+                  tf2::Transform& mount, std::string& error) {
     try {
-      if (pose_frame_ == base_frame_) {
-        tf2::fromMsg(tf_buffer_->lookupTransform(map_frame_, frame, stamp).transform, out);
-      } else {
-        tf2::Transform robot, mount;
-        tf2::fromMsg(tf_buffer_->lookupTransform(map_frame_, pose_frame_, stamp).transform, robot);
-        tf2::fromMsg(tf_buffer_->lookupTransform(base_frame_, frame, stamp).transform, mount);
-        out = robot * mount;
-      }
+      tf2::fromMsg(tf_buffer_->lookupTransform(map_frame_, pose_frame_, stamp).transform, robot);
+      tf2::fromMsg(tf_buffer_->lookupTransform(base_frame_, frame, stamp).transform, mount);
       return true;
     } catch (const tf2::TransformException& e) {
       error = e.what();
@@ -528,6 +594,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_FAILED;
       publishStatus("no reading for " + std::to_string(silence_timeout_) + " s");
     }
+    if (pending_->counts().total() != status_rejections_) publishStatus(status_message_);
     if (lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_ANNULLED ||
         lifecycle_ == fusion_msgs::SensorStatus::LIFECYCLE_REMOVED) {
       return;
@@ -603,7 +670,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       res.message = "annulled: its evidence is withdrawn, it keeps measuring";
     } else if (req.command == Cmd::RESET) {
       resetLocalMap();
-      pending_.clear();
+      pending_->clear();
       if (lifecycle_ != Status::LIFECYCLE_ANNULLED) withdraw();
       res.message = "local map cleared";
     } else if (req.command == Cmd::REMOVE) {
@@ -611,6 +678,8 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
       withdraw();
       for (auto& s : range_subs_) s.shutdown();
       depth_sub_.shutdown();
+      scan_sub_.shutdown();
+      cloud_sub_.shutdown();
       res.message = "removed";
     } else {
       res.success = false;
@@ -634,7 +703,12 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     }
   }
 
+  // The status message, with the queue's rejections by reason when there are any (the status
+  // is re-published when they change, at most every publish_period).
   void publishStatus(const std::string& message) {
+    status_message_ = message;
+    const ReadingQueueCounts& q = pending_->counts();
+    status_rejections_ = q.total();
     fusion_msgs::SensorStatus s;
     s.header.stamp = ros::Time::now();
     s.sensor = sensor_;
@@ -645,6 +719,11 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     s.measurements = static_cast<std::uint32_t>(measurements_);
     s.rejected = static_cast<std::uint32_t>(rejected());
     s.message = message;
+    if (q.total() > 0) {
+      s.message += "; rejected: stale " + std::to_string(q.stale) + ", future " +
+                   std::to_string(q.future) + ", no transform " +
+                   std::to_string(q.untransformable) + ", queue full " + std::to_string(q.overflow);
+    }
     status_pub_.publish(s);
   }
 
@@ -656,7 +735,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   }
 
   std::uint64_t rejected() const {
-    return evidenceCounters().rejected() + counts_.stale + counts_.tf_failures + counts_.bad_image;
+    return evidenceCounters().rejected() + pending_->counts().total() + counts_.bad_image;
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -679,15 +758,21 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     status.add("rejected: NaN range", c.rejected_nan);
     status.add("rejected: negative range", c.rejected_negative);
     status.add("rejected: out of limits (incl. -inf, dead zone)", c.rejected_out_of_limits);
-    status.add("rejected: bad geometry", c.rejected_bad_geometry);
-    status.add("rejected: stale stamp", counts_.stale);
-    status.add("rejected: no transform", counts_.tf_failures);
+    status.add("rejected: bad geometry (incl. beyond any reliability table)",
+               c.rejected_bad_geometry);
+    const ReadingQueueCounts& q = pending_->counts();
+    status.add("rejected: stale stamp", q.stale);             // older than max_stamp_age
+    status.add("rejected: future stamp", q.future);           // beyond future_tolerance_s
+    status.add("rejected: no transform", q.untransformable);  // none within tf_wait
+    status.add("dropped: reading queue full", q.overflow);    // more than max_pending waited
+    status.add("reliability table extensions", c.table_extensions);
     status.add("rejected: bad image or no camera_info", counts_.bad_image);
     status.add("dropped: link down", counts_.link_down);
     status.add(far_echo_is_free_ ? "echo beyond mapping_range (free space only)"
                                  : "ignored: echo beyond mapping_range",
                counts_.beyond_mapping_range);
-    status.add("waiting for tf", pending_.size());
+    status.add("waiting for tf", pending_->size());
+    if (!last_tf_error_.empty()) status.add("last transform error", last_tf_error_);
     status.add("cell evidences", c.cells);
     status.add("evidence messages sent", counts_.messages);
     status.add("cells sent", counts_.cells_sent);
@@ -715,7 +800,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   std::string map_frame_, pose_frame_, base_frame_;
   double mapping_range_ = 0.0;
   bool far_echo_is_free_ = true;
-  double publish_period_ = 0.5, max_stamp_age_ = 3.0, tf_wait_ = 1.0, silence_timeout_ = 5.0;
+  double publish_period_ = 0.5, silence_timeout_ = 5.0;
   double forgetting_interval_ = 0.0, unforgotten_ = 0.0;  // s
   int rows_ = 5, column_step_ = 4;
 
@@ -731,7 +816,10 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::deque<PendingRange> pending_;
+  std::unique_ptr<ReadingQueue<Pending>> pending_;
+  std::string last_tf_error_, status_message_;
+  std::uint64_t status_rejections_ = 0;
+  CloudSlice slice_;
   sensor_msgs::CameraInfo::ConstPtr camera_info_;
 
   std::uint8_t lifecycle_ = fusion_msgs::SensorStatus::LIFECYCLE_CREATED;
@@ -743,7 +831,7 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
   ros::Publisher evidence_pub_, status_pub_;
   ros::ServiceServer command_srv_;
   std::vector<ros::Subscriber> range_subs_;
-  ros::Subscriber depth_sub_, info_sub_, fault_sub_;
+  ros::Subscriber depth_sub_, info_sub_, scan_sub_, cloud_sub_, fault_sub_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   ros::Timer diagnostics_timer_, publish_timer_, pending_timer_;
 };

@@ -66,12 +66,21 @@ struct EvidenceCounters {
   std::uint64_t rejected_out_of_limits = 0;
   std::uint64_t rejected_bad_geometry = 0;
   std::uint64_t cells = 0;  // cell evidences produced
+  // Readings that reached past the reliability table (farther or wider than the model was
+  // tabulated for): the table was rebuilt from the model to cover them (not clamped).
+  std::uint64_t table_extensions = 0;
 
   std::uint64_t rejected() const {
     return rejected_nan + rejected_negative + rejected_out_of_limits + rejected_bad_geometry;
   }
   void count(ReadingStatus status);
 };
+
+// Makes `table` cover a reading reaching `reach` m at off-axis angles up to `max_angle` rad,
+// extending it from its model if needed (counted in counters.table_extensions). False if it
+// cannot (the reading is then rejected as bad geometry by the caller).
+bool coverReading(ReliabilityLookup& table, EvidenceCounters& counters, double reach,
+                  double max_angle);
 
 // Classifies one range against [min_range, max_range] (see top of file). min/max must be valid.
 ReadingStatus classifyRange(double range, double min_range, double max_range);

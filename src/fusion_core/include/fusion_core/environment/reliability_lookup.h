@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace fusion_core::environment {
@@ -44,19 +46,44 @@ class ReliabilityLookup {
   explicit ReliabilityLookup(Reliability constant = Reliability{1.0f, 0.0f});
 
   // Samples model at bin centres over [0, max_range] x [0, max_angle] (|angle|: models are
-  // symmetric about the axis). Look-ups beyond the table clamp to its edge. Throws
-  // std::invalid_argument for non-positive/non-finite extents or steps, or a model value outside
-  // [0, 1]. Defaults: 1 cm range bins, 0.5 degree angle bins.
-  ReliabilityLookup(const Model& model, double max_range, double max_angle,
-                    double range_step = 0.01, double angle_step = 0.5 * M_PI / 180.0);
+  // symmetric about the axis). Look-ups beyond the table clamp to its edge: evidence builders
+  // call extendTo() first for a reading that reaches past it. Throws std::invalid_argument for
+  // non-positive/non-finite extents or steps, more than kMaxBins bins, or a model value outside
+  // [0, 1]. Defaults: 1 cm range bins, 0.5 degree angle bins. The model is kept (for extendTo).
+  ReliabilityLookup(Model model, double max_range, double max_angle, double range_step = 0.01,
+                    double angle_step = 0.5 * M_PI / 180.0);
 
-  // The SensorModel's reliability() over the same extents.
+  // The SensorModel's reliability() over the same extents; the lookup shares the model.
+  static ReliabilityLookup fromModel(std::shared_ptr<const SensorModel> model, double max_range,
+                                     double max_angle, double range_step = 0.01,
+                                     double angle_step = 0.5 * M_PI / 180.0) {
+    if (!model) throw std::invalid_argument("ReliabilityLookup: no sensor model");
+    return ReliabilityLookup(
+        [model = std::move(model)](double r, double a) { return model->reliability(r, a); },
+        max_range, max_angle, range_step, angle_step);
+  }
+  // The same with a model the caller keeps alive as long as the lookup.
   static ReliabilityLookup fromModel(const SensorModel& model, double max_range, double max_angle,
                                      double range_step = 0.01,
                                      double angle_step = 0.5 * M_PI / 180.0) {
     return ReliabilityLookup([&model](double r, double a) { return model.reliability(r, a); },
                              max_range, max_angle, range_step, angle_step);
   }
+
+  static constexpr double kMaxBins = 1.0e7;
+
+  // Whether look-ups up to `range` (m) and |off-axis angle| `angle` (rad) fall inside the table
+  // (a constant lookup covers everything).
+  bool covers(double range, double angle) const {
+    return !model_ || (range <= max_range_ && std::fabs(angle) <= max_angle_);
+  }
+  // Rebuilds the table from its model over at least [0, range] x [0, |angle|] (angles up to pi),
+  // each extent growing by at least a quarter so that a slowly growing input rebuilds it a few
+  // times only. True if the table now covers them; false, the table unchanged, if it has no
+  // model or would exceed kMaxBins (non-finite extents included).
+  bool extendTo(double range, double angle);
+  double maxRange() const { return max_range_; }  // m (infinite for a constant lookup)
+  double maxAngle() const { return max_angle_; }  // rad
 
   FUSION_CORE_HOT QuantizedReliability at(float range, float off_axis_angle) const {
     int r = static_cast<int>(range * inverse_range_step_);
@@ -70,6 +97,11 @@ class ReliabilityLookup {
   int angleBins() const { return angle_bins_; }
 
  private:
+  void build(double max_range, double max_angle);
+
+  Model model_;  // empty for a constant lookup
+  double max_range_ = INFINITY, max_angle_ = M_PI;
+  double range_step_ = 0.0, angle_step_ = 0.0;
   int range_bins_ = 1;
   int angle_bins_ = 1;
   float inverse_range_step_ = 0.0f;

@@ -1,7 +1,8 @@
 // Sonar evidence (thesis 4.4.3, 4.7): one range reading of an ultrasonic sensor with a conical
 // beam -> per-cell evidence over the cone (ConeIterator): an occupied arc at the measured range and
 // free space inside the cone before it. The reliability of each cell comes from the sensor model
-// at that cell's distance and off-axis angle. No allocation per reading.
+// at that cell's distance and off-axis angle (its table is extended, once, for a reading wider
+// or longer than it was built for). No allocation per reading otherwise.
 #pragma once
 
 #include "fusion_core/environment/cone_iterator.h"
@@ -65,6 +66,11 @@ ReadingStatus SonarEvidence::forEachCell(const GridGeometry& geometry, const Ran
                            std::isfinite(reading.max_range) &&
                            reading.max_range > reading.min_range;
   if (geometry_ok) status = classifyRange(reading.range, reading.min_range, reading.max_range);
+  if ((status == ReadingStatus::kAccepted || status == ReadingStatus::kNoEcho) &&
+      !coverReading(reliability_, counters_, reading.max_range + 0.5 * params_.arc_thickness,
+                    0.5 * reading.field_of_view)) {
+    status = ReadingStatus::kRejectedBadGeometry;  // beyond what a table can hold
+  }
   counters_.count(status);
   if (status != ReadingStatus::kAccepted && status != ReadingStatus::kNoEcho) return status;
   if (status == ReadingStatus::kNoEcho && !(params_.no_echo_is_free && params_.free_space)) {
