@@ -96,3 +96,28 @@ sensors:
     forgetting:               # not in Table 6-2: disabled (few, slow images)
       time_constant_s: .inf
       period_s: 1.0
+  # A planar laser scanner or a 3-D sensor's slice (fusion_nodes kinds laser_scan and
+  # point_cloud): every bearing of the scan is the beam's own axis, so the reliability depends
+  # on range only (the same at every angle, all round); precise near, fading to 20 m. Not from
+  # the thesis (it had no laser): this implementation's choice, to be replaced by a scanner's
+  # measured table.
+  laser:
+    model: tabulated
+    positive_reading: [0.7, 0.2]
+    negative_reading: [0.2, 0.7]
+    ranges_m: [0.0, 5.0, 10.0, 20.0]
+    angles_deg: [0.0, 180.0]
+    hit:
+      - [0.95, 0.95]
+      - [0.90, 0.90]
+      - [0.80, 0.80]
+      - [0.60, 0.60]
+    false_alarm:
+      - [0.05, 0.05]
+      - [0.08, 0.08]
+      - [0.15, 0.15]
+      - [0.35, 0.35]
+    field_of_view_deg: 360
+    forgetting:
+      time_constant_s: .inf
+      period_s: 1.0

@@ -191,11 +191,11 @@ environment_vision:
   max_stamp_age: 3.0
   tf_wait: 1.0
 # A laser scanner (not started by default: environment_fusion.launch laser:=true). Its model
-# is a key of models_file (the vision model here: replace it with the scanner's own).
+# is a key of models_file (`laser`: the same reliability at every bearing, all round).
 #   scan_topic       the sensor_msgs/LaserScan topic; its frame hangs off base_frame
 environment_laser:
   sensor: laser
-  model: vision
+  model: laser
   kind: laser_scan
   scan_topic: scan
   max_range_m: 8.0
@@ -213,7 +213,7 @@ environment_laser:
 #   cloud_topic      the sensor_msgs/PointCloud2 topic (float32 or float64 fields x, y, z)
 environment_cloud:
   sensor: cloud
-  model: vision
+  model: laser
   kind: point_cloud
   cloud_topic: points
   slice_min_height_m: 0.1
