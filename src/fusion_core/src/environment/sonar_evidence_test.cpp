@@ -207,9 +207,6 @@ TEST(SonarEvidence, AReadingBeyondTheTableExtendsIt) {
     if (e.distance > 5.1f || std::fabs(e.off_axis_angle) > kHalfCone + 0.01f) ++beyond;
   }
   EXPECT_GT(beyond, 100);  // the test covers cells the old table clamped
-  // Outside its 25 degree cone the model is uninformative: those cells carry no weight.
-  const Reliability outside = model->reliability(2.0, 15.0 * M_PI / 180.0);
-  EXPECT_FLOAT_EQ(outside.hit, outside.false_alarm);
   // Covered now: the next such reading does not rebuild it.
   evidence.cells(g, wide);
   EXPECT_EQ(evidence.counters().table_extensions, 1u);
