@@ -84,7 +84,9 @@ environment_fusion:
 #   publish_period   s between two CellEvidence messages (the changed cells since the last)
 #   max_stamp_age    s; a reading older than this (against ROS time) is rejected as stale
 #   future_tolerance_s  s; a reading stamped further ahead of ROS time is rejected as future
-#                    (default 0.2: clock offsets between the sensor's computer and this one)
+#                    (default 2.0: through the driver at 10x real time the belt's readings
+#                    arrive up to ~0.25 s ahead of this node's /clock; a sensor computer's
+#                    clock offset adds to it). Within it a reading waits for its transforms
 #   tf_wait          s of ROS time past its stamp a reading waits for its transforms before it
 #                    is rejected (no transform); waiting readings never block the others
 #   max_pending      count of readings waiting for transforms at most (default 50); beyond it the

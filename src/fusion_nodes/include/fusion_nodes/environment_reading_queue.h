@@ -19,7 +19,9 @@ namespace fusion_nodes {
 
 struct ReadingQueueParams {
   double max_age_s = 3.0;
-  double future_tolerance_s = 0.2;
+  // Readings through the driver at 10x real time arrive up to ~0.25 s of ROS time ahead of the
+  // receiving node's /clock (its clock lags by a few wall ms); slower builds lag more.
+  double future_tolerance_s = 2.0;
   double tf_wait_s = 1.0;
   std::size_t capacity = 50;
 

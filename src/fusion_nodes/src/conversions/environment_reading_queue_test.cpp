@@ -10,7 +10,7 @@ namespace {
 ReadingQueueParams params() {
   ReadingQueueParams p;
   p.max_age_s = 3.0;
-  p.future_tolerance_s = 0.2;
+  p.future_tolerance_s = 0.2;  // the tests' own, not the default
   p.tf_wait_s = 1.0;
   p.capacity = 4;
   return p;

@@ -74,11 +74,11 @@ class EnvironmentSensorNodelet : public nodelet::Nodelet {
     pose_frame_ = pnh.param<std::string>("pose_frame", "truth/base_link");
     base_frame_ = pnh.param<std::string>("base_frame", "base_link");
     publish_period_ = positive(pnh, "publish_period", 0.5);
-    ReadingQueueParams queue;
-    queue.max_age_s = positive(pnh, "max_stamp_age", 3.0);
-    queue.tf_wait_s = positive(pnh, "tf_wait", 1.0);
-    queue.future_tolerance_s = pnh.param("future_tolerance_s", 0.2);
-    const int max_pending = pnh.param("max_pending", 50);
+    ReadingQueueParams queue;  // its defaults are the parameters' defaults
+    queue.max_age_s = positive(pnh, "max_stamp_age", queue.max_age_s);
+    queue.tf_wait_s = positive(pnh, "tf_wait", queue.tf_wait_s);
+    queue.future_tolerance_s = pnh.param("future_tolerance_s", queue.future_tolerance_s);
+    const int max_pending = pnh.param("max_pending", static_cast<int>(queue.capacity));
     if (max_pending < 1) throw std::invalid_argument("~max_pending must be >= 1");
     queue.capacity = static_cast<std::size_t>(max_pending);
     pending_ = std::make_unique<ReadingQueue<Pending>>(queue);  // throws naming a bad value
