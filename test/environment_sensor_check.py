@@ -75,14 +75,14 @@ class EnvironmentSensorCheck(unittest.TestCase):
             if s.name.endswith('environment sensor probe'):
                 cls.diagnostics.append({kv.key: kv.value for kv in s.values})
 
-    def reading(self, value, frame='probe_link', age=0.0):
+    def reading(self, value, frame='probe_link', age=0.0, fov_deg=25.0, max_range=5.0):
         r = Range()
         r.header.stamp = rospy.Time.now() - rospy.Duration(age)
         r.header.frame_id = frame
         r.radiation_type = Range.ULTRASOUND
-        r.field_of_view = math.radians(25)
+        r.field_of_view = math.radians(fov_deg)
         r.min_range = 0.3
-        r.max_range = 5.0
+        r.max_range = max_range
         r.range = value
         self.pub.publish(r)
 
@@ -163,6 +163,18 @@ class EnvironmentSensorCheck(unittest.TestCase):
             time.sleep(0.05)
         self.assertTrue(any('future %d' % (future + 1) in s.message for s in self.status),
                         [s.message for s in self.status[-3:]])
+
+    def test_2c_a_wider_longer_range_extends_the_model_table(self):
+        """A Range with a 40 degree cone and 8 m max_range (the map configuration's table covers
+        25 degrees, 5 m): fused, and the table extended once, not clamped."""
+        fused = self.counter('readings fused (echo)')
+        self.assertEqual(self.counter('reliability table extensions'), 0)
+        self.reading(2.0, fov_deg=40.0, max_range=8.0)
+        self.wait_counter('readings fused (echo)', fused + 1)
+        self.wait_counter('reliability table extensions', 1)
+        self.reading(2.5, fov_deg=40.0, max_range=8.0)  # covered now
+        self.wait_counter('readings fused (echo)', fused + 2)
+        self.assertEqual(self.counter('reliability table extensions'), 1)
 
     def test_3_no_echo_is_no_evidence(self):
         time.sleep(0.5)

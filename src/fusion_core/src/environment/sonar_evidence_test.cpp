@@ -207,6 +207,13 @@ TEST(SonarEvidence, AReadingBeyondTheTableExtendsIt) {
     if (e.distance > 5.1f || std::fabs(e.off_axis_angle) > kHalfCone + 0.01f) ++beyond;
   }
   EXPECT_GT(beyond, 100);  // the test covers cells the old table clamped
+  // A float32 field of view (sensor_msgs/Range) a hair over the table is inside it.
+  SonarEvidence exact(RangeEvidenceParams{}, ReliabilityLookup::fromModel(model, 5.05, kHalfCone));
+  RangeReading rounded = reading(2.0);
+  rounded.field_of_view = static_cast<float>(2.0 * kHalfCone);
+  ASSERT_GT(rounded.field_of_view, 2.0 * kHalfCone);
+  exact.cells(g, rounded);
+  EXPECT_EQ(exact.counters().table_extensions, 0u);
   // Covered now: the next such reading does not rebuild it.
   evidence.cells(g, wide);
   EXPECT_EQ(evidence.counters().table_extensions, 1u);

@@ -73,9 +73,11 @@ class ReliabilityLookup {
   static constexpr double kMaxBins = 1.0e7;
 
   // Whether look-ups up to `range` (m) and |off-axis angle| `angle` (rad) fall inside the table
-  // (a constant lookup covers everything).
+  // (a constant lookup covers everything). A micro-unit over is inside: a sensor_msgs/Range's
+  // float32 field of view rounds 25 degrees up past the double extent.
   bool covers(double range, double angle) const {
-    return !model_ || (range <= max_range_ && std::fabs(angle) <= max_angle_);
+    constexpr double kSlack = 1e-6;
+    return !model_ || (range <= max_range_ + kSlack && std::fabs(angle) <= max_angle_ + kSlack);
   }
   // Rebuilds the table from its model over at least [0, range] x [0, |angle|] (angles up to pi),
   // each extent growing by at least a quarter so that a slowly growing input rebuilds it a few
