@@ -67,7 +67,7 @@
 defaults: &defaults
   layout: thesis_shared
   initial_pose: [0.0, 0.0, 0.0]
-  initial_variance: [0.25, 0.25, 0.05]
+  initial_variance: [0.01, 0.01, 0.005]
   augmented_variance: 0.25
   # Odometry-driven prediction: the process noise stands for the odometry's errors (slip,
   # wheel radius). Every node has the same W, so that each alone would be the centralized filter.
