@@ -31,6 +31,8 @@
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>yaml-cpp</depend>
+  <depend>rosbag</depend>  <!-- the offline tool reads and writes bags -->
+  <depend>tf2_msgs</depend>
   <test_depend>gtest</test_depend>
 
   <export>

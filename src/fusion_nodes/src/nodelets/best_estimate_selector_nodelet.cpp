@@ -31,48 +31,11 @@
 #include "fusion_nodes/planar_pose_conversions.h"
 #include "fusion_nodes/state/logical_sensor.h"
 #include "fusion_nodes/state/reading_conversions.h"
+#include "fusion_nodes/state/selector_output.h"
 #include "fusion_nodes/state/state_filter.h"
 
 namespace fusion_nodes {
 namespace {
-
-struct SelectorParams {
-  double max_age = 1.0;  // s
-  double rate = 20.0;    // Hz
-  fusion_core::state::EstimateSelection rule =
-      fusion_core::state::EstimateSelection::kMinDeterminant;
-  std::string map_frame = "map";
-  std::string odom_frame = "odom";
-  std::string base_frame = "base_link";
-  bool publish_map_tf = true;
-  bool publish_odom_tf = false;
-};
-
-SelectorParams readSelectorParams(const ros::NodeHandle& pnh) {
-  SelectorParams p;
-  const auto positive = [&pnh](const std::string& key, double fallback) {
-    const double v = pnh.param(key, fallback);
-    if (!(v > 0.0) || !std::isfinite(v)) {
-      throw std::runtime_error("parameter " + pnh.resolveName(key) + " must be positive");
-    }
-    return v;
-  };
-  p.max_age = positive("max_age", p.max_age);
-  p.rate = positive("rate", p.rate);
-  const std::string rule = pnh.param<std::string>("rule", "min_det");
-  if (rule == "bhattacharyya") {
-    p.rule = fusion_core::state::EstimateSelection::kBhattacharyya;
-  } else if (rule != "min_det") {
-    throw std::runtime_error("parameter " + pnh.resolveName("rule") +
-                             " must be min_det or bhattacharyya (got '" + rule + "')");
-  }
-  p.map_frame = pnh.param<std::string>("frame_id", p.map_frame);
-  p.odom_frame = pnh.param<std::string>("odom_frame", p.odom_frame);
-  p.base_frame = pnh.param<std::string>("base_frame", p.base_frame);
-  p.publish_map_tf = pnh.param("publish_map_tf", p.publish_map_tf);
-  p.publish_odom_tf = pnh.param("publish_odom_tf", p.publish_odom_tf);
-  return p;
-}
 
 geometry_msgs::TransformStamped toTransform(const tf2::Transform& t, const ros::Time& stamp,
                                             const std::string& parent, const std::string& child) {
@@ -98,13 +61,12 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     try {
-      params_ = readSelectorParams(pnh);
+      params_ = readSelectorParams(RosParamSource(pnh));
     } catch (const std::exception& e) {
       NODELET_FATAL("%s", e.what());
       throw;
     }
-    selector_ =
-        std::make_unique<fusion_core::state::BestEstimateSelector>(params_.max_age, params_.rule);
+    output_ = std::make_unique<SelectorOutput>(params_);
 
     best_pub_ = nh.advertise<fusion_msgs::NodeEstimate>("best_estimate", 10);
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
@@ -132,12 +94,7 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
 
   void onEstimate(const fusion_msgs::NodeEstimate::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (msg->status == fusion_msgs::NodeEstimate::STATUS_FAILED) {
-      ++failed_estimates_;
-      return;
-    }
-    last_message_[msg->node] = msg;
-    if (!selector_->offer(toPlanarEstimate(*msg))) {
+    if (output_->offer(msg) == SelectorOutput::Offer::kRejected) {
       NODELET_WARN_THROTTLE(5.0,
                             "rejected an estimate from node '%s' (non-finite, not "
                             "positive definite, or older than its previous one)",
@@ -147,32 +104,14 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
 
   void onPublish(const ros::TimerEvent&) {
     std::lock_guard<std::mutex> lock(mutex_);
-    const auto best = selector_->best();
-    // A new estimate, or another node's (possibly of the same instant).
-    if (!best || (best->stamp <= last_published_ && best->node == selected_node_)) return;
-    const bool newer = best->stamp > last_published_;
-    last_published_ = std::max(last_published_, best->stamp);
-    selected_node_ = best->node;
-    const ros::Time stamp(best->stamp);
-    best_pub_.publish(last_message_[best->node]);
-
-    geometry_msgs::PoseWithCovarianceStamped pose;
-    pose.header.stamp = stamp;
-    pose.header.frame_id = params_.map_frame;
-    pose.pose = toPoseWithCovariance(best->mean, best->covariance);
-    pose_pub_.publish(pose);
-
-    nav_msgs::Odometry odometry;
-    odometry.header = pose.header;
-    odometry.child_frame_id = params_.base_frame;
-    odometry.pose = pose.pose;
-    // The nodes estimate no velocity: the twist is unknown.
-    for (int i = 0; i < 6; ++i) odometry.twist.covariance[i * 7] = 1e6;
-    odometry_pub_.publish(odometry);
-    ++published_;
-
-    if (!newer) return;  // tf must not go back in time
-    const tf2::Transform map_base = planarTransform(best->mean);
+    const auto out = output_->next();
+    if (!out) return;
+    best_pub_.publish(out->best);
+    pose_pub_.publish(out->pose);
+    odometry_pub_.publish(out->odometry);
+    if (!out->newer) return;  // tf must not go back in time
+    const ros::Time stamp = out->pose.header.stamp;
+    const tf2::Transform map_base = planarTransform(out->mean);
     if (params_.publish_odom_tf) {
       tf_.sendTransform(toTransform(map_base, stamp, params_.odom_frame, params_.base_frame));
       if (params_.publish_map_tf) {
@@ -223,9 +162,7 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
       initial_pose_pub_.publish(p);
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        last_published_ = 0.0;  // the nodes' new estimates may be older than the last output
-        selector_ = std::make_unique<fusion_core::state::BestEstimateSelector>(params_.max_age,
-                                                                               params_.rule);
+        output_->restart();
       }
       res.success = true;
       res.message = "pose sent to every state-fusion node";
@@ -242,27 +179,25 @@ class BestEstimateSelectorNodelet : public nodelet::Nodelet {
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (selected_node_.empty()) {
+    const std::string& selected = output_->selectedNode();
+    if (selected.empty()) {
       status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no estimate selected yet");
     } else {
-      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "selected " + selected_node_);
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, "selected " + selected);
     }
-    status.add("nodes", selector_->nodes());
-    status.add("rejected estimates", selector_->rejected());
-    status.add("failed estimates (STATUS_FAILED)", failed_estimates_);
-    status.add("selected node", selected_node_);
-    status.add("poses published", published_);
+    status.add("nodes", output_->selector().nodes());
+    status.add("rejected estimates", output_->selector().rejected());
+    status.add("failed estimates (STATUS_FAILED)", output_->failed());
+    status.add("selected node", selected);
+    status.add("poses published", output_->published());
     status.add("map->odom with the latest odom transform", tf_latest_used_);
     status.add("map->odom not published (no odom transform)", tf_failures_);
   }
 
   std::mutex mutex_;
   SelectorParams params_;
-  std::unique_ptr<fusion_core::state::BestEstimateSelector> selector_;
-  std::map<std::string, fusion_msgs::NodeEstimate::ConstPtr> last_message_;
-  std::string selected_node_;
-  double last_published_ = 0.0;
-  std::uint64_t published_ = 0, failed_estimates_ = 0, tf_latest_used_ = 0, tf_failures_ = 0;
+  std::unique_ptr<SelectorOutput> output_;
+  std::uint64_t tf_latest_used_ = 0, tf_failures_ = 0;
   ros::Publisher best_pub_, pose_pub_, odometry_pub_, initial_pose_pub_, reset_pub_;
   ros::Subscriber estimate_sub_;
   ros::ServiceServer set_pose_srv_, reset_srv_;

@@ -1,5 +1,5 @@
-// The state logical sensors (pluginlib, state_sensor_plugins.xml): each subscribes to one
-// message type, converts it with reading_conversions.h and delivers readings of one
+// The state logical sensors (pluginlib, state_sensor_plugins.xml): each listens to one
+// message type (a subscription live, a bag's messages offline), converts it with reading_conversions.h and delivers readings of one
 // measurement model. Parameters under the node's ~sensor namespace
 // (config/state_fusion_nodes.yaml).
 #include <fusion_msgs/BeaconRange.h>
@@ -32,16 +32,16 @@ StateReading readingOf(double stamp, const Eigen::VectorXd& z) {
 }
 
 // The sensor's `model` parameter, one of the models its messages can give.
-fusion_core::state::MeasurementSpec modelParam(const ros::NodeHandle& pnh,
+fusion_core::state::MeasurementSpec modelParam(const ParamSource& pnh,
                                                const std::string& fallback,
                                                std::initializer_list<const char*> allowed) {
-  const std::string name = pnh.param<std::string>("model", fallback);
+  const std::string name = pnh.param("model", fallback);
   std::string names;
   for (const char* a : allowed) {
     if (name == a) return fusion_core::state::parseMeasurementModel(name);
     names += (names.empty() ? "" : ", ") + std::string(a);
   }
-  throw std::runtime_error("parameter " + pnh.resolveName("model") + ": '" + name +
+  throw std::runtime_error("parameter " + pnh.resolve("model") + ": '" + name +
                            "' is not a model this sensor's messages give (" + names + ")");
 }
 
@@ -55,12 +55,11 @@ class ImuSensor : public LogicalSensor {
   fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
     model_ = modelParam(pnh, "compass", {"compass", "yaw", "yaw_rate"});
-    base_frame_ = pnh.param<std::string>("base_frame", "base_link");
+    base_frame_ = pnh.param("base_frame", "base_link");
     use_tf_ = pnh.param("use_tf", true);
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "compass/imu")), 20,
-                        &ImuSensor::onImu, this);
+    listen(inputs, pnh.param("topic", "compass/imu"), 20, &ImuSensor::onImu);
   }
 
   // base_frame -> the IMU's frame; false (counted) when tf does not have it yet.
@@ -115,7 +114,6 @@ class ImuSensor : public LogicalSensor {
   std::string base_frame_;
   bool use_tf_ = true;
   std::map<std::string, tf2::Quaternion> mounts_;
-  ros::Subscriber sub_;
 };
 
 // nav_msgs/Odometry twist (any robot's wheel odometry or visual odometry) as a measurement of
@@ -126,10 +124,9 @@ class OdometryTwistSensor : public LogicalSensor {
   fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
     model_ = modelParam(pnh, "body_velocity", {"body_velocity", "speed", "yaw_rate"});
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/wheel")), 50,
-                        &OdometryTwistSensor::onOdometry, this);
+    listen(inputs, pnh.param("topic", "odometry/wheel"), 50, &OdometryTwistSensor::onOdometry);
   }
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -160,7 +157,6 @@ class OdometryTwistSensor : public LogicalSensor {
   }
 
   fusion_core::state::MeasurementSpec model_;
-  ros::Subscriber sub_;
 };
 
 // sensor_msgs/NavSatFix -> the antenna's (east, north) in a local ENU frame, the map frame
@@ -172,19 +168,18 @@ class NavSatFixSensor : public LogicalSensor {
   fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
     model_ = fusion_core::state::parseMeasurementModel("gnss");
     const auto lever = numberListParam(pnh, "lever_arm", 2, false, {0.0, 0.0});
     model_.lever_arm = Eigen::Vector2d(lever[0], lever[1]);
-    if (pnh.hasParam("datum")) {
+    if (pnh.has("datum")) {
       const auto d = numberListParam(pnh, "datum", 3, true, {});
       if (!frame_.setDatum(fusion_core::state::GeodeticPoint{d[0], d[1], d[2]})) {
-        throw std::runtime_error("parameter " + pnh.resolveName("datum") +
+        throw std::runtime_error("parameter " + pnh.resolve("datum") +
                                  " is not a valid [latitude_deg, longitude_deg, altitude_m]");
       }
     }
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "gps/fix")), 20,
-                        &NavSatFixSensor::onFix, this);
+    listen(inputs, pnh.param("topic", "gps/fix"), 20, &NavSatFixSensor::onFix);
   }
 
   void onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
@@ -208,7 +203,6 @@ class NavSatFixSensor : public LogicalSensor {
 
   fusion_core::state::MeasurementSpec model_;
   fusion_core::state::LocalEnuFrame frame_;
-  ros::Subscriber sub_;
 };
 
 // Shared by the odometry sensors: a dead-reckoned pose anchored at the node's pose.
@@ -237,9 +231,8 @@ class AnchoredOdometrySensor : public LogicalSensor {
 // fusion_msgs/OdometryIncrement (the driver's encoders) integrated into the odometer's pose.
 class OdometryIncrementSensor : public AnchoredOdometrySensor {
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/increment")), 50,
-                        &OdometryIncrementSensor::onIncrement, this);
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
+    listen(inputs, pnh.param("topic", "odometry/increment"), 50, &OdometryIncrementSensor::onIncrement);
   }
 
   void onIncrement(const fusion_msgs::OdometryIncrement::ConstPtr& msg) {
@@ -250,15 +243,13 @@ class OdometryIncrementSensor : public AnchoredOdometrySensor {
     deliverPose(msg->header.stamp, nullptr);
   }
 
-  ros::Subscriber sub_;
 };
 
 // nav_msgs/Odometry pose (any robot's wheel odometry) as the odometer's pose.
 class OdometryPoseSensor : public AnchoredOdometrySensor {
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "odometry/wheel")), 50,
-                        &OdometryPoseSensor::onOdometry, this);
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
+    listen(inputs, pnh.param("topic", "odometry/wheel"), 50, &OdometryPoseSensor::onOdometry);
   }
 
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -271,7 +262,6 @@ class OdometryPoseSensor : public AnchoredOdometrySensor {
     deliverPose(msg->header.stamp, &m->covariance);
   }
 
-  ros::Subscriber sub_;
 };
 
 // geometry_msgs/PoseWithCovarianceStamped in the map frame (a localiser, a GNSS pose, a marker
@@ -281,11 +271,10 @@ class PoseSensor : public LogicalSensor {
   fusion_core::state::MeasurementSpec model() const override { return model_; }
 
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
     model_ = modelParam(pnh, "pose", {"pose", "position"});
-    map_frame_ = pnh.param<std::string>("map_frame", "map");
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "pose_source")), 20,
-                        &PoseSensor::onPose, this);
+    map_frame_ = pnh.param("map_frame", "map");
+    listen(inputs, pnh.param("topic", "pose_source"), 20, &PoseSensor::onPose);
   }
 
   void onPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
@@ -306,7 +295,6 @@ class PoseSensor : public LogicalSensor {
 
   fusion_core::state::MeasurementSpec model_;
   std::string map_frame_;
-  ros::Subscriber sub_;
 };
 
 // fusion_msgs/BeaconRange (the beacon board: one range per receiver-emitter pair) collected
@@ -321,12 +309,11 @@ class BeaconRangeSensor : public LogicalSensor {
   }
 
  private:
-  void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) override {
+  void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
     geometry_ = loadBeaconGeometry(requiredParam(pnh, "robot_description_file"),
                                    requiredParam(pnh, "beacons_file"));
     set_ = BeaconRangeSet(nonNegativeParam(pnh, "set_window", 0.1));
-    sub_ = nh.subscribe(robotTopic(nh, pnh.param<std::string>("topic", "beacons/ranges")), 20,
-                        &BeaconRangeSensor::onRange, this);
+    listen(inputs, pnh.param("topic", "beacons/ranges"), 20, &BeaconRangeSensor::onRange);
   }
 
   void onRange(const fusion_msgs::BeaconRange::ConstPtr& msg) {
@@ -354,7 +341,6 @@ class BeaconRangeSensor : public LogicalSensor {
 
   fusion_core::state::BeaconGeometry geometry_;
   BeaconRangeSet set_{0.1};
-  ros::Subscriber sub_;
 };
 
 }  // namespace fusion_nodes

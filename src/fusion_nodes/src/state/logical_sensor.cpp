@@ -1,7 +1,5 @@
 #include "fusion_nodes/state/logical_sensor.h"
 
-#include <XmlRpcValue.h>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -9,56 +7,52 @@ namespace fusion_nodes {
 using Status = fusion_msgs::SensorStatus;
 
 std::string robotTopic(const ros::NodeHandle& fusion_nh, const std::string& topic) {
+  return robotTopic(fusion_nh.getNamespace(), topic);
+}
+
+std::string robotTopic(const std::string& ns, const std::string& topic) {
   if (topic.empty() || topic[0] == '/' || topic[0] == '~') return topic;
-  const std::string& ns = fusion_nh.getNamespace();
   const auto slash = ns.find_last_of('/');
   const std::string parent = slash == std::string::npos ? "" : ns.substr(0, slash);
   return parent + "/" + topic;
 }
 
-double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
-  double v = fallback;
-  pnh.param(key, v, fallback);
+double nonNegativeParam(const ParamSource& pnh, const std::string& key, double fallback) {
+  const double v = pnh.param(key, fallback);
   if (!(v >= 0.0) || !std::isfinite(v)) {
-    throw std::runtime_error("parameter " + pnh.resolveName(key) + " must be zero or positive");
+    throw std::runtime_error("parameter " + pnh.resolve(key) + " must be zero or positive");
   }
   return v;
 }
 
-std::vector<double> numberListParam(const ros::NodeHandle& pnh, const std::string& key,
+std::vector<double> numberListParam(const ParamSource& pnh, const std::string& key,
                                     std::size_t size, bool required,
                                     const std::vector<double>& fallback) {
   const auto fail = [&](const std::string& what) {
-    throw std::runtime_error("parameter " + pnh.resolveName(key) + " " + what);
+    throw std::runtime_error("parameter " + pnh.resolve(key) + " " + what);
   };
-  XmlRpc::XmlRpcValue list;
-  if (!pnh.getParam(key, list)) {
+  const ParamSource::Shape shape = pnh.shape(key);
+  if (shape == ParamSource::Shape::kMissing) {
     if (required) fail("is required");
     return fallback;
   }
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray ||
-      (size > 0 && static_cast<std::size_t>(list.size()) != size)) {
+  const auto list = pnh.numberList(key);
+  if (shape != ParamSource::Shape::kList || (size > 0 && list.size() != size)) {
     fail(size > 0 ? "must be a list of " + std::to_string(size) + " numbers"
                   : "must be a list of numbers");
   }
   std::vector<double> out;
-  for (int i = 0; i < list.size(); ++i) {
-    XmlRpc::XmlRpcValue& v = list[i];
-    if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-      out.push_back(static_cast<int>(v));
-    } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-      out.push_back(static_cast<double>(v));
-    } else {
-      fail("must hold numbers only");
-    }
+  for (const auto& v : list) {
+    if (!v) fail("must hold numbers only");
+    out.push_back(*v);
   }
   return out;
 }
 
-std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key) {
+std::string requiredParam(const ParamSource& pnh, const std::string& key) {
   std::string v;
-  if (!pnh.getParam(key, v) || v.empty()) {
-    throw std::runtime_error("parameter " + pnh.resolveName(key) + " is required");
+  if (!pnh.get(key, &v) || v.empty()) {
+    throw std::runtime_error("parameter " + pnh.resolve(key) + " is required");
   }
   return v;
 }
@@ -87,8 +81,8 @@ const char* stampRejection(StampCheck check) {
   return "";
 }
 
-void LogicalSensor::initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
-                               SensorHost* host) {
+void LogicalSensor::initialize(const std::string& name, const ParamSource& pnh,
+                               SensorInputs& inputs, SensorHost* host) {
   name_ = name;
   host_ = host;
   future_tolerance_ = nonNegativeParam(pnh, "future_tolerance", future_tolerance_);
@@ -96,7 +90,7 @@ void LogicalSensor::initialize(const std::string& name, ros::NodeHandle nh, ros:
   expected_period_ = nonNegativeParam(pnh, "expected_period", expected_period_);
   stale_periods_ = nonNegativeParam(pnh, "stale_periods", stale_periods_);
   if (!pnh.param("enabled", true)) lifecycle_ = Status::LIFECYCLE_REMOVED;  // eliminated at start
-  onInitialize(nh, pnh);
+  onInitialize(pnh, inputs);
 }
 
 void LogicalSensor::annul() { lifecycle_ = Status::LIFECYCLE_ANNULLED; }
@@ -165,7 +159,7 @@ void LogicalSensor::reject(const std::string& reason) {
 
 void LogicalSensor::deliver(const StateReading& reading) {
   const StampCheck check =
-      checkStamp(reading.stamp, ros::Time::now().toSec(), last_stamp_, future_tolerance_);
+      checkStamp(reading.stamp, host_->now(), last_stamp_, future_tolerance_);
   if (check != StampCheck::kOk) {
     reject(stampRejection(check));
     return;

@@ -2,7 +2,6 @@
 
 #include "fusion_nodes/state/logical_sensor.h"
 
-#include <XmlRpcValue.h>
 #include <fusion_core/state/state_fusion_config.h>
 #include <yaml-cpp/yaml.h>
 
@@ -15,57 +14,47 @@
 namespace fusion_nodes {
 namespace {
 
-[[noreturn]] void fail(const ros::NodeHandle& pnh, const std::string& key,
-                       const std::string& what) {
-  throw std::runtime_error("parameter " + pnh.resolveName(key) + " " + what);
+[[noreturn]] void fail(const ParamSource& pnh, const std::string& key, const std::string& what) {
+  throw std::runtime_error("parameter " + pnh.resolve(key) + " " + what);
 }
 
-double positive(const ros::NodeHandle& pnh, const std::string& key, double fallback) {
+double positive(const ParamSource& pnh, const std::string& key, double fallback) {
   const double v = pnh.param(key, fallback);
   if (!(v > 0.0) || !std::isfinite(v)) fail(pnh, key, "must be a positive number");
   return v;
 }
 
-double number(XmlRpc::XmlRpcValue& v) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(v);
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
-  throw std::runtime_error("not a number");
-}
-
-std::map<std::string, double> noiseEntries(const ros::NodeHandle& pnh, const std::string& key) {
-  XmlRpc::XmlRpcValue map;
+std::map<std::string, double> noiseEntries(const ParamSource& pnh, const std::string& key) {
   std::map<std::string, double> out;
-  if (!pnh.getParam(key, map)) return out;
-  if (map.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+  const ParamSource::Shape shape = pnh.shape(key);
+  if (shape == ParamSource::Shape::kMissing) return out;
+  if (shape != ParamSource::Shape::kMap) {
     fail(pnh, key, "must map state names (x, y, theta, theta_c, x_e, y_e, v, omega) to numbers");
   }
   static const std::vector<std::string> kStates{"x",   "y",   "theta", "theta_c",
                                                 "x_e", "y_e", "v",     "omega"};
-  for (auto& entry : map) {
+  for (const auto& entry : pnh.numberMap(key)) {
     if (std::find(kStates.begin(), kStates.end(), entry.first) == kStates.end()) {
       fail(pnh, key + "/" + entry.first,
            "is not a state (x, y, theta, theta_c, x_e, y_e, v, omega)");
     }
-    try {
-      out[entry.first] = number(entry.second);
-    } catch (const std::exception&) {
-      fail(pnh, key + "/" + entry.first, "must be a number");
-    }
+    if (!entry.second) fail(pnh, key + "/" + entry.first, "must be a number");
+    out[entry.first] = *entry.second;
   }
   return out;
 }
 
 }  // namespace
 
-StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::string& name) {
+StateNodeParams readStateNodeParams(const ParamSource& pnh, const std::string& name) {
   StateNodeParams p;
-  p.sensor_type = pnh.param<std::string>("sensor/type", "");
+  p.sensor_type = pnh.param("sensor/type", "");
   if (p.sensor_type.empty())
     fail(pnh, "sensor/type", "is required (a state_sensor_plugins.xml class)");
 
   // Filter options shared by every node: fusion_core's state_fusion.yaml format.
   std::string filter_config;
-  if (!pnh.getParam("filter_config", filter_config) || filter_config.empty()) {
+  if (!pnh.get("filter_config", &filter_config) || filter_config.empty()) {
     fail(pnh, "filter_config", "is required (a fusion_core state_fusion.yaml)");
   }
   fusion_core::state::StateFusionConfig core;
@@ -81,12 +70,12 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   p.cycle_period = core.listen_window;
   try {
     f.layout =
-        fusion_core::state::parseExchangedLayout(pnh.param<std::string>("layout", "thesis_shared"));
+        fusion_core::state::parseExchangedLayout(pnh.param("layout", "thesis_shared"));
   } catch (const fusion_core::state::ConfigError& e) {
     fail(pnh, "layout", e.what());
   }
   f.variance = numberListParam(pnh, "measurement_variance", 0, true, {});
-  const std::string source = pnh.param<std::string>("covariance", "fixed");
+  const std::string source = pnh.param("covariance", "fixed");
   if (source == "fixed") {
     f.covariance.source = fusion_core::state::CovarianceSource::kFixed;
   } else if (source == "reading") {
@@ -104,7 +93,7 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   f.process_noise = noiseEntries(pnh, "process_noise");
   auto pose = numberListParam(pnh, "initial_pose", 3, false, {0.0, 0.0, 0.0});
   // A simulator world's start (world.yaml: start {x, y, yaw_deg}) instead of initial_pose.
-  const std::string start_file = pnh.param<std::string>("start_pose_file", "");
+  const std::string start_file = pnh.param("start_pose_file", "");
   if (!start_file.empty()) {
     try {
       const YAML::Node start = YAML::LoadFile(start_file)["start"];
@@ -122,8 +111,8 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   f.default_variance = positive(pnh, "augmented_variance", 1000.0);
   f.options.assimilate_peers = pnh.param("assimilate_peers", true);
 
-  p.map_frame = pnh.param<std::string>("map_frame", p.map_frame);
-  const std::string control = pnh.param<std::string>("control/type", "increment");
+  p.map_frame = pnh.param("map_frame", p.map_frame);
+  const std::string control = pnh.param("control/type", "increment");
   if (control == "increment") {
     p.control_source = ControlSource::kIncrement;
   } else if (control == "twist") {
@@ -135,11 +124,11 @@ StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::strin
   } else {
     fail(pnh, "control/type", "must be increment, twist, odometry or none (got '" + control + "')");
   }
-  p.control_topic = pnh.param<std::string>("control/topic", p.control_topic);
-  p.contributions_topic = pnh.param<std::string>("contributions_topic", p.contributions_topic);
-  p.estimates_topic = pnh.param<std::string>("estimates_topic", p.estimates_topic);
-  p.faults_topic = pnh.param<std::string>("faults_topic", p.faults_topic);
-  p.link_name = pnh.param<std::string>("link_name", "");
+  p.control_topic = pnh.param("control/topic", p.control_topic);
+  p.contributions_topic = pnh.param("contributions_topic", p.contributions_topic);
+  p.estimates_topic = pnh.param("estimates_topic", p.estimates_topic);
+  p.faults_topic = pnh.param("faults_topic", p.faults_topic);
+  p.link_name = pnh.param("link_name", "");
   p.peer_timeout = positive(pnh, "peer_timeout", p.peer_timeout);
   p.sensor_timeout = positive(pnh, "sensor_timeout", p.sensor_timeout);
   p.diagnostic_period = positive(pnh, "diagnostic_period", p.diagnostic_period);

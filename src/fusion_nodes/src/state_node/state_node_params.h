@@ -1,11 +1,11 @@
 #pragma once
 // Reads a state-fusion node's parameters (config/state_fusion_nodes.yaml, documented there)
-// once, into one struct. A bad value is an std::runtime_error naming the parameter.
-
-#include <ros/node_handle.h>
+// once, into one struct, from the parameter server (the nodes) or the YAML file (the offline
+// tool). A bad value is an std::runtime_error naming the parameter.
 
 #include <string>
 
+#include "fusion_nodes/state/param_source.h"
 #include "fusion_nodes/state/state_filter.h"
 
 namespace fusion_nodes {
@@ -30,6 +30,6 @@ struct StateNodeParams {
 };
 
 // name: the logical sensor's name (the contributions' sender).
-StateNodeParams readStateNodeParams(const ros::NodeHandle& pnh, const std::string& name);
+StateNodeParams readStateNodeParams(const ParamSource& pnh, const std::string& name);
 
 }  // namespace fusion_nodes

@@ -3,10 +3,13 @@
 // class loaded by the state-fusion node (fusion_nodes/StateFusion). A plugin reads its
 // physical sensor's messages (leer_dato), converts them into readings of one measurement model
 // (VectEstado) and hands them to deliver(); this base class does what every sensor shares:
-//   create/add      initialize(): reads the sensor's parameters (~sensor/...), subscribes;
+//   create/add      initialize(): reads the sensor's parameters (~sensor/...) and registers
+//                   its input topics (listen()): the host subscribes to them (the nodelet) or
+//                   feeds them from a bag (the offline tool, fusion_state_offline);
 //   annul/restore   annul(), restore(): readings are counted but not fused, or fused again;
 //   eliminate       eliminate(): the sensor leaves the fusion (restore() rejoins);
-//   time sync       the common clock is ROS time (simulated time under /use_sim_time); a
+//   time sync       the common clock is the host's (ROS time, simulated under /use_sim_time;
+//                   the bag's time offline); a
 //                   reading stamped in the future beyond future_tolerance, a duplicate or one
 //                   older than the previous reading is rejected and counted;
 //   status query    status(): fusion_msgs/SensorStatus (life cycle, period, counts);
@@ -16,17 +19,22 @@
 
 #include <fusion_core/state/state_types.h>
 #include <fusion_msgs/SensorStatus.h>
+#include <ros/message_traits.h>
 #include <ros/node_handle.h>
+#include <ros/serialization.h>
 #include <tf2_ros/buffer.h>
 
 #include <Eigen/Core>
 
+#include <boost/make_shared.hpp>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "fusion_nodes/state/param_source.h"
 #include "fusion_nodes/state/state_filter.h"
 
 namespace fusion_nodes {
@@ -55,15 +63,56 @@ class SensorHost {
   virtual tf2_ros::Buffer& tfBuffer() = 0;
   // The node's current common-state estimate (x, y, theta) in the map frame.
   virtual Eigen::Vector3d currentPose() const = 0;
+  // s, the common clock (ROS time live, the bag's time offline).
+  virtual double now() const = 0;
+};
+
+// One input topic of a node (its sensor's, its control input's), typed by its handler: the
+// host connects it live (a subscription) or offline (a bag's messages of that topic).
+struct TopicInput {
+  std::string topic;  // resolved
+  std::uint32_t queue_size = 10;
+  std::string datatype, md5sum;
+  std::function<ros::Subscriber(ros::NodeHandle&)> subscribe;
+  // Deserialises one message of the topic's type and handles it.
+  std::function<void(ros::serialization::IStream&)> handle_serialized;
+};
+
+template <class M>
+TopicInput makeTopicInput(const std::string& topic, std::uint32_t queue_size,
+                          std::function<void(const boost::shared_ptr<const M>&)> handler) {
+  TopicInput in;
+  in.topic = topic;
+  in.queue_size = queue_size;
+  in.datatype = ros::message_traits::datatype<M>();
+  in.md5sum = ros::message_traits::md5sum<M>();
+  in.subscribe = [topic, queue_size, handler](ros::NodeHandle& nh) {
+    return nh.subscribe<M>(topic, queue_size, handler);
+  };
+  in.handle_serialized = [handler](ros::serialization::IStream& stream) {
+    auto m = boost::make_shared<M>();
+    ros::serialization::deserialize(stream, *m);
+    handler(m);
+  };
+  return in;
+}
+
+// Where a node's inputs are registered.
+class SensorInputs {
+ public:
+  virtual ~SensorInputs() = default;
+  // A relative topic resolved in the robot's namespace (robotTopic).
+  virtual std::string resolve(const std::string& topic) const = 0;
+  virtual void add(TopicInput input) = 0;
 };
 
 class LogicalSensor {
  public:
   virtual ~LogicalSensor() = default;
 
-  // Create/add. pnh is the sensor's own parameter namespace (~sensor). Throws
-  // std::runtime_error naming a wrong parameter.
-  void initialize(const std::string& name, ros::NodeHandle nh, ros::NodeHandle pnh,
+  // Create/add. pnh is the sensor's own parameter namespace (~sensor); the sensor registers
+  // its topics in `inputs`. Throws std::runtime_error naming a wrong parameter.
+  void initialize(const std::string& name, const ParamSource& pnh, SensorInputs& inputs,
                   SensorHost* host);
 
   // The measurement model of the readings (with the beacons' geometry, a GNSS lever arm);
@@ -98,8 +147,18 @@ class LogicalSensor {
   virtual void poseReset(const Eigen::Vector3d& pose) { (void)pose; }
 
  protected:
-  // Subscribes and reads the plugin's own parameters.
-  virtual void onInitialize(ros::NodeHandle& nh, ros::NodeHandle& pnh) = 0;
+  // Reads the plugin's own parameters and registers its topics (listen()).
+  virtual void onInitialize(const ParamSource& pnh, SensorInputs& inputs) = 0;
+
+  // Registers a topic (relative: in the robot's namespace) handled by `callback` of the plugin.
+  template <class M, class T>
+  void listen(SensorInputs& inputs, const std::string& topic, std::uint32_t queue_size,
+              void (T::*callback)(const boost::shared_ptr<const M>&)) {
+    T* self = static_cast<T*>(this);
+    inputs.add(makeTopicInput<M>(
+        inputs.resolve(topic), queue_size,
+        [self, callback](const boost::shared_ptr<const M>& m) { (self->*callback)(m); }));
+  }
 
   // A converted reading: life cycle, time sync and sampling period, then to the node.
   void deliver(const StateReading& reading);
@@ -126,16 +185,17 @@ class LogicalSensor {
 // A relative topic name resolved in the namespace above the state-fusion nodes' own (theirs
 // is <robot>/fusion), where the robot's topics are (sensors, control, sim/faults,
 // initialpose); absolute names are kept.
+std::string robotTopic(const std::string& fusion_ns, const std::string& topic);
 std::string robotTopic(const ros::NodeHandle& fusion_nh, const std::string& topic);
 
 // Reads a non-negative number parameter; throws std::runtime_error naming it.
-double nonNegativeParam(const ros::NodeHandle& pnh, const std::string& key, double fallback);
+double nonNegativeParam(const ParamSource& pnh, const std::string& key, double fallback);
 // Reads a list of numbers (`size` of them unless 0); throws std::runtime_error naming it when
 // it is missing and required, not a list, of another size or holds a non-number.
-std::vector<double> numberListParam(const ros::NodeHandle& pnh, const std::string& key,
+std::vector<double> numberListParam(const ParamSource& pnh, const std::string& key,
                                     std::size_t size, bool required,
                                     const std::vector<double>& fallback);
 // Reads a required string parameter.
-std::string requiredParam(const ros::NodeHandle& pnh, const std::string& key);
+std::string requiredParam(const ParamSource& pnh, const std::string& key);
 
 }  // namespace fusion_nodes
