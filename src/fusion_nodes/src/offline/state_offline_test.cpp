@@ -18,10 +18,6 @@
 
 #include "synthetic_bag.h"
 
-#define BOUND_DR_POSITION 1e9
-#define BOUND_DR_YAW 1e9
-#define BOUND_ALL_POSITION 1e9
-#define BOUND_FINAL 1e9
 
 namespace fusion_nodes {
 namespace {
@@ -138,6 +134,10 @@ TEST_F(StateOfflineTest, FusedTrackFollowsTheKnownTrajectory) {
   SyntheticBagSpec spec;
   spec.duration = 60.0;
   spec.gnss_rate = 5.0;
+  // Wheels 3 % too large and a yaw-rate bias: odometry alone drifts, the gyro keeps the
+  // heading and the fixes the position.
+  spec.speed_scale = 1.03;
+  spec.yaw_rate_bias = 0.02;
   const SyntheticTrajectory truth(spec);
   const std::string bag = file("truth.bag");
   writeSyntheticBag(bag, spec, truth);
@@ -165,11 +165,14 @@ TEST_F(StateOfflineTest, FusedTrackFollowsTheKnownTrajectory) {
   std::printf("dead reckoning: max %.3f m, %.4f rad; with GNSS: max %.3f m, %.4f rad, "
               "final %.3f m\n",
               dr_position, dr_yaw, all_position, all_yaw, final_error);
-  // Bounds: about twice the errors measured on this bag (see the printout).
-  EXPECT_LT(dr_position, BOUND_DR_POSITION);
-  EXPECT_LT(dr_yaw, BOUND_DR_YAW);
-  EXPECT_LT(all_position, BOUND_ALL_POSITION);
-  EXPECT_LT(final_error, BOUND_FINAL);
+  // Bounds about 1.5-2 times the errors measured on this bag (dead reckoning: max 0.40 m,
+  // 0.006 rad; with GNSS: max 0.17 m, 0.038 rad, final 0.15 m).
+  EXPECT_LT(dr_position, 0.6);
+  EXPECT_LT(dr_yaw, 0.012);
+  EXPECT_LT(all_position, 0.3);
+  EXPECT_LT(all_yaw, 0.07);
+  EXPECT_LT(final_error, 0.3);
+  EXPECT_LT(all_position, 0.6 * dr_position);  // the fixes bound the odometry's drift
 }
 
 TEST_F(StateOfflineTest, BadConfigurationIsAClearError) {

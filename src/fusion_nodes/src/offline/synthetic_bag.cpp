@@ -93,9 +93,10 @@ std::uint64_t writeSyntheticBag(const std::string& path, const SyntheticBagSpec&
       m.child_frame_id = "base_link";
       m.pose.pose.orientation.w = 1.0;
       m.pose.covariance[0] = m.pose.covariance[7] = m.pose.covariance[35] = 1e6;
-      m.twist.twist.linear.x = SyntheticTrajectory::speed(elapsed) + spec.speed_sigma * unit(rng);
-      m.twist.twist.angular.z =
-          SyntheticTrajectory::yawRate(elapsed) + spec.yaw_rate_sigma * unit(rng);
+      m.twist.twist.linear.x = spec.speed_scale * SyntheticTrajectory::speed(elapsed) +
+                               spec.speed_sigma * unit(rng);
+      m.twist.twist.angular.z = SyntheticTrajectory::yawRate(elapsed) + spec.yaw_rate_bias +
+                                spec.yaw_rate_sigma * unit(rng);
       m.twist.covariance[0] = spec.speed_sigma * spec.speed_sigma;
       m.twist.covariance[35] = spec.yaw_rate_sigma * spec.yaw_rate_sigma;
       for (int i : {7, 14, 21, 28}) m.twist.covariance[i] = 1e6;

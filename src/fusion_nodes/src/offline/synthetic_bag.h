@@ -21,6 +21,9 @@ struct SyntheticBagSpec {
   double yaw_rate_sigma = 0.01;  // rad/s, odometry noise
   double gyro_sigma = 0.003;     // rad/s
   double gnss_sigma = 0.3;       // m, per axis
+  // Systematic odometry errors: a wrong wheel radius (speed scale) and a yaw-rate bias.
+  double speed_scale = 1.0;
+  double yaw_rate_bias = 0.0;  // rad/s
   std::uint32_t seed = 1;
 };
 

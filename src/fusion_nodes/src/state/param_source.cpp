@@ -22,11 +22,18 @@ std::optional<double> yamlNumber(const YAML::Node& v) {
   return d;
 }
 
+// YAML 1.1 booleans as rosparam (PyYAML) reads them; yaml-cpp would also take y and n.
 std::optional<bool> yamlBool(const YAML::Node& v) {
   if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;
-  bool b = false;
-  if (!YAML::convert<bool>::decode(v, b)) return std::nullopt;
-  return b;
+  static const char* const kTrue[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
+  static const char* const kFalse[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+  for (const char* t : kTrue) {
+    if (v.Scalar() == t) return true;
+  }
+  for (const char* f : kFalse) {
+    if (v.Scalar() == f) return false;
+  }
+  return std::nullopt;
 }
 
 std::vector<std::string> splitPath(const std::string& path) {
