@@ -26,7 +26,8 @@ const std::string& syntheticBag() {
     fusion_nodes::SyntheticBagSpec spec;
     spec.duration = 700.0;
     spec.gnss_rate = 5.0;
-    const std::string p = "/tmp/fusion_nodes_bench_state_offline_" + std::to_string(getpid()) + ".bag";
+    const std::string p =
+        "/tmp/fusion_nodes_bench_state_offline_" + std::to_string(getpid()) + ".bag";
     fusion_nodes::writeSyntheticBag(p, spec, fusion_nodes::SyntheticTrajectory(spec));
     std::atexit([] { std::remove(syntheticBag().c_str()); });
     return p;

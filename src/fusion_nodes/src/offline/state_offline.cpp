@@ -90,7 +90,8 @@ class OfflineFusion {
       addNode(name, YamlParamSource(block, o.fusion_namespace + "/" + name));
     }
     YAML::Node selector(YAML::NodeType::Map);
-    if (!o.selector_config.empty()) selector = loadYaml(o.selector_config, "selector configuration");
+    if (!o.selector_config.empty())
+      selector = loadYaml(o.selector_config, "selector configuration");
     const SelectorParams sp = readSelectorParams(
         YamlParamSource(selector, o.fusion_namespace + "/best_estimate_selector"));
     selector_ = std::make_unique<SelectorOutput>(sp);
@@ -161,7 +162,8 @@ class OfflineFusion {
 
  private:
   void addNode(const std::string& name, const YamlParamSource& params) {
-    auto node = std::unique_ptr<OfflineNode>(new OfflineNode{name, BagInputs(options_.fusion_namespace), nullptr});
+    auto node = std::unique_ptr<OfflineNode>(
+        new OfflineNode{name, BagInputs(options_.fusion_namespace), nullptr});
     StateFusionCore::Environment env;
     env.inputs = &node->inputs;
     env.tf = &tf_;
@@ -212,7 +214,8 @@ class OfflineFusion {
     const auto estimate = n.core->cycle();
     if (!estimate) return;
     auto msg = boost::make_shared<fusion_msgs::NodeEstimate>(*estimate);
-    if (out_bag_.isOpen()) out_bag_.write(options_.fusion_namespace + "/estimates", ros::Time(now_), *msg);
+    if (out_bag_.isOpen())
+      out_bag_.write(options_.fusion_namespace + "/estimates", ros::Time(now_), *msg);
     ++stats_.estimates;
     selector_->offer(msg);
   }
@@ -257,12 +260,14 @@ class OfflineFusion {
     for (TopicInput* in : inputs) {
       if (m.getMD5Sum() != in->md5sum) {
         if (stats_.type_mismatches++ == 0) {
-          std::fprintf(stderr, "fusion_state_offline: topic %s is %s in the bag, a node expects %s\n",
+          std::fprintf(stderr,
+                       "fusion_state_offline: topic %s is %s in the bag, a node expects %s\n",
                        m.getTopic().c_str(), m.getDataType().c_str(), in->datatype.c_str());
         }
         continue;
       }
-      ros::serialization::IStream stream(buffer->data(), static_cast<std::uint32_t>(buffer->size()));
+      ros::serialization::IStream stream(buffer->data(),
+                                         static_cast<std::uint32_t>(buffer->size()));
       ++stats_.sensor_messages;
       in->handle_serialized(stream);
       deliverContributions();

@@ -19,19 +19,19 @@
 namespace fusion_nodes {
 
 struct OfflineOptions {
-  std::string config;           // the nodes' YAML (state_fusion_nodes.yaml format)
-  std::string filter_config;    // state_filter.yaml, every node's filter_config
-  std::string selector_config;  // best_estimate_selector.yaml; empty: its defaults
-  std::vector<std::string> nodes;  // empty: every block of `config` with a sensor/type
-  std::string start_pose_file;     // a world.yaml whose start replaces initial_pose
+  std::string config;                           // the nodes' YAML (state_fusion_nodes.yaml format)
+  std::string filter_config;                    // state_filter.yaml, every node's filter_config
+  std::string selector_config;                  // best_estimate_selector.yaml; empty: its defaults
+  std::vector<std::string> nodes;               // empty: every block of `config` with a sensor/type
+  std::string start_pose_file;                  // a world.yaml whose start replaces initial_pose
   std::optional<Eigen::Vector3d> initial_pose;  // x, y, yaw (wins over start_pose_file)
   // node/key=value settings (value in YAML), e.g. beacons/sensor/beacons_file=...
   std::vector<std::pair<std::string, std::string>> settings;
   std::string fusion_namespace = "/fusion";  // the nodes' namespace (robot topics are above)
-  std::string input;        // bag to read
-  std::string output_bag;   // empty: none
-  std::string output_csv;   // empty: none
-  bool progress = false;    // a progress bar on stderr
+  std::string input;                         // bag to read
+  std::string output_bag;                    // empty: none
+  std::string output_csv;                    // empty: none
+  bool progress = false;                     // a progress bar on stderr
 };
 
 struct OfflineStats {

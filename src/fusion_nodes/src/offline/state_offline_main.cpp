@@ -105,18 +105,17 @@ int main(int argc, char** argv) {
     const auto options = parse(argc, argv);
     ros::Time::init();  // wall clock for the log throttles; the fusion uses the bag's time
     const auto s = fusion_nodes::runOfflineFusion(options);
-    std::fprintf(stderr,
-                 "fusion_state_offline: %llu messages (%llu to the nodes, %llu tf) over %.1f s "
-                 "of bag time in %.3f s: %.0f messages/s, %.0fx real time; %llu contributions, "
-                 "%llu estimates, %llu outputs\n",
-                 static_cast<unsigned long long>(s.messages),
-                 static_cast<unsigned long long>(s.sensor_messages),
-                 static_cast<unsigned long long>(s.tf_messages), s.bag_seconds, s.wall_seconds,
-                 s.messages / std::max(s.wall_seconds, 1e-9),
-                 s.bag_seconds / std::max(s.wall_seconds, 1e-9),
-                 static_cast<unsigned long long>(s.contributions),
-                 static_cast<unsigned long long>(s.estimates),
-                 static_cast<unsigned long long>(s.outputs));
+    std::fprintf(
+        stderr,
+        "fusion_state_offline: %llu messages (%llu to the nodes, %llu tf) over %.1f s "
+        "of bag time in %.3f s: %.0f messages/s, %.0fx real time; %llu contributions, "
+        "%llu estimates, %llu outputs\n",
+        static_cast<unsigned long long>(s.messages),
+        static_cast<unsigned long long>(s.sensor_messages),
+        static_cast<unsigned long long>(s.tf_messages), s.bag_seconds, s.wall_seconds,
+        s.messages / std::max(s.wall_seconds, 1e-9), s.bag_seconds / std::max(s.wall_seconds, 1e-9),
+        static_cast<unsigned long long>(s.contributions),
+        static_cast<unsigned long long>(s.estimates), static_cast<unsigned long long>(s.outputs));
     if (s.type_mismatches > 0) {
       std::fprintf(stderr, "fusion_state_offline: %llu messages of an unexpected type skipped\n",
                    static_cast<unsigned long long>(s.type_mismatches));

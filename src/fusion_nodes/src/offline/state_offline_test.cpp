@@ -4,10 +4,10 @@
 #include "state_offline.h"
 
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/time.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <nav_msgs/Odometry.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -17,7 +17,6 @@
 #include <string>
 
 #include "synthetic_bag.h"
-
 
 namespace fusion_nodes {
 namespace {
@@ -71,8 +70,8 @@ OfflineOptions genericOptions(const std::string& bag, const std::string& out) {
 }
 
 // The largest position and yaw error of the CSV's rows against the truth.
-void trackErrors(const std::vector<Row>& rows, const SyntheticTrajectory& truth,
-                 double* position, double* yaw) {
+void trackErrors(const std::vector<Row>& rows, const SyntheticTrajectory& truth, double* position,
+                 double* yaw) {
   *position = *yaw = 0.0;
   for (const Row& r : rows) {
     const TruthPose p = truth.at(r.t);
@@ -162,9 +161,10 @@ TEST_F(StateOfflineTest, FusedTrackFollowsTheKnownTrajectory) {
   trackErrors(rows, truth, &all_position, &all_yaw);
   const TruthPose end = truth.at(rows.back().t);
   const double final_error = std::hypot(rows.back().x - end.x, rows.back().y - end.y);
-  std::printf("dead reckoning: max %.3f m, %.4f rad; with GNSS: max %.3f m, %.4f rad, "
-              "final %.3f m\n",
-              dr_position, dr_yaw, all_position, all_yaw, final_error);
+  std::printf(
+      "dead reckoning: max %.3f m, %.4f rad; with GNSS: max %.3f m, %.4f rad, "
+      "final %.3f m\n",
+      dr_position, dr_yaw, all_position, all_yaw, final_error);
   // Bounds about 1.5-2 times the errors measured on this bag (dead reckoning: max 0.40 m,
   // 0.006 rad; with GNSS: max 0.17 m, 0.038 rad, final 0.15 m).
   EXPECT_LT(dr_position, 0.6);

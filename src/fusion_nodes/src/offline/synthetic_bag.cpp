@@ -39,8 +39,8 @@ SyntheticTrajectory::SyntheticTrajectory(const SyntheticBagSpec& spec) : start_(
 
 TruthPose SyntheticTrajectory::at(double t) const {
   const double k = std::round((t - start_) / kStep);
-  const auto i = static_cast<std::size_t>(
-      std::clamp(k, 0.0, static_cast<double>(poses_.size() - 1)));
+  const auto i =
+      static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(poses_.size() - 1)));
   return poses_[i];
 }
 
@@ -93,8 +93,8 @@ std::uint64_t writeSyntheticBag(const std::string& path, const SyntheticBagSpec&
       m.child_frame_id = "base_link";
       m.pose.pose.orientation.w = 1.0;
       m.pose.covariance[0] = m.pose.covariance[7] = m.pose.covariance[35] = 1e6;
-      m.twist.twist.linear.x = spec.speed_scale * SyntheticTrajectory::speed(elapsed) +
-                               spec.speed_sigma * unit(rng);
+      m.twist.twist.linear.x =
+          spec.speed_scale * SyntheticTrajectory::speed(elapsed) + spec.speed_sigma * unit(rng);
       m.twist.twist.angular.z = SyntheticTrajectory::yawRate(elapsed) + spec.yaw_rate_bias +
                                 spec.yaw_rate_sigma * unit(rng);
       m.twist.covariance[0] = spec.speed_sigma * spec.speed_sigma;
@@ -107,8 +107,8 @@ std::uint64_t writeSyntheticBag(const std::string& path, const SyntheticBagSpec&
       m.header.stamp = stamp;
       m.header.frame_id = "imu_link";
       m.orientation_covariance[0] = -1.0;  // no orientation (REP-145)
-      const tf2::Vector3 w_base(0.0, 0.0,
-                                SyntheticTrajectory::yawRate(elapsed) + spec.gyro_sigma * unit(rng));
+      const tf2::Vector3 w_base(
+          0.0, 0.0, SyntheticTrajectory::yawRate(elapsed) + spec.gyro_sigma * unit(rng));
       const tf2::Vector3 w_imu = tf2::quatRotate(mount.inverse(), w_base);
       m.angular_velocity.x = w_imu.x();
       m.angular_velocity.y = w_imu.y();

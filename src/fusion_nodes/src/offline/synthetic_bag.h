@@ -12,12 +12,12 @@
 namespace fusion_nodes {
 
 struct SyntheticBagSpec {
-  double start = 1000.0;    // s, bag time of the first message
-  double duration = 20.0;   // s
-  double odometry_rate = 50.0;  // Hz
-  double imu_rate = 100.0;      // Hz
-  double gnss_rate = 0.0;       // Hz, 0: no /gps/fix
-  double speed_sigma = 0.02;    // m/s, odometry noise
+  double start = 1000.0;         // s, bag time of the first message
+  double duration = 20.0;        // s
+  double odometry_rate = 50.0;   // Hz
+  double imu_rate = 100.0;       // Hz
+  double gnss_rate = 0.0;        // Hz, 0: no /gps/fix
+  double speed_sigma = 0.02;     // m/s, odometry noise
   double yaw_rate_sigma = 0.01;  // rad/s, odometry noise
   double gyro_sigma = 0.003;     // rad/s
   double gnss_sigma = 0.3;       // m, per axis

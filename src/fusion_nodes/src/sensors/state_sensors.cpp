@@ -1,7 +1,7 @@
 // The state logical sensors (pluginlib, state_sensor_plugins.xml): each listens to one
-// message type (a subscription live, a bag's messages offline), converts it with reading_conversions.h and delivers readings of one
-// measurement model. Parameters under the node's ~sensor namespace
-// (config/state_fusion_nodes.yaml).
+// message type (a subscription live, a bag's messages offline), converts it with
+// reading_conversions.h and delivers readings of one measurement model. Parameters under the node's
+// ~sensor namespace (config/state_fusion_nodes.yaml).
 #include <fusion_msgs/BeaconRange.h>
 #include <fusion_msgs/OdometryIncrement.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -32,8 +32,7 @@ StateReading readingOf(double stamp, const Eigen::VectorXd& z) {
 }
 
 // The sensor's `model` parameter, one of the models its messages can give.
-fusion_core::state::MeasurementSpec modelParam(const ParamSource& pnh,
-                                               const std::string& fallback,
+fusion_core::state::MeasurementSpec modelParam(const ParamSource& pnh, const std::string& fallback,
                                                std::initializer_list<const char*> allowed) {
   const std::string name = pnh.param("model", fallback);
   std::string names;
@@ -232,7 +231,8 @@ class AnchoredOdometrySensor : public LogicalSensor {
 class OdometryIncrementSensor : public AnchoredOdometrySensor {
  private:
   void onInitialize(const ParamSource& pnh, SensorInputs& inputs) override {
-    listen(inputs, pnh.param("topic", "odometry/increment"), 50, &OdometryIncrementSensor::onIncrement);
+    listen(inputs, pnh.param("topic", "odometry/increment"), 50,
+           &OdometryIncrementSensor::onIncrement);
   }
 
   void onIncrement(const fusion_msgs::OdometryIncrement::ConstPtr& msg) {
@@ -242,7 +242,6 @@ class OdometryIncrementSensor : public AnchoredOdometrySensor {
     }
     deliverPose(msg->header.stamp, nullptr);
   }
-
 };
 
 // nav_msgs/Odometry pose (any robot's wheel odometry) as the odometer's pose.
@@ -261,7 +260,6 @@ class OdometryPoseSensor : public AnchoredOdometrySensor {
     odometry_.setOdometryPose(m->pose);
     deliverPose(msg->header.stamp, &m->covariance);
   }
-
 };
 
 // geometry_msgs/PoseWithCovarianceStamped in the map frame (a localiser, a GNSS pose, a marker

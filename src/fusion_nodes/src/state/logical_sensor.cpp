@@ -158,8 +158,7 @@ void LogicalSensor::reject(const std::string& reason) {
 }
 
 void LogicalSensor::deliver(const StateReading& reading) {
-  const StampCheck check =
-      checkStamp(reading.stamp, host_->now(), last_stamp_, future_tolerance_);
+  const StampCheck check = checkStamp(reading.stamp, host_->now(), last_stamp_, future_tolerance_);
   if (check != StampCheck::kOk) {
     reject(stampRejection(check));
     return;

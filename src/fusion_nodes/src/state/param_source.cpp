@@ -25,8 +25,10 @@ std::optional<double> yamlNumber(const YAML::Node& v) {
 // YAML 1.1 booleans as rosparam (PyYAML) reads them; yaml-cpp would also take y and n.
 std::optional<bool> yamlBool(const YAML::Node& v) {
   if (!v.IsScalar() || v.Tag() == "!") return std::nullopt;
-  static const char* const kTrue[] = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
-  static const char* const kFalse[] = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+  static const char* const kTrue[] = {"true", "True", "TRUE", "yes", "Yes",
+                                      "YES",  "on",   "On",   "ON"};
+  static const char* const kFalse[] = {"false", "False", "FALSE", "no", "No",
+                                       "NO",    "off",   "Off",   "OFF"};
   for (const char* t : kTrue) {
     if (v.Scalar() == t) return true;
   }

@@ -59,10 +59,10 @@ void StateFusionCore::registerControl() {
           }));
       break;
     case ControlSource::kTwist:
-      in.add(makeTopicInput<geometry_msgs::Twist>(
-          topic, 50, [this](const geometry_msgs::Twist::ConstPtr& m) {
-            addControl(now(), controlFromTwist(*m));
-          }));
+      in.add(makeTopicInput<geometry_msgs::Twist>(topic, 50,
+                                                  [this](const geometry_msgs::Twist::ConstPtr& m) {
+                                                    addControl(now(), controlFromTwist(*m));
+                                                  }));
       break;
     case ControlSource::kOdometry:
       in.add(makeTopicInput<nav_msgs::Odometry>(

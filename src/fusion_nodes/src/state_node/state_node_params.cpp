@@ -69,8 +69,7 @@ StateNodeParams readStateNodeParams(const ParamSource& pnh, const std::string& n
   f.options = core.node;
   p.cycle_period = core.listen_window;
   try {
-    f.layout =
-        fusion_core::state::parseExchangedLayout(pnh.param("layout", "thesis_shared"));
+    f.layout = fusion_core::state::parseExchangedLayout(pnh.param("layout", "thesis_shared"));
   } catch (const fusion_core::state::ConfigError& e) {
     fail(pnh, "layout", e.what());
   }
