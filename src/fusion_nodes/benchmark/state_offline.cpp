@@ -1,8 +1,8 @@
 // The offline tool's throughput (issue: >= 200,000 sensor messages per second on one core):
 // the generic robot's three nodes (config/generic_robot_nodes.yaml) over a synthetic bag of
 // 700 s, about 108,500 messages (odometry 50 Hz, IMU 100 Hz, GNSS 5 Hz), read, fused and
-// written to a bag and a CSV. Baseline in the same run: reading the bag and deserialising
-// every message without fusing (rosbag's own cost).
+// written to a bag and a CSV (argument 1) or not written (0). Baseline in the same run: reading the
+// bag and deserialising every message without fusing (rosbag's own cost).
 #include <benchmark/benchmark.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/time.h>
@@ -41,8 +41,10 @@ void BM_OfflineFusion(benchmark::State& state) {
   o.filter_config = kConfig + "state_filter.yaml";
   o.selector_config = kConfig + "best_estimate_selector.yaml";
   o.input = syntheticBag();
-  o.output_bag = o.input + ".out.bag";
-  o.output_csv = o.input + ".out.csv";
+  if (state.range(0) == 1) {
+    o.output_bag = o.input + ".out.bag";
+    o.output_csv = o.input + ".out.csv";
+  }
   std::uint64_t messages = 0;
   double bag_seconds = 0.0;
   for (auto _ : state) {
@@ -50,14 +52,19 @@ void BM_OfflineFusion(benchmark::State& state) {
     messages += s.messages;
     bag_seconds += s.bag_seconds;
   }
-  std::remove(o.output_bag.c_str());
-  std::remove(o.output_csv.c_str());
+  if (!o.output_bag.empty()) std::remove(o.output_bag.c_str());
+  if (!o.output_csv.empty()) std::remove(o.output_csv.c_str());
   state.SetItemsProcessed(static_cast<int64_t>(messages));
   state.counters["messages_per_s"] =
       benchmark::Counter(static_cast<double>(messages), benchmark::Counter::kIsRate);
   state.counters["x_real_time"] = benchmark::Counter(bag_seconds, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_OfflineFusion)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_OfflineFusion)
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Baseline: rosbag::View over the same bag, every message deserialised, nothing fused.
 void BM_ReadBagOnly(benchmark::State& state) {
