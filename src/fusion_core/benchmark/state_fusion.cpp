@@ -120,8 +120,8 @@ BENCHMARK_TEMPLATE(BM_LocalUpdate, 6)->Arg(0)->Arg(1)->Arg(2);
 // odometry twist (speed, yaw rate) with its own covariance per reading.
 void BM_LocalUpdateVelocityTwist(benchmark::State& state) {
   fs::StateFusionConfig config = fs::StateFusionConfig::thesisDefaults();
-  auto node = fs::makeVelocityNode(
-      config, "odom", {fs::MeasurementKind::kBodyVelocity, fs::kBodySpeedAndYawRate});
+  auto node = fs::makeVelocityNode(config, "odom",
+                                   {fs::MeasurementKind::kBodyVelocity, fs::kBodySpeedAndYawRate});
   node->reset(0.0);
   fs::SensorReading r;
   r.z = Eigen::Vector2d(0.5, 0.1);

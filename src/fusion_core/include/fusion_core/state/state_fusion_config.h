@@ -111,7 +111,6 @@ StateFusionConfig loadStateFusionConfig(const std::string& path);
 // The same from YAML text (tests).
 StateFusionConfig parseStateFusionConfig(const std::string& yaml_text);
 
-
 // A diagonal N x N matrix from a map state name -> value over the states of the layout
 // (states the layout does not have are ignored; missing ones get `fallback`).
 template <typename Layout>
