@@ -21,12 +21,12 @@ Checks:
     ~position_bound in ~set_pose_recovery s (with ~set_pose_at > 0).
 The simulator starts paused; this node unpauses it once the nodes are up.
 """
-import bisect
 import math
 import unittest
 
 import rospy
 import rostest
+from truth_track import TruthTrack, wrap, yaw_of
 import tf2_ros
 from fusion_msgs.msg import InformationContribution, NodeEstimate, SensorStatus
 from fusion_msgs.srv import GetAccounting, SensorCommand, SensorCommandRequest
@@ -35,12 +35,6 @@ from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
 
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def wrap(a):
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 class StateFusionOnTheSimulator(unittest.TestCase):
@@ -61,11 +55,11 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         self.set_pose_at = rospy.get_param('~set_pose_at', 0.0)
         self.set_pose_recovery = rospy.get_param('~set_pose_recovery', 6.0)
 
-        self.truth_t, self.truth = [], []
+        self.track = TruthTrack()
         self.poses = []
         self.contributions = {}  # sender -> list of receive times (sim)
         self.statuses = {}       # node -> list of (time, status)
-        rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=200)
+        rospy.Subscriber('sim/ground_truth', Odometry, self.track.on_truth, queue_size=200)
         rospy.Subscriber('fusion/pose', PoseWithCovarianceStamped, self.poses.append,
                          queue_size=200)
         rospy.Subscriber('fusion/contributions', InformationContribution, self.on_contribution,
@@ -74,25 +68,11 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(30.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
 
-    def on_truth(self, msg):
-        self.truth_t.append(msg.header.stamp.to_sec())
-        p = msg.pose.pose
-        self.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
-
     def on_contribution(self, msg):
         self.contributions.setdefault(msg.sender, []).append(msg.header.stamp.to_sec())
 
     def on_estimate(self, msg):
         self.statuses.setdefault(msg.node, []).append((msg.header.stamp.to_sec(), msg.status))
-
-    def truth_at(self, t):
-        i = bisect.bisect_left(self.truth_t, t)
-        best = None
-        for j in (i - 1, i):
-            if 0 <= j < len(self.truth_t) and abs(self.truth_t[j] - t) < 0.06:
-                if best is None or abs(self.truth_t[j] - t) < abs(self.truth_t[best] - t):
-                    best = j
-        return None if best is None else self.truth[best]
 
     def command(self, command):
         name = 'fusion/%s/command' % self.sensor
@@ -144,7 +124,7 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         errors = {True: [], False: []}  # all sensors fused -> [(position, heading, sigma)]
         for p in poses:
             t = p.header.stamp.to_sec()
-            truth = self.truth_at(t)
+            truth = self.track.at(t)
             if t < self.settle or truth is None:
                 continue
             q = p.pose.pose
@@ -194,7 +174,7 @@ class StateFusionOnTheSimulator(unittest.TestCase):
 
         # tf agrees with the fused pose (REP-105 map -> odom -> base_link).
         self.assertIsNotNone(tf_pose, 'no map -> base_link transform')
-        truth = self.truth_at(tf_pose[3])
+        truth = self.track.at(tf_pose[3])
         if truth is not None:
             self.assertLess(math.hypot(tf_pose[0] - truth[0], tf_pose[1] - truth[1]),
                             self.position_bound)
@@ -203,7 +183,7 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         from fusion_msgs.srv import SetPose, SetPoseRequest
         while rospy.Time.now().to_sec() < self.set_pose_at and not rospy.is_shutdown():
             rospy.sleep(0.1)
-        truth = self.truth[-1]
+        truth = self.track.poses[-1]
         request = SetPoseRequest()
         request.pose.header.frame_id = 'map'
         request.pose.header.stamp = rospy.Time.now()
@@ -227,8 +207,8 @@ class StateFusionOnTheSimulator(unittest.TestCase):
         while rospy.Time.now().to_sec() < set_at + self.set_pose_recovery and not rospy.is_shutdown():
             rospy.sleep(0.1)
         # The newest pose the truth has caught up with (poses are predicted to the present).
-        last = [p for p in self.poses if p.header.stamp.to_sec() <= self.truth_t[-1]][-1]
-        truth = self.truth_at(last.header.stamp.to_sec())
+        last = [p for p in self.poses if p.header.stamp.to_sec() <= self.track.t[-1]][-1]
+        truth = self.track.at(last.header.stamp.to_sec())
         self.assertIsNotNone(truth)
         error = math.hypot(last.pose.pose.position.x - truth[0], last.pose.pose.position.y - truth[1])
         rospy.loginfo('set pose: %.3f m off the truth %.1f s after', error, self.set_pose_recovery)

@@ -18,13 +18,11 @@ import unittest
 
 import rospy
 import rostest
+from truth_track import TruthTrack
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 from std_srvs.srv import Empty
 
-
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 class GenericRobotFusion(unittest.TestCase):
@@ -34,31 +32,17 @@ class GenericRobotFusion(unittest.TestCase):
         self.final_bound = rospy.get_param('~final_bound')
         self.consistency = rospy.get_param('~consistency', 0.9)
         self.nodes = rospy.get_param('~nodes')
-        self.truth_t, self.truth = [], []
+        self.track = TruthTrack()
         self.poses = []
         self.odometry = []  # (t, v, omega)
-        rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=500)
+        rospy.Subscriber('sim/ground_truth', Odometry, self.track.on_truth, queue_size=500)
         rospy.Subscriber('fusion/pose', PoseWithCovarianceStamped, self.poses.append,
                          queue_size=500)
         rospy.Subscriber('odometry/wheel', Odometry, self.on_odometry, queue_size=500)
 
-    def on_truth(self, msg):
-        self.truth_t.append(msg.header.stamp.to_sec())
-        p = msg.pose.pose
-        self.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
-
     def on_odometry(self, msg):
         self.odometry.append((msg.header.stamp.to_sec(), msg.twist.twist.linear.x,
                               msg.twist.twist.angular.z))
-
-    def truth_at(self, t):
-        i = bisect.bisect_left(self.truth_t, t)
-        best = None
-        for j in (i - 1, i):
-            if 0 <= j < len(self.truth_t) and abs(self.truth_t[j] - t) < 0.06:
-                if best is None or abs(self.truth_t[j] - t) < abs(self.truth_t[best] - t):
-                    best = j
-        return None if best is None else self.truth[best]
 
     def dead_reckoned(self, start_t, start, end_t):
         """Odometry alone: the twist integrated (midpoint) from the true pose at start_t."""
@@ -81,7 +65,7 @@ class GenericRobotFusion(unittest.TestCase):
     def errors(self, track):
         out = []
         for t, x, y in track:
-            truth = self.truth_at(t)
+            truth = self.track.at(t)
             if truth is not None:
                 out.append((t, math.hypot(x - truth[0], y - truth[1])))
         return out
@@ -102,8 +86,8 @@ class GenericRobotFusion(unittest.TestCase):
         fused_errors = self.errors(fused)
         self.assertGreater(len(fused_errors), 100, 'fused poses not matched with the truth')
         start_t = fused_errors[0][0]
-        i = bisect.bisect_left(self.truth_t, start_t)
-        odometry_errors = self.errors(self.dead_reckoned(self.truth_t[i], self.truth[i], end))
+        i = bisect.bisect_left(self.track.t, start_t)
+        odometry_errors = self.errors(self.dead_reckoned(self.track.t[i], self.track.poses[i], end))
         self.assertGreater(len(odometry_errors), 100, 'no odometry to compare with')
 
         def rms(errors):
@@ -121,7 +105,7 @@ class GenericRobotFusion(unittest.TestCase):
 
         inside = 0
         for p in poses:
-            truth = self.truth_at(p.header.stamp.to_sec())
+            truth = self.track.at(p.header.stamp.to_sec())
             if truth is None:
                 continue
             c = p.pose.covariance

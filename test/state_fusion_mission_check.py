@@ -22,13 +22,13 @@ Checks, against sim/ground_truth:
     of order are each refused and counted by reason.
 The simulator starts paused; this node unpauses it once the nodes are up.
 """
-import bisect
 import copy
 import math
 import unittest
 
 import rospy
 import rostest
+from truth_track import TruthTrack, wrap, yaw_of
 from fusion_msgs.msg import InformationContribution, NodeEstimate, SensorStatus
 from fusion_msgs.srv import GetAccounting, SensorCommand, SensorCommandRequest
 from geometry_msgs.msg import PoseWithCovarianceStamped
@@ -39,12 +39,6 @@ from std_srvs.srv import Empty
 CHI2_3_LOW, CHI2_3_HIGH = 0.216, 9.348  # 2.5 % and 97.5 % points, 3 dof
 
 
-def yaw_of(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def wrap(a):
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def nees(e, c):
@@ -91,14 +85,14 @@ class ThesisRobotMission(unittest.TestCase):
         self.inject_sender = p('~inject_sender', 'beacons')
         self.receivers = p('~receivers', ['compass'])
 
-        self.truth_t, self.truth = [], []
+        self.track = TruthTrack()
         self.poses = []
         self.contributions = {}  # sender -> [stamp]
         self.statuses = {}       # node -> [(stamp, status)]
         self.estimates = {}      # node -> [NodeEstimate]
         self.last_contribution = None
         self.last_imu = None
-        rospy.Subscriber('sim/ground_truth', Odometry, self.on_truth, queue_size=500)
+        rospy.Subscriber('sim/ground_truth', Odometry, self.track.on_truth, queue_size=500)
         rospy.Subscriber('fusion/pose', PoseWithCovarianceStamped, self.poses.append,
                          queue_size=500)
         rospy.Subscriber('fusion/contributions', InformationContribution, self.on_contribution,
@@ -108,11 +102,6 @@ class ThesisRobotMission(unittest.TestCase):
         self.contribution_pub = rospy.Publisher('fusion/contributions', InformationContribution,
                                                 queue_size=10)
         self.imu_pub = rospy.Publisher('compass/imu', Imu, queue_size=10)
-
-    def on_truth(self, msg):
-        self.truth_t.append(msg.header.stamp.to_sec())
-        q = msg.pose.pose
-        self.truth.append((q.position.x, q.position.y, yaw_of(q.orientation)))
 
     def on_contribution(self, msg):
         self.contributions.setdefault(msg.sender, []).append(msg.header.stamp.to_sec())
@@ -126,15 +115,6 @@ class ThesisRobotMission(unittest.TestCase):
     def on_imu(self, msg):
         if msg.header.stamp.to_sec() > 0.0:
             self.last_imu = msg
-
-    def truth_at(self, t):
-        i = bisect.bisect_left(self.truth_t, t)
-        best = None
-        for j in (i - 1, i):
-            if 0 <= j < len(self.truth_t) and abs(self.truth_t[j] - t) < 0.06:
-                if best is None or abs(self.truth_t[j] - t) < abs(self.truth_t[best] - t):
-                    best = j
-        return None if best is None else self.truth[best]
 
     def wait_until(self, t):
         while rospy.Time.now().to_sec() < t and not rospy.is_shutdown():
@@ -228,7 +208,7 @@ class ThesisRobotMission(unittest.TestCase):
         inside = 0
         for p in self.poses:
             t = p.header.stamp.to_sec()
-            truth = self.truth_at(t)
+            truth = self.track.at(t)
             if t < self.settle or t > end or truth is None:
                 continue
             q = p.pose.pose
@@ -242,7 +222,7 @@ class ThesisRobotMission(unittest.TestCase):
         windows = {}
         for p in self.poses:
             t = p.header.stamp.to_sec()
-            truth = self.truth_at(t)
+            truth = self.track.at(t)
             if truth is not None and self.settle <= t <= end:
                 q = p.pose.pose.position
                 k = int(t // 20.0)
@@ -253,7 +233,7 @@ class ThesisRobotMission(unittest.TestCase):
             per = {}
             for m in estimates:
                 t = m.header.stamp.to_sec()
-                truth = self.truth_at(t)
+                truth = self.track.at(t)
                 if truth is not None and self.settle <= t <= end:
                     q = m.pose.pose.position
                     k = int(t // 20.0)
@@ -321,7 +301,7 @@ class ThesisRobotMission(unittest.TestCase):
         self.assertTrue(late, 'no compass estimate after rejoining')
         worst = 0.0
         for m in late:
-            truth = self.truth_at(m.header.stamp.to_sec())
+            truth = self.track.at(m.header.stamp.to_sec())
             if truth is not None:
                 q = m.pose.pose.position
                 worst = max(worst, math.hypot(q.x - truth[0], q.y - truth[1]))
