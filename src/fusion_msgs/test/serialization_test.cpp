@@ -174,7 +174,7 @@ TEST(FusionMsgs, StateFusionDefinitionsArePinned) {
   EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeEstimate>(),
                "9d646d211345d4fb7aca8be2e061ec90");
   EXPECT_STREQ(ros::message_traits::md5sum<fusion_msgs::NodeAccounting>(),
-               "26b12439ef69ed036ab20f628e55e690");
+               "0434f8eabac99f13e4ca9d40fa4536f0");
 }
 
 TEST(FusionMsgs, SetPoseCarriesAStampedPose) {
