@@ -33,9 +33,6 @@ if [ "$tool" = colcon ]; then
   testing=(-DCATKIN_ENABLE_TESTING=OFF)
   skip_tests=(--catkin-skip-building-tests)
   if [ "$with_tests" = 1 ]; then testing=(); skip_tests=(); fi
-  # Without MAKEFLAGS colcon runs make with -l (a load limit), which on 2 cores keeps the
-  # build near one job; the jobs are bounded by FUSION_JOBS instead.
-  export MAKEFLAGS="${MAKEFLAGS:--j$FUSION_JOBS}"
   colcon --log-base log_colcon build --build-base build_colcon --install-base install_colcon \
     --paths src/*/ "${skip_tests[@]}" --cmake-args \
     -DCMAKE_BUILD_TYPE="${FUSION_COLCON_BUILD_TYPE:-RelWithDebInfo}" -DFUSION_SANITIZE=$sanitize \
