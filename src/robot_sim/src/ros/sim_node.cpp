@@ -12,7 +12,9 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <thread>
+#include <type_traits>
 
 #include "direct_topics.h"
 #include "robot_driver/config/yaml_reader.h"
@@ -93,40 +95,27 @@ bool handOffCompass(emu::BoardEmulators& emulators, double timeout, bool announc
 }
 
 // Optional parameters: absent keeps `value`; a value of another type is an error naming it.
-void strictBool(const ros::NodeHandle& pnh, const std::string& name, bool& value) {
+// A number may be written as an integer.
+template <typename T>
+void strictParam(const ros::NodeHandle& pnh, const std::string& name, T& value) {
   XmlRpc::XmlRpcValue v;
   if (!pnh.getParam(name, v)) return;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeBoolean)
+  using X = XmlRpc::XmlRpcValue;
+  if constexpr (std::is_same_v<T, bool>) {
+    if (v.getType() == X::TypeBoolean) return void(value = static_cast<bool>(v));
     throw std::runtime_error("parameter ~" + name + " must be true or false");
-  value = static_cast<bool>(v);
-}
-
-void strictNumber(const ros::NodeHandle& pnh, const std::string& name, double& value) {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(name, v)) return;
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-    value = static_cast<int>(v);
-  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-    value = static_cast<double>(v);
-  } else {
-    throw std::runtime_error("parameter ~" + name + " must be a number");
-  }
-}
-
-void strictInt(const ros::NodeHandle& pnh, const std::string& name, int& value) {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(name, v)) return;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeInt)
+  } else if constexpr (std::is_same_v<T, int>) {
+    if (v.getType() == X::TypeInt) return void(value = static_cast<int>(v));
     throw std::runtime_error("parameter ~" + name + " must be an integer");
-  value = static_cast<int>(v);
-}
-
-void strictString(const ros::NodeHandle& pnh, const std::string& name, std::string& value) {
-  XmlRpc::XmlRpcValue v;
-  if (!pnh.getParam(name, v)) return;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeString)
+  } else if constexpr (std::is_same_v<T, double>) {
+    if (v.getType() == X::TypeInt) return void(value = static_cast<int>(v));
+    if (v.getType() == X::TypeDouble) return void(value = static_cast<double>(v));
+    throw std::runtime_error("parameter ~" + name + " must be a number");
+  } else {
+    static_assert(std::is_same_v<T, std::string>, "bool, int, double or std::string");
+    if (v.getType() == X::TypeString) return void(value = static_cast<std::string>(v));
     throw std::runtime_error("parameter ~" + name + " must be a string");
-  value = static_cast<std::string>(v);
+  }
 }
 
 // sim.yaml's node section, then the node's private parameters on top.
@@ -143,12 +132,12 @@ NodeOptions nodeOptions(const std::string& config_file, const ros::NodeHandle& p
     o.device_dir = node.get<std::string>("device_dir", o.device_dir);
     o.compass_handoff = node.number("compass_handoff", o.compass_handoff, 0.0, 1.0);
   }
-  strictString(pnh, "output", o.output);
-  strictNumber(pnh, "real_time_factor", o.real_time_factor);
-  strictNumber(pnh, "clock_step", o.clock_step);
-  strictNumber(pnh, "duration", o.duration);
-  strictString(pnh, "device_dir", o.device_dir);
-  strictNumber(pnh, "compass_handoff", o.compass_handoff);
+  strictParam(pnh, "output", o.output);
+  strictParam(pnh, "real_time_factor", o.real_time_factor);
+  strictParam(pnh, "clock_step", o.clock_step);
+  strictParam(pnh, "duration", o.duration);
+  strictParam(pnh, "device_dir", o.device_dir);
+  strictParam(pnh, "compass_handoff", o.compass_handoff);
   if (o.output != "direct" && o.output != "pty")
     throw std::runtime_error("~output must be direct or pty, not '" + o.output + "'");
   if (!(o.real_time_factor >= 0.0) || !(o.clock_step > 0.0) || !(o.duration >= 0.0) ||
@@ -171,24 +160,24 @@ int run() {
   const std::string robot_file = required(pnh, "robot_description_file");
   const std::string world_dir = required(pnh, "world");
   std::string config_file, faults_file;
-  strictString(pnh, "config", config_file);
-  strictString(pnh, "faults", faults_file);
+  strictParam(pnh, "config", config_file);
+  strictParam(pnh, "faults", faults_file);
 
   RobotDescription robot = loadRobotDescription(robot_file);
   // As the driver's ~frame_prefix and robot_urdf.py --prefix: every frame and joint name.
-  strictString(pnh, "frame_prefix", robot.frame_prefix);
+  strictParam(pnh, "frame_prefix", robot.frame_prefix);
   SimConfig config =
       config_file.empty() ? defaultSimConfig(robot) : loadSimConfig(config_file, robot);
   int seed = -1;  // negative: sim.yaml's seed
-  strictInt(pnh, "seed", seed);
+  strictParam(pnh, "seed", seed);
   if (seed >= 0) config.seed = static_cast<uint64_t>(seed);
-  strictBool(pnh, "route", config.route_enabled);
+  strictParam(pnh, "route", config.route_enabled);
   bool cameras = true;
-  strictBool(pnh, "cameras", cameras);
+  strictParam(pnh, "cameras", cameras);
   if (!cameras) config.cameras.clear();
   // The generic robot's sensors, on top of sim.yaml's imu.enabled and gnss.enabled.
-  strictBool(pnh, "imu", config.imu.enabled);
-  strictBool(pnh, "gnss", config.gnss.enabled);
+  strictParam(pnh, "imu", config.imu.enabled);
+  strictParam(pnh, "gnss", config.gnss.enabled);
   const NodeOptions options = nodeOptions(config_file, pnh);
   WorldDescription world = loadWorld(world_dir);
   FaultSchedule faults = faults_file.empty() ? FaultSchedule() : FaultSchedule::load(faults_file);
@@ -235,7 +224,7 @@ int run() {
   ros::Publisher clock = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Paused, the clock stands still: a test subscribes (and waits for the driver) first.
   bool paused = false;
-  strictBool(pnh, "paused", paused);
+  strictParam(pnh, "paused", paused);
   ros::ServiceServer pause =
       nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>("sim/pause",
                                                                                [&](auto&, auto&) {
